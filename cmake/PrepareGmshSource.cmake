@@ -1,0 +1,113 @@
+# Puts a patched Gmsh 4.13.1 source tree at QUADFLOW_GMSH_SOURCE_DIR, at configure time.
+#
+# Where the source comes from:
+#   GMSH_SOURCE empty     Debian's source package gmsh 4.13.1+ds1, fetched with apt-get source
+#                         by cmake/fetch-gmsh-source.sh and checked against its SHA-256
+#   GMSH_SOURCE=<dir>     a Gmsh 4.13.1 source tree (copied; the original is not modified)
+#   GMSH_SOURCE=<tarball> a Gmsh 4.13.1 source tarball (.tar.xz, .tgz, ...)
+#
+# The tree is extracted once. patches/gmsh-4.13.1-quadflow.patch is then applied; when the patch
+# changes, the old one is reversed and the new one applied, so that only the files it touches
+# are rebuilt.
+
+set(QUADFLOW_GMSH_PATCH ${CMAKE_SOURCE_DIR}/patches/gmsh-4.13.1-quadflow.patch)
+set(QUADFLOW_GMSH_SOURCE_DIR ${CMAKE_BINARY_DIR}/gmsh-4.13.1)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${QUADFLOW_GMSH_PATCH})
+
+function(quadflow_fail what)
+  message(FATAL_ERROR "quadflow: ${what}\n"
+    "  To build against a Gmsh 4.13.1 source you already have, configure with\n"
+    "    cmake -DGMSH_SOURCE=/path/to/gmsh-4.13.1-tree-or-tarball ...\n"
+    "  To fetch Debian's source package, apt must reach a Debian archive (see README.md).")
+endfunction()
+
+function(quadflow_extract_tarball tarball)
+  set(tmp ${CMAKE_BINARY_DIR}/gmsh-extract)
+  file(REMOVE_RECURSE ${tmp})
+  file(MAKE_DIRECTORY ${tmp})
+  message(STATUS "quadflow: extracting ${tarball}")
+  file(ARCHIVE_EXTRACT INPUT ${tarball} DESTINATION ${tmp})
+  file(GLOB top LIST_DIRECTORIES true ${tmp}/*)
+  list(LENGTH top n)
+  if(NOT n EQUAL 1 OR NOT IS_DIRECTORY ${top})
+    quadflow_fail("${tarball} does not hold a single top-level source folder")
+  endif()
+  file(RENAME ${top} ${QUADFLOW_GMSH_SOURCE_DIR})
+  file(REMOVE_RECURSE ${tmp})
+endfunction()
+
+# 1. The pristine tree
+if(GMSH_SOURCE)
+  get_filename_component(origin ${GMSH_SOURCE} ABSOLUTE)
+  if(NOT EXISTS ${origin})
+    quadflow_fail("GMSH_SOURCE=${GMSH_SOURCE} does not exist")
+  endif()
+else()
+  set(origin "debian:gmsh_4.13.1+ds1.orig.tar.xz")
+endif()
+set(origin_stamp ${QUADFLOW_GMSH_SOURCE_DIR}/.quadflow-origin)
+set(have_tree FALSE)
+if(EXISTS ${origin_stamp})
+  file(READ ${origin_stamp} old_origin)
+  if(old_origin STREQUAL origin)
+    set(have_tree TRUE)
+  endif()
+endif()
+
+if(NOT have_tree)
+  file(REMOVE_RECURSE ${QUADFLOW_GMSH_SOURCE_DIR})
+  if(NOT GMSH_SOURCE)
+    execute_process(
+      COMMAND bash ${CMAKE_SOURCE_DIR}/cmake/fetch-gmsh-source.sh ${CMAKE_BINARY_DIR}/gmsh-download
+      OUTPUT_VARIABLE tarball OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      quadflow_fail("could not fetch Debian's source package gmsh 4.13.1+ds1 (see above)")
+    endif()
+    quadflow_extract_tarball(${tarball})
+  elseif(IS_DIRECTORY ${origin})
+    message(STATUS "quadflow: copying the Gmsh source tree ${origin}")
+    file(COPY ${origin}/ DESTINATION ${QUADFLOW_GMSH_SOURCE_DIR} PATTERN .git EXCLUDE)
+  else()
+    quadflow_extract_tarball(${origin})
+  endif()
+  file(READ ${QUADFLOW_GMSH_SOURCE_DIR}/CMakeLists.txt gmsh_cmake)
+  if(NOT gmsh_cmake MATCHES "set\\(GMSH_MINOR_VERSION 13\\)" OR
+     NOT gmsh_cmake MATCHES "set\\(GMSH_PATCH_VERSION 1\\)")
+    quadflow_fail("${origin} is not the source of Gmsh 4.13.1")
+  endif()
+  file(WRITE ${origin_stamp} "${origin}")
+  file(REMOVE ${QUADFLOW_GMSH_SOURCE_DIR}/.quadflow-applied.patch)
+endif()
+
+# 2. The patch
+find_program(PATCH_PROGRAM patch)
+if(NOT PATCH_PROGRAM)
+  quadflow_fail("the program 'patch' is needed (apt-get install patch)")
+endif()
+set(applied ${QUADFLOW_GMSH_SOURCE_DIR}/.quadflow-applied.patch)
+file(READ ${QUADFLOW_GMSH_PATCH} new_patch)
+set(old_patch "")
+if(EXISTS ${applied})
+  file(READ ${applied} old_patch)
+endif()
+if(NOT old_patch STREQUAL new_patch)
+  if(EXISTS ${applied})
+    message(STATUS "quadflow: reversing the previously applied Gmsh patch")
+    execute_process(COMMAND ${PATCH_PROGRAM} -R -p1 -s -i ${applied}
+      WORKING_DIRECTORY ${QUADFLOW_GMSH_SOURCE_DIR} RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      file(REMOVE ${origin_stamp})
+      quadflow_fail("could not reverse the old patch; the tree will be extracted anew "
+        "at the next configure")
+    endif()
+    file(REMOVE ${applied})
+  endif()
+  message(STATUS "quadflow: applying ${QUADFLOW_GMSH_PATCH}")
+  execute_process(COMMAND ${PATCH_PROGRAM} -p1 -s -N -i ${QUADFLOW_GMSH_PATCH}
+    WORKING_DIRECTORY ${QUADFLOW_GMSH_SOURCE_DIR} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    file(REMOVE ${origin_stamp})
+    quadflow_fail("patches/gmsh-4.13.1-quadflow.patch does not apply to ${origin}")
+  endif()
+  file(COPY_FILE ${QUADFLOW_GMSH_PATCH} ${applied})
+endif()

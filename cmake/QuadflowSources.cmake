@@ -1,0 +1,5 @@
+# The core's translation units, relative to the quadflow root: std and Eigen only, no Gmsh.
+# Shared by the standalone core build and by the Gmsh build (src/gmsh/CMakeLists.txt).
+set(QUADFLOW_CORE_SOURCES
+  src/core/mesh_statistics.cpp
+)

@@ -1,0 +1,44 @@
+# Added by Gmsh's own CMakeLists.txt (see patches/gmsh-4.13.1-quadflow.patch) with
+# add_subdirectory(${QUADFLOW_DIR}/src/gmsh ...): compiles quadflow's core and its Gmsh adapter
+# into Gmsh's library and executable.
+
+set(QUADFLOW_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+get_filename_component(QUADFLOW_ROOT ${QUADFLOW_ROOT} ABSOLUTE)
+include(${QUADFLOW_ROOT}/cmake/QuadflowSources.cmake)
+
+set(ADAPTER_SRC quadflowGmsh.cpp quadflowOptions.cpp)
+file(GLOB ADAPTER_HDR ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+
+# Gmsh builds as C++14; quadflow is C++17. The flag is set per source file, in the scope of
+# Gmsh's top-level directory, where its targets are defined.
+set(QUADFLOW_ALL_SRC)
+foreach(f ${ADAPTER_SRC})
+  list(APPEND QUADFLOW_ALL_SRC ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+endforeach()
+foreach(f ${QUADFLOW_CORE_SOURCES})
+  list(APPEND QUADFLOW_ALL_SRC ${QUADFLOW_ROOT}/${f})
+endforeach()
+set_source_files_properties(${QUADFLOW_ALL_SRC} DIRECTORY ${CMAKE_SOURCE_DIR}
+  PROPERTIES COMPILE_OPTIONS "-std=gnu++17")
+
+# append_gmsh_src() prefixes each file with its first argument
+set(ROOTED_SRC)
+foreach(f ${QUADFLOW_ALL_SRC} ${ADAPTER_HDR})
+  file(RELATIVE_PATH rel / ${f})
+  list(APPEND ROOTED_SRC ${rel})
+endforeach()
+append_gmsh_src("" "${ROOTED_SRC}")
+
+# gmsh.py next to libgmsh.so in the build tree, so that `import gmsh` works from there
+configure_file(${CMAKE_SOURCE_DIR}/api/gmsh.py ${CMAKE_BINARY_DIR}/gmsh.py COPYONLY)
+
+# A small program that reads back the GUI's 2D algorithm list (needs FLTK and the private API)
+if(HAVE_FLTK AND ENABLE_PRIVATE_API AND ENABLE_BUILD_DYNAMIC)
+  add_executable(quadflow_gui_check ${QUADFLOW_ROOT}/tests/gmsh/gui_check.cpp)
+  target_link_libraries(quadflow_gui_check shared)
+  file(GLOB GMSH_SRC_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/src/*)
+  target_include_directories(quadflow_gui_check PRIVATE ${GMSH_SRC_DIRS}
+    ${CMAKE_SOURCE_DIR}/api ${CMAKE_BINARY_DIR}/src/common)
+  set_target_properties(quadflow_gui_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+    ${CMAKE_BINARY_DIR})
+endif()

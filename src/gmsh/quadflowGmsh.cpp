@@ -1,0 +1,283 @@
+// quadflow - the Gmsh adapter: the only part of quadflow that sees GModel, GFace and Msg
+// SPDX-License-Identifier: GPL-2.0-or-later
+
+#include "quadflowGmsh.h"
+
+#include <algorithm>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "Context.h"
+#include "GEdge.h"
+#include "GFace.h"
+#include "GModel.h"
+#include "GmshDefines.h"
+#include "GmshMessage.h"
+#include "MQuadrangle.h"
+#include "MTriangle.h"
+#include "OS.h"
+#include "meshGFace.h"
+#include "meshQuadQuasiStructured.h"
+#include "quadflowOptions.h"
+#include "quadflow/mesh_statistics.h"
+
+namespace {
+
+  // What one quadflow run (one call of Mesh2D) has done so far. Written by the serial passes,
+  // and by quadflowMeshGFace under the lock.
+  struct Run {
+    std::mutex lock;
+    bool buildingGuidingField = false;
+    double guidingFieldSeconds = 0.;
+    double parityStart = 0., paritySeconds = 0.;
+    double surfacesStart = 0.;
+    std::vector<quadflow::SurfaceMeshReport> reports;
+  };
+
+  Run &currentRun()
+  {
+    static Run run;
+    return run;
+  }
+
+  // One way to mesh a surface, as a concrete Gmsh algorithm and recombination flag.
+  struct Method {
+    const char *name;
+    int algorithm;
+    bool recombine;
+  };
+
+  // The fallback chain, best first. Until the pattern and PoP stages of quadflow exist, every
+  // surface starts with Gmsh's Packing of Parallelograms plus Blossom recombination. The last
+  // method needs nothing but a valid boundary and is kept whatever its quality.
+  const Method popBlossom = {"PoP + Blossom (fallback path)", ALGO_2D_PACK_PRLGRMS,
+                             true};
+  const Method chainTail[] = {
+    {"Frontal-Delaunay + Blossom", ALGO_2D_FRONTAL, true},
+    {"MeshAdapt + Blossom", ALGO_2D_MESHADAPT, true},
+    {"Frontal-Delaunay triangles", ALGO_2D_FRONTAL, false},
+  };
+
+  // Quality of the current mesh of a surface.
+  struct FaceQuality {
+    int quads = 0, triangles = 0;
+    double minSICN = 1., sumSICN = 0.;
+  };
+
+  FaceQuality measure(GFace *gf)
+  {
+    FaceQuality q;
+    q.quads = (int)gf->quadrangles.size();
+    q.triangles = (int)gf->triangles.size();
+    for(std::size_t i = 0; i < gf->getNumMeshElements(); i++) {
+      double s = gf->getMeshElement(i)->minSICNShapeMeasure();
+      q.minSICN = std::min(q.minSICN, s);
+      q.sumSICN += s;
+    }
+    return q;
+  }
+
+  // Meshes the surface with a concrete Gmsh method through Gmsh's own per-surface mesher, and
+  // restores the surface's own attributes afterwards.
+  void meshWith(GFace *gf, const Method &method, bool print)
+  {
+    const int algorithm = gf->meshAttributes.algorithm;
+    const int recombine = gf->meshAttributes.recombine;
+    gf->meshAttributes.algorithm = method.algorithm;
+    gf->meshAttributes.recombine = method.recombine ? 1 : 0;
+    meshGFace mesher;
+    mesher(gf, print);
+    gf->meshAttributes.algorithm = algorithm;
+    gf->meshAttributes.recombine = recombine;
+  }
+
+  bool isQuadflowFace(GFace *gf)
+  {
+    return gf->getMeshingAlgo() == ALGO_2D_QUADFLOW &&
+           gf->meshAttributes.method != MESH_NONE;
+  }
+
+  // Sum of the segment counts on the boundary of a surface, each curve counted once per
+  // occurrence in the surface's boundary (a seam twice). Embedded curves count twice and so
+  // never change the parity; they are left out.
+  int boundarySegments(GFace *gf)
+  {
+    int n = 0;
+    for(GEdge *ge : gf->edges()) n += (int)ge->getNumMeshElements();
+    return n;
+  }
+
+} // namespace
+
+bool quadflowIsActive(GModel *m)
+{
+  if(currentRun().buildingGuidingField) return false;
+  if(CTX::instance()->mesh.algo2d == ALGO_2D_QUADFLOW) return true;
+  for(GFace *gf : m->getFaces())
+    if(gf->getMeshingAlgo() == ALGO_2D_QUADFLOW) return true;
+  return false;
+}
+
+QuadflowGuidingFieldScope::QuadflowGuidingFieldScope(bool active)
+  : _active(active), _algo2d(CTX::instance()->mesh.algo2d),
+    _recombineAll(CTX::instance()->mesh.recombineAll), _start(TimeOfDay())
+{
+  if(!_active) return;
+  // BuildBackgroundMeshAndGuidingField works for PoP and QQS only, and doubles its target
+  // sizes when RecombineAll announces a midpoint subdivision, which quadflow does not do
+  if(_algo2d != ALGO_2D_PACK_PRLGRMS && _algo2d != ALGO_2D_QUAD_QUASI_STRUCT) {
+    CTX::instance()->mesh.algo2d = ALGO_2D_PACK_PRLGRMS;
+    CTX::instance()->mesh.recombineAll = 0;
+  }
+  currentRun().buildingGuidingField = true;
+  Msg::Info("Quadflow: building the guiding field (cross field and size map) "
+            "for Packing of Parallelograms");
+}
+
+QuadflowGuidingFieldScope::~QuadflowGuidingFieldScope()
+{
+  if(!_active) return;
+  CTX::instance()->mesh.algo2d = _algo2d;
+  CTX::instance()->mesh.recombineAll = _recombineAll;
+  Run &run = currentRun();
+  run.buildingGuidingField = false;
+  run.guidingFieldSeconds = TimeOfDay() - _start;
+}
+
+void quadflowBeforeMesh2D(GModel *m)
+{
+  if(!quadflowIsActive(m)) return;
+  Run &run = currentRun();
+  run.reports.clear();
+  run.parityStart = TimeOfDay();
+
+  // The parity stage (a minimum-cost GF(2) solve that makes every boundary even) comes here.
+  // For now the pass only measures: a surface with an odd boundary cannot be all-quad.
+  int surfaces = 0, odd = 0;
+  for(GFace *gf : m->getFaces()) {
+    if(!isQuadflowFace(gf)) continue;
+    surfaces++;
+    if(boundarySegments(gf) % 2) odd++;
+  }
+  run.paritySeconds = TimeOfDay() - run.parityStart;
+  Msg::Info("Quadflow: parity: %d of %d surfaces have an odd number of boundary "
+            "segments (no parity change yet) (%g s)",
+            odd, surfaces, run.paritySeconds);
+  run.surfacesStart = TimeOfDay();
+}
+
+void quadflowMeshGFace(GFace *gf, bool print)
+{
+  Run &run = currentRun();
+  if(run.buildingGuidingField) {
+    // inside the background triangulation that the guiding field is computed on
+    meshWith(gf, chainTail[2], print);
+    return;
+  }
+
+  std::vector<Method> chain;
+  if(backgroundMeshAndGuidingFieldExists(gf->model()))
+    chain.push_back(popBlossom);
+  else
+    Msg::Debug("Quadflow: surface %d: no guiding field, skipping Packing of "
+               "Parallelograms", gf->tag());
+  chain.insert(chain.end(), std::begin(chainTail), std::end(chainTail));
+
+  const double minQuality = quadflowSettings().minQuality;
+  const double start = TimeOfDay();
+  quadflow::SurfaceMeshReport report;
+  report.tag = gf->tag();
+  report.attempts = 0;
+  for(std::size_t k = 0; k < chain.size(); k++) {
+    const Method &method = chain[k];
+    const bool last = (k + 1 == chain.size());
+    report.attempts++;
+    meshWith(gf, method, print);
+    // boundary recovery changed a curve: Mesh2D meshes this surface again later
+    if(gf->meshStatistics.status == GFace::PENDING) return;
+
+    const FaceQuality q = measure(gf);
+    std::string reason;
+    if(gf->meshStatistics.status != GFace::DONE)
+      reason = "failed";
+    else if(q.quads + q.triangles == 0)
+      reason = "produced no element";
+    else if(q.minSICN <= minQuality)
+      reason = "left an element of SICN " + std::to_string(q.minSICN) +
+               " (Mesh.QuadflowMinQuality = " + std::to_string(minQuality) + ")";
+
+    if(reason.empty() || last) {
+      if(!reason.empty())
+        Msg::Warning("Quadflow: surface %d: every method failed, the last one (%s) "
+                     "%s",
+                     gf->tag(), method.name, reason.c_str());
+      report.method = method.name;
+      report.quads = q.quads;
+      report.triangles = q.triangles;
+      report.min_sicn = q.minSICN;
+      report.sum_sicn = q.sumSICN;
+      break;
+    }
+    Msg::Warning("Quadflow: surface %d: %s %s, falling back to %s", gf->tag(),
+                 method.name, reason.c_str(), chain[k + 1].name);
+  }
+  report.seconds = TimeOfDay() - start;
+
+  std::lock_guard<std::mutex> guard(run.lock);
+  run.reports.erase(std::remove_if(run.reports.begin(), run.reports.end(),
+                                   [&](const quadflow::SurfaceMeshReport &r) {
+                                     return r.tag == report.tag;
+                                   }),
+                    run.reports.end());
+  run.reports.push_back(report);
+}
+
+void quadflowAfterMesh2D(GModel *m)
+{
+  if(!quadflowIsActive(m)) return;
+  Run &run = currentRun();
+  const double surfacesSeconds = TimeOfDay() - run.surfacesStart;
+  const double postStart = TimeOfDay();
+
+  // quadflow surfaces meshed without the dispatcher: transfinite, extruded, periodic copies
+  std::vector<quadflow::SurfaceMeshReport> reports = run.reports;
+  for(GFace *gf : m->getFaces()) {
+    if(!isQuadflowFace(gf)) continue;
+    bool dispatched = false;
+    for(const auto &r : run.reports) dispatched |= (r.tag == gf->tag());
+    if(dispatched) continue;
+    quadflow::SurfaceMeshReport r;
+    r.tag = gf->tag();
+    if(gf->getMeshMaster() != gf)
+      r.method = "copy of its periodic master";
+    else if(gf->meshAttributes.method == MESH_TRANSFINITE)
+      r.method = "transfinite";
+    else if(gf->meshAttributes.extrude)
+      r.method = "extruded";
+    else
+      r.method = "not meshed";
+    const FaceQuality q = measure(gf);
+    r.quads = q.quads;
+    r.triangles = q.triangles;
+    r.min_sicn = q.minSICN;
+    r.sum_sicn = q.sumSICN;
+    reports.push_back(r);
+  }
+
+  const quadflow::MeshSummary s = quadflow::summarize_meshes(reports);
+  for(const auto &r : reports)
+    if(r.quads + r.triangles == 0)
+      Msg::Warning("Quadflow: surface %d has no element", r.tag);
+  const double postSeconds = TimeOfDay() - postStart;
+
+  Msg::Info("Quadflow: %s", quadflow::describe_counts(s).c_str());
+  Msg::Info("Quadflow: quad fraction %.4g, SICN min %.4g mean %.4g, %d surfaces "
+            "needed a fallback",
+            s.quad_fraction(), s.min_sicn, s.mean_sicn, s.fallbacks);
+  Msg::Info("Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
+            "post-pass %.3g s",
+            run.guidingFieldSeconds, run.paritySeconds, surfacesSeconds,
+            postSeconds);
+  run.guidingFieldSeconds = 0.;
+}

@@ -1,0 +1,17 @@
+// quadflow - its Gmsh options (Mesh.Quadflow...), declared for Gmsh's option table
+// SPDX-License-Identifier: GPL-2.0-or-later
+
+#ifndef QUADFLOW_OPTIONS_H
+#define QUADFLOW_OPTIONS_H
+
+// Values of quadflow's options, read by the adapter. Written only through the accessors below,
+// i.e. by Gmsh's option system (CLI, .geo, API, GUI), never while surfaces are being meshed.
+struct QuadflowSettings {
+  double minQuality = 0.;
+};
+const QuadflowSettings &quadflowSettings();
+
+// Accessors in the form of Gmsh's opt_* functions (OPT_ARGS_NUM)
+double opt_mesh_quadflow_min_quality(int num, int action, double val);
+
+#endif

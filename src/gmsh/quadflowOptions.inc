@@ -1,0 +1,6 @@
+// quadflow's rows of Gmsh's MeshOptions_Number[] table (included by DefaultOptions.h)
+  { F|O, "QuadflowMinQuality" , opt_mesh_quadflow_min_quality , 0. ,
+    "QuadFlow (Mesh.Algorithm = 13): a surface mesh is kept only if the minimum SICN "
+    "quality of its elements is above this value; otherwise the next method of the "
+    "fallback chain is tried (PoP + Blossom, Frontal-Delaunay + Blossom, MeshAdapt + "
+    "Blossom, Frontal-Delaunay triangles)" },
