@@ -1,5 +1,7 @@
 # The core's translation units, relative to the quadflow root: std and Eigen only, no Gmsh.
 # Shared by the standalone core build and by the Gmsh build (src/gmsh/CMakeLists.txt).
 set(QUADFLOW_CORE_SOURCES
+  src/core/gf2_system.cpp
   src/core/mesh_statistics.cpp
+  src/core/parity_solver.cpp
 )

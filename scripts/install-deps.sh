@@ -17,7 +17,7 @@ packages=(
   libfltk1.3-dev fluid libglu1-mesa-dev libgl-dev
   libxcursor-dev libxinerama-dev libxft-dev libxfixes-dev libxrender-dev
   # quadflow's core
-  catch2 liblbfgspp-dev libboost-graph-dev
+  catch2 liblbfgspp-dev libboost-graph-dev liblemon-dev
   # tests: Python API, GUI under a virtual X server, screenshots
   python3 xvfb xauth x11-apps xdotool imagemagick libgl1-mesa-dri
 )

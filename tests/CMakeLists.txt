@@ -4,7 +4,9 @@ include(Catch)
 
 add_executable(test_core
   core/main.cpp
+  core/test_gf2_system.cpp
   core/test_mesh_statistics.cpp
+  core/test_parity_solver.cpp
 )
 target_link_libraries(test_core PRIVATE quadflow_core Catch2::Catch2)
 catch_discover_tests(test_core TEST_PREFIX "core: ")

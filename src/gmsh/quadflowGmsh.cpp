@@ -160,6 +160,10 @@ void quadflowBeforeMesh2D(GModel *m)
     surfaces++;
     if(boundarySegments(gf) % 2) odd++;
   }
+  if(!surfaces && CTX::instance()->mesh.algo2d == ALGO_2D_QUADFLOW)
+    Msg::Error("Quadflow: the model has no surface to mesh (%lu curves, %lu "
+               "points)",
+               m->getNumEdges(), m->getNumVertices());
   run.paritySeconds = TimeOfDay() - run.parityStart;
   Msg::Info("Quadflow: parity: %d of %d surfaces have an odd number of boundary "
             "segments (no parity change yet) (%g s)",

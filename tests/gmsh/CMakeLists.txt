@@ -1,1 +1,44 @@
-# end-to-end tests (filled below)
+# End-to-end tests of Gmsh with quadflow compiled in, on models of the Gmsh source's
+# benchmarks/ folder and on geometry built with OpenCASCADE in .geo files.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${out})
+set(test_env
+  GMSH_EXE=${QUADFLOW_GMSH_EXECUTABLE}
+  GMSH_PYDIR=${QUADFLOW_GMSH_BINARY_DIR}
+  GMSH_BENCHMARKS=${QUADFLOW_GMSH_SOURCE_DIR}/benchmarks
+  QUADFLOW_TEST_OUT=${out}
+  PYTHONDONTWRITEBYTECODE=1)
+
+function(quadflow_gmsh_test name script)
+  add_test(NAME "gmsh: ${name}"
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties("gmsh: ${name}" PROPERTIES ENVIRONMENT "${test_env}" TIMEOUT 1200)
+endfunction()
+
+# the CLI on real CAD models, STEP and BREP; periodic_u_cst and cylinder have periodic faces
+foreach(model
+    step/mambo_s34.step
+    step/periodic_u_cst.step
+    step/cube_filet.stp
+    step/part.step
+    brep/cylinder.brep
+    brep/test_11551.brep
+    occ/TrimmedSurface.brep)
+  quadflow_gmsh_test("cli ${model}" test_cli_model.py ${model})
+endforeach()
+
+quadflow_gmsh_test("python api" test_python_api.py)
+quadflow_gmsh_test("geo per surface" test_geo_per_surface.py)
+quadflow_gmsh_test("registration" test_registration.py)
+quadflow_gmsh_test("bad input" test_bad_input.py)
+
+# the GUI's algorithm list, read back from the FLTK widget under a virtual X server
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME "gmsh: gui algorithm list"
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+          ${QUADFLOW_GMSH_BINARY_DIR}/quadflow_gui_check -noenv)
+set_tests_properties("gmsh: gui algorithm list" PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "^.*\nOK\n$" FAIL_REGULAR_EXPRESSION "FAIL")

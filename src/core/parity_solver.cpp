@@ -1,0 +1,461 @@
+// src/core/parity_solver.cpp
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "quadflow/parity_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numeric>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <lemon/list_graph.h>
+#include <lemon/matching.h>
+
+#include "quadflow/gf2_system.h"
+
+namespace quadflow {
+
+namespace {
+
+// The problem mod 2: A as rows and columns, b, and which curves may flip.
+struct Reduced {
+  int S = 0, C = 0;
+  std::vector<std::vector<int>> rows;  // #S: curves of odd multiplicity, ascending
+  std::vector<std::vector<int>> cols;  // #C: surfaces where the curve counts, ascending
+  std::vector<int> b;                  // #S: parity of each boundary
+  std::vector<char> free;              // #C: finite cost and in at least one row
+  std::vector<double> w;               // #C: flip costs
+};
+
+Reduced reduce(const ParityProblem &p) {
+  Reduced r;
+  r.S = int(p.surface_curves.size());
+  r.C = int(p.segments.size());
+  if (p.flip_cost.size() != p.segments.size())
+    throw std::invalid_argument("solve_parity: " + std::to_string(p.segments.size()) +
+                                " segment counts but " + std::to_string(p.flip_cost.size()) +
+                                " flip costs");
+  for (int j = 0; j < r.C; ++j) {
+    const double w = p.flip_cost[j];
+    if (std::isnan(w) || w <= 0.)
+      throw std::invalid_argument("solve_parity: curve " + std::to_string(j) +
+                                  " has flip cost " + std::to_string(w) +
+                                  " (must be > 0, or kLocked)");
+    if (p.segments[j] < 0)
+      throw std::invalid_argument("solve_parity: curve " + std::to_string(j) + " has " +
+                                  std::to_string(p.segments[j]) + " segments");
+  }
+  r.w = p.flip_cost;
+  r.rows.resize(r.S);
+  r.cols.resize(r.C);
+  r.b.assign(r.S, 0);
+  r.free.assign(r.C, 0);
+  for (int i = 0; i < r.S; ++i) {
+    std::vector<int> ids = p.surface_curves[i];
+    for (int j : ids)
+      if (j < 0 || j >= r.C)
+        throw std::invalid_argument("solve_parity: surface " + std::to_string(i) +
+                                    " has curve " + std::to_string(j) + " outside [0, " +
+                                    std::to_string(r.C) + ")");
+    std::sort(ids.begin(), ids.end());
+    for (size_t k = 0; k < ids.size();) {
+      size_t e = k;
+      while (e < ids.size() && ids[e] == ids[k]) ++e;
+      if ((e - k) % 2) {  // a seam (twice) cancels
+        r.rows[i].push_back(ids[k]);
+        r.b[i] ^= p.segments[ids[k]] & 1;
+      }
+      k = e;
+    }
+    for (int j : r.rows[i]) r.cols[j].push_back(i);
+  }
+  for (int j = 0; j < r.C; ++j) r.free[j] = std::isfinite(r.w[j]) && !r.cols[j].empty();
+  return r;
+}
+
+// Sum over the odd surfaces of the cheapest share a flip inside them can have: each odd
+// surface holds a flipped curve, and a flipped curve j is shared by at most deg_j surfaces.
+double share_bound(const Reduced &r, const std::vector<int> &odd) {
+  double bound = 0.;
+  for (int i : odd) {
+    double best = kLocked;
+    for (int j : r.rows[i])
+      if (r.free[j]) best = std::min(best, r.w[j] / double(r.cols[j].size()));
+    if (std::isfinite(best)) bound += best;
+  }
+  return bound;
+}
+
+// ---- exact: minimum-weight T-join on the dual graph of a manifold component --------------
+
+struct DualGraph {
+  int n = 0;
+  std::vector<std::vector<std::pair<int, int>>> adj;  // local node -> (local node, curve)
+  std::vector<double> boundary_cost;                  // cheapest curve to the outside
+  std::vector<int> boundary_curve;                    // -1: none
+  bool has_boundary = false;
+};
+
+struct ShortestPaths {
+  std::vector<double> dist;
+  std::vector<int> pred_node, pred_curve;
+};
+
+ShortestPaths dijkstra(const DualGraph &g, const std::vector<double> &w, int source) {
+  ShortestPaths sp;
+  sp.dist.assign(g.n, kLocked);
+  sp.pred_node.assign(g.n, -1);
+  sp.pred_curve.assign(g.n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  sp.dist[source] = 0.;
+  heap.push({0., source});
+  while (!heap.empty()) {
+    auto [d, u] = heap.top();
+    heap.pop();
+    if (d > sp.dist[u]) continue;
+    for (auto [v, j] : g.adj[u]) {
+      const double nd = d + w[j];
+      if (nd < sp.dist[v]) {
+        sp.dist[v] = nd;
+        sp.pred_node[v] = u;
+        sp.pred_curve[v] = j;
+        heap.push({nd, v});
+      }
+    }
+  }
+  return sp;
+}
+
+// Cheapest way from the Dijkstra source out of the model: (cost, node where it leaves).
+std::pair<double, int> to_outside(const DualGraph &g, const ShortestPaths &sp) {
+  std::pair<double, int> best{kLocked, -1};
+  for (int v = 0; v < g.n; ++v)
+    if (g.boundary_curve[v] >= 0 && sp.dist[v] + g.boundary_cost[v] < best.first)
+      best = {sp.dist[v] + g.boundary_cost[v], v};
+  return best;
+}
+
+void flip_path(const ShortestPaths &sp, int target, std::vector<uint8_t> &x) {
+  for (int v = target; sp.pred_node[v] >= 0; v = sp.pred_node[v]) x[sp.pred_curve[v]] ^= 1;
+}
+
+// Toggles x (over global curve ids) by a minimum T-join of the component. Returns false when
+// the matching could not be completed (cannot happen on a connected component).
+bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
+                 const std::vector<int> &terminals, std::vector<uint8_t> &x) {
+  DualGraph g;
+  g.n = int(surfaces.size());
+  std::vector<int> local(r.S, -1);
+  for (int k = 0; k < g.n; ++k) local[surfaces[k]] = k;
+  g.adj.resize(g.n);
+  g.boundary_cost.assign(g.n, kLocked);
+  g.boundary_curve.assign(g.n, -1);
+  for (int s : surfaces)
+    for (int j : r.rows[s]) {
+      if (!r.free[j]) continue;
+      const auto &c = r.cols[j];
+      if (c.size() == 1) {
+        const int u = local[c[0]];
+        if (r.w[j] < g.boundary_cost[u]) {
+          g.boundary_cost[u] = r.w[j];
+          g.boundary_curve[u] = j;
+        }
+        g.has_boundary = true;
+      } else if (c[0] == s) {  // each two-surface curve once
+        g.adj[local[c[0]]].push_back({local[c[1]], j});
+        g.adj[local[c[1]]].push_back({local[c[0]], j});
+      }
+    }
+
+  const int k = int(terminals.size());
+  std::vector<std::vector<double>> D(k, std::vector<double>(k, kLocked));
+  std::vector<double> out(k, kLocked);
+  for (int a = 0; a < k; ++a) {
+    const ShortestPaths sp = dijkstra(g, r.w, local[terminals[a]]);
+    for (int c = 0; c < k; ++c) D[a][c] = sp.dist[local[terminals[c]]];
+    out[a] = to_outside(g, sp).first;
+  }
+
+  // Metric closure on the terminals, plus the outside node when their number is odd; two
+  // terminals may also pair through the outside (each leaves the model on its own).
+  lemon::ListGraph mg;
+  std::vector<lemon::ListGraph::Node> node(k);
+  for (int a = 0; a < k; ++a) node[a] = mg.addNode();
+  const bool outside = (k % 2 == 1);
+  lemon::ListGraph::Node o;
+  if (outside) o = mg.addNode();
+  lemon::ListGraph::EdgeMap<double> weight(mg);
+  for (int a = 0; a < k; ++a) {
+    for (int c = a + 1; c < k; ++c) {
+      const double d = std::min(D[a][c], out[a] + out[c]);
+      if (std::isfinite(d)) weight[mg.addEdge(node[a], node[c])] = -d;
+    }
+    if (outside && std::isfinite(out[a])) weight[mg.addEdge(node[a], o)] = -out[a];
+  }
+  lemon::MaxWeightedPerfectMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<double>> m(
+      mg, weight);
+  if (!m.run()) return false;
+
+  std::vector<int> index(mg.maxNodeId() + 1, -1);
+  for (int a = 0; a < k; ++a) index[mg.id(node[a])] = a;
+  for (int a = 0; a < k; ++a) {
+    const lemon::ListGraph::Node mate = m.mate(node[a]);
+    const int c = (outside && mate == o) ? -1 : index[mg.id(mate)];
+    if (c >= 0 && c < a) continue;  // each pair once, from its smaller end
+    const ShortestPaths sp = dijkstra(g, r.w, local[terminals[a]]);
+    const bool leave = (c < 0) || out[a] + out[c] < D[a][c];
+    if (!leave) {
+      flip_path(sp, local[terminals[c]], x);
+      continue;
+    }
+    const int v = to_outside(g, sp).second;
+    flip_path(sp, v, x);
+    x[g.boundary_curve[v]] ^= 1;
+    if (c >= 0) {
+      const ShortestPaths spc = dijkstra(g, r.w, local[terminals[c]]);
+      const int vc = to_outside(g, spc).second;
+      flip_path(spc, vc, x);
+      x[g.boundary_curve[vc]] ^= 1;
+    }
+  }
+  return true;
+}
+
+// ---- the seed's baseline: elimination, enumeration or greedy ------------------------------
+
+struct Subsystem {
+  std::vector<int> row_surfaces;  // local row -> surface
+  std::vector<int> col_curves;    // local column -> curve
+};
+
+// Solves the rows (surfaces) and columns (free curves) of sub over GF(2); surfaces whose
+// equation had to be dropped to make the system consistent are appended to dropped. Returns
+// whether the result is proven optimal.
+bool solve_by_elimination(const Reduced &r, const Subsystem &sub, int max_dim,
+                          std::vector<uint8_t> &x, std::vector<int> &dropped) {
+  std::vector<int> col_of(r.C, -1);
+  for (size_t c = 0; c < sub.col_curves.size(); ++c) col_of[sub.col_curves[c]] = int(c);
+  std::vector<char> active(sub.row_surfaces.size(), 1);
+  Gf2Solution sol;
+  for (;;) {
+    std::vector<std::vector<int>> rows;
+    std::vector<int> rhs, row_of;
+    for (size_t i = 0; i < sub.row_surfaces.size(); ++i) {
+      if (!active[i]) continue;
+      const int s = sub.row_surfaces[i];
+      std::vector<int> row;
+      for (int j : r.rows[s])
+        if (col_of[j] >= 0) row.push_back(col_of[j]);
+      rows.push_back(row);
+      rhs.push_back(r.b[s]);
+      row_of.push_back(int(i));
+    }
+    sol = solve_gf2(int(sub.col_curves.size()), rows, rhs);
+    if (sol.consistent) break;
+    // rows whose sum reads 0 = 1: one of them with b = 1 must stay odd
+    int drop = -1;
+    for (int lr : sol.inconsistent_rows)
+      if (rhs[lr]) drop = row_of[lr];
+    active[drop] = 0;
+    dropped.push_back(sub.row_surfaces[drop]);
+  }
+
+  const int nc = int(sub.col_curves.size());
+  std::vector<double> w(nc);
+  for (int c = 0; c < nc; ++c) w[c] = r.w[sub.col_curves[c]];
+  std::vector<std::vector<int>> basis;  // sparse null-space vectors
+  for (const auto &v : sol.null_space) {
+    std::vector<int> nz;
+    for (int c = 0; c < nc; ++c)
+      if (v[c]) nz.push_back(c);
+    basis.push_back(nz);
+  }
+  std::vector<uint8_t> cur = sol.particular;
+  auto delta = [&](const std::vector<int> &v) {
+    double d = 0.;
+    for (int c : v) d += cur[c] ? -w[c] : w[c];
+    return d;
+  };
+  auto apply = [&](const std::vector<int> &v) {
+    for (int c : v) cur[c] ^= 1;
+  };
+  bool optimal = false;
+  const int d = int(basis.size());
+  if (d <= max_dim) {
+    // Gray code: each step changes one coefficient of the combination
+    double cost = 0.;
+    for (int c = 0; c < nc; ++c) cost += cur[c] ? w[c] : 0.;
+    double best = cost;
+    std::vector<uint8_t> best_x = cur;
+    const unsigned long long steps = 1ull << d;
+    for (unsigned long long s = 1; s < steps; ++s) {
+      const int bit = __builtin_ctzll(s);
+      cost += delta(basis[bit]);
+      apply(basis[bit]);
+      if (cost < best - 1e-12) {
+        best = cost;
+        best_x = cur;
+      }
+    }
+    cur = best_x;
+    optimal = true;
+  } else {
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (const auto &v : basis)
+        if (delta(v) < -1e-12) {
+          apply(v);
+          improved = true;
+        }
+    }
+  }
+  for (int c = 0; c < nc; ++c)
+    if (cur[c]) x[sub.col_curves[c]] ^= 1;
+  return optimal;
+}
+
+// Connected components of surfaces joined by free curves.
+std::vector<std::vector<int>> components(const Reduced &r) {
+  std::vector<int> parent(r.S);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (int j = 0; j < r.C; ++j)
+    if (r.free[j])
+      for (size_t k = 1; k < r.cols[j].size(); ++k)
+        parent[find(r.cols[j][k])] = find(r.cols[j][0]);
+  std::vector<std::vector<int>> out;
+  std::vector<int> id(r.S, -1);
+  for (int i = 0; i < r.S; ++i) {
+    const int root = find(i);
+    if (id[root] < 0) {
+      id[root] = int(out.size());
+      out.emplace_back();
+    }
+    out[id[root]].push_back(i);
+  }
+  return out;
+}
+
+ParitySolution finish(const ParityProblem &p, const Reduced &r, const std::vector<uint8_t> &x,
+                      bool optimal) {
+  ParitySolution s;
+  for (int j = 0; j < r.C; ++j)
+    if (x[j]) {
+      s.flipped.push_back(j);
+      s.cost += r.w[j];
+    }
+  for (int i = 0; i < r.S; ++i) s.odd_before += r.b[i];
+  s.odd_surfaces = odd_surfaces(p, s.flipped);
+  s.status = s.odd_surfaces.empty() ? ParityStatus::Solved : ParityStatus::Infeasible;
+  s.optimal = optimal;
+  return s;
+}
+
+}  // namespace
+
+std::vector<int> odd_surfaces(const ParityProblem &problem, const std::vector<int> &flipped) {
+  std::vector<uint8_t> parity(problem.segments.size());
+  for (size_t j = 0; j < parity.size(); ++j) parity[j] = problem.segments[j] & 1;
+  for (int j : flipped) parity.at(j) ^= 1;
+  std::vector<int> odd;
+  for (size_t i = 0; i < problem.surface_curves.size(); ++i) {
+    int sum = 0;
+    for (int j : problem.surface_curves[i]) sum ^= parity.at(j);
+    if (sum) odd.push_back(int(i));
+  }
+  return odd;
+}
+
+ParitySolution solve_parity(const ParityProblem &problem, const ParityOptions &options) {
+  const Reduced r = reduce(problem);
+  std::vector<uint8_t> x(r.C, 0);
+  bool optimal = true;
+  double bound = 0.;
+  for (const std::vector<int> &comp : components(r)) {
+    std::vector<int> odd;
+    for (int s : comp)
+      if (r.b[s]) odd.push_back(s);
+    if (odd.empty()) continue;
+    bool manifold = true, boundary = false;
+    std::vector<int> curves;
+    for (int s : comp)
+      for (int j : r.rows[s])
+        if (r.free[j]) {
+          manifold &= r.cols[j].size() <= 2;
+          boundary |= r.cols[j].size() == 1;
+          if (r.cols[j][0] == s) curves.push_back(j);
+        }
+
+    if (manifold && options.use_tjoin) {
+      if (odd.size() % 2 == 1 && !boundary) {
+        // locked curves close this component with an odd total: one surface stays odd, the
+        // one with the fewest free curves (the hardest to fix anyway)
+        auto free_count = [&](int s) {
+          return std::count_if(r.rows[s].begin(), r.rows[s].end(),
+                               [&](int j) { return bool(r.free[j]); });
+        };
+        auto it = std::min_element(odd.begin(), odd.end(), [&](int a, int b) {
+          return free_count(a) < free_count(b) || (free_count(a) == free_count(b) && a < b);
+        });
+        odd.erase(it);
+      }
+      if (odd.empty()) continue;
+      std::vector<uint8_t> before = x;
+      if (solve_tjoin(r, comp, odd, x)) {
+        double c = 0.;
+        for (int j = 0; j < r.C; ++j)
+          if (x[j] != before[j]) c += r.w[j];
+        bound += c;
+        continue;
+      }
+      x = before;  // not expected on a connected component; the baseline below still works
+    }
+    Subsystem sub{comp, curves};
+    std::vector<int> dropped;
+    std::vector<uint8_t> before = x;
+    const bool opt = solve_by_elimination(r, sub, options.max_enumeration_dimension, x, dropped);
+    optimal &= opt;
+    std::vector<int> still_odd;
+    for (int s : odd)
+      if (std::find(dropped.begin(), dropped.end(), s) == dropped.end()) still_odd.push_back(s);
+    if (opt) {
+      double c = 0.;
+      for (int j = 0; j < r.C; ++j)
+        if (x[j] != before[j]) c += r.w[j];
+      bound += c;
+    } else {
+      bound += share_bound(r, still_odd);
+    }
+  }
+  ParitySolution s = finish(problem, r, x, optimal);
+  s.lower_bound = optimal ? s.cost : std::min(bound, s.cost);
+  return s;
+}
+
+ParitySolution solve_parity_by_elimination(const ParityProblem &problem,
+                                           int max_enumeration_dimension) {
+  const Reduced r = reduce(problem);
+  Subsystem sub;
+  for (int i = 0; i < r.S; ++i) sub.row_surfaces.push_back(i);
+  for (int j = 0; j < r.C; ++j)
+    if (r.free[j]) sub.col_curves.push_back(j);
+  std::vector<uint8_t> x(r.C, 0);
+  std::vector<int> dropped;
+  const bool optimal = solve_by_elimination(r, sub, max_enumeration_dimension, x, dropped);
+  ParitySolution s = finish(problem, r, x, optimal);
+  std::vector<int> odd;
+  for (int i = 0; i < r.S; ++i)
+    if (r.b[i] && std::find(dropped.begin(), dropped.end(), i) == dropped.end())
+      odd.push_back(i);
+  s.lower_bound = optimal ? s.cost : std::min(s.cost, share_bound(r, odd));
+  return s;
+}
+
+}  // namespace quadflow

@@ -1,0 +1,192 @@
+// Tests of include/quadflow/parity_solver.h
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "quadflow/parity_solver.h"
+
+using namespace quadflow;
+
+namespace {
+
+struct Brute {
+  bool feasible = false;
+  double cost = 0.;
+};
+
+// The minimum over every subset of free curves (C <= 20, S <= 32), in Gray-code order: each
+// step flips one curve, i.e. XORs its mask of surfaces into the parity mask.
+Brute brute_force(const ParityProblem &p) {
+  const int C = int(p.segments.size());
+  uint32_t parity = 0;
+  std::vector<uint32_t> mask;
+  std::vector<double> cost;
+  for (int j = 0; j < C; ++j) {
+    uint32_t m = 0;
+    for (size_t i = 0; i < p.surface_curves.size(); ++i)
+      for (int c : p.surface_curves[i])
+        if (c == j) m ^= 1u << i;
+    if (p.segments[j] & 1) parity ^= m;
+    if (std::isfinite(p.flip_cost[j])) {
+      mask.push_back(m);
+      cost.push_back(p.flip_cost[j]);
+    }
+  }
+  Brute best;
+  if (parity == 0) return {true, 0.};
+  double c = 0.;
+  std::vector<uint8_t> on(mask.size(), 0);
+  for (unsigned long s = 1; s < (1ul << mask.size()); ++s) {
+    const int k = __builtin_ctzl(s);
+    parity ^= mask[k];
+    c += on[k] ? -cost[k] : cost[k];
+    on[k] ^= 1;
+    if (parity == 0 && (!best.feasible || c < best.cost)) best = {true, c};
+  }
+  return best;
+}
+
+ParityProblem random_problem(std::mt19937 &rng, bool manifold) {
+  ParityProblem p;
+  const int S = 1 + int(rng() % 8), C = 1 + int(rng() % 20);
+  p.surface_curves.resize(S);
+  std::uniform_real_distribution<double> cost(0.1, 2.);
+  for (int j = 0; j < C; ++j) {
+    p.segments.push_back(1 + int(rng() % 9));
+    p.flip_cost.push_back(rng() % 8 == 0 ? kLocked : cost(rng));
+    const int kind = int(rng() % 10);
+    if (kind == 0) {  // a seam: twice in one surface
+      const int s = int(rng() % S);
+      p.surface_curves[s].push_back(j);
+      p.surface_curves[s].push_back(j);
+      continue;
+    }
+    const int faces = (!manifold && kind >= 8) ? 3 : (kind <= 2 ? 1 : 2);
+    for (int f = 0; f < faces; ++f) p.surface_curves[rng() % S].push_back(j);
+  }
+  return p;
+}
+
+void check_against_brute_force(const ParityProblem &p, const ParitySolution &s) {
+  const Brute b = brute_force(p);
+  CHECK(s.odd_surfaces == odd_surfaces(p, s.flipped));
+  double cost = 0.;
+  for (int j : s.flipped) cost += p.flip_cost[j];
+  CHECK(s.cost == Approx(cost));
+  if (b.feasible) {
+    REQUIRE(s.status == ParityStatus::Solved);
+    CHECK(s.cost == Approx(b.cost).margin(1e-9));
+  } else {
+    CHECK(s.status == ParityStatus::Infeasible);
+    CHECK_FALSE(s.odd_surfaces.empty());
+  }
+  CHECK(s.lower_bound <= s.cost + 1e-9);
+}
+
+}  // namespace
+
+TEST_CASE("solve_parity: two squares sharing a curve", "[parity_solver]") {
+  // surface 0: curves 0 1 2 3, surface 1: curves 2 4 5 6 (curve 2 shared), one segment each
+  // but curve 2 with two: both surfaces odd; flipping the shared curve fixes both at once
+  ParityProblem p;
+  p.surface_curves = {{0, 1, 2, 3}, {2, 4, 5, 6}};
+  p.segments = {1, 1, 2, 1, 1, 1, 1};
+  p.flip_cost = {1., 1., 1.5, 1., 1., 1., 1.};
+  const auto s = solve_parity(p);
+  CHECK(s.status == ParityStatus::Solved);
+  CHECK(s.odd_before == 2);
+  CHECK(s.flipped == std::vector<int>{2});
+  CHECK(s.cost == Approx(1.5));
+  CHECK(s.optimal);
+  // a cheaper pair of outer curves beats the shared one
+  p.flip_cost[2] = 2.5;
+  CHECK(solve_parity(p).cost == Approx(2.));
+}
+
+TEST_CASE("solve_parity: seams cancel, degenerate curves and other surfaces do not count",
+          "[parity_solver]") {
+  // a cylinder's side: curves 0 (bottom circle, 9 segments), 1 (top circle, 8), seam 2 twice
+  ParityProblem p;
+  p.surface_curves = {{0, 1, 2, 2}};
+  p.segments = {9, 8, 5};
+  p.flip_cost = {1., 1., 0.01};
+  const auto s = solve_parity(p);
+  CHECK(s.status == ParityStatus::Solved);
+  CHECK(s.flipped.size() == 1);
+  CHECK(s.flipped[0] != 2);  // flipping the seam changes nothing
+}
+
+TEST_CASE("solve_parity: locked curves can leave a closed shell infeasible", "[parity_solver]") {
+  // two surfaces glued along curves 0 and 1; only curve 0 is free; surface 0 also has the
+  // locked curve 2 of 1 segment, which it shares with nobody: the total is odd
+  ParityProblem p;
+  p.surface_curves = {{0, 1, 2}, {0, 1}};
+  p.segments = {2, 2, 1};
+  p.flip_cost = {1., kLocked, kLocked};
+  const auto s = solve_parity(p);
+  CHECK(s.status == ParityStatus::Infeasible);
+  CHECK(s.odd_surfaces.size() == 1);
+  const auto e = solve_parity_by_elimination(p);
+  CHECK(e.status == ParityStatus::Infeasible);
+  CHECK(e.odd_surfaces.size() == 1);
+}
+
+TEST_CASE("solve_parity: bad input throws", "[parity_solver]") {
+  ParityProblem p;
+  p.surface_curves = {{0, 1}};
+  p.segments = {1, 1};
+  p.flip_cost = {1., 0.};
+  CHECK_THROWS_AS(solve_parity(p), std::invalid_argument);
+  p.flip_cost = {1., 1.};
+  p.surface_curves = {{0, 2}};
+  CHECK_THROWS_AS(solve_parity(p), std::invalid_argument);
+  p.surface_curves = {{0, 1}};
+  p.flip_cost = {1.};
+  CHECK_THROWS_AS(solve_parity(p), std::invalid_argument);
+}
+
+TEST_CASE("solve_parity: optimal against brute force, manifold instances", "[parity_solver]") {
+  std::mt19937 rng(2026);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const ParityProblem p = random_problem(rng, true);
+    const ParitySolution s = solve_parity(p);
+    check_against_brute_force(p, s);
+    if (s.status == ParityStatus::Solved) CHECK(s.optimal);
+  }
+}
+
+TEST_CASE("solve_parity: optimal against brute force, with non-manifold curves",
+          "[parity_solver]") {
+  std::mt19937 rng(4051);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const ParityProblem p = random_problem(rng, false);
+    check_against_brute_force(p, solve_parity(p));
+  }
+}
+
+TEST_CASE("solve_parity_by_elimination: the seed's baseline is exact when enumerated",
+          "[parity_solver]") {
+  std::mt19937 rng(99);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const ParityProblem p = random_problem(rng, trial % 2 == 0);
+    check_against_brute_force(p, solve_parity_by_elimination(p, 20));
+  }
+}
+
+TEST_CASE("solve_parity_by_elimination: greedy when the null space is large",
+          "[parity_solver]") {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const ParityProblem p = random_problem(rng, false);
+    const auto s = solve_parity_by_elimination(p, 0);  // no enumeration at all
+    const Brute b = brute_force(p);
+    CHECK(s.odd_surfaces == odd_surfaces(p, s.flipped));
+    if (b.feasible) {
+      CHECK(s.status == ParityStatus::Solved);
+      CHECK(s.cost >= b.cost - 1e-9);
+      CHECK(s.lower_bound <= b.cost + 1e-9);
+    }
+  }
+}

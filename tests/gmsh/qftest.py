@@ -1,0 +1,130 @@
+"""Helpers of quadflow's end-to-end tests: run the gmsh executable, read its mesh back.
+
+Every test script takes its paths from the environment that tests/gmsh/CMakeLists.txt sets:
+GMSH_EXE (the gmsh executable), GMSH_PYDIR (where gmsh.py and libgmsh.so are),
+GMSH_BENCHMARKS (the benchmarks/ folder of the Gmsh source) and QUADFLOW_TEST_OUT (a folder
+for output files).
+"""
+import csv
+import os
+import re
+import subprocess
+import sys
+
+GMSH_EXE = os.environ["GMSH_EXE"]
+BENCHMARKS = os.environ.get("GMSH_BENCHMARKS", "")
+OUT = os.environ.get("QUADFLOW_TEST_OUT", ".")
+sys.path.insert(0, os.environ["GMSH_PYDIR"])
+import gmsh  # noqa: E402
+
+MSH_QUA_4 = 3
+MSH_TRI_3 = 2
+
+failures = []
+
+
+def check(condition, message):
+    """Records a failed expectation and goes on, so that one run reports them all."""
+    print(("ok:   " if condition else "FAIL: ") + message, flush=True)
+    if not condition:
+        failures.append(message)
+
+
+def finish():
+    """Exits non-zero when an expectation failed."""
+    if failures:
+        print("%d expectation(s) failed:" % len(failures))
+        for f in failures:
+            print("  - " + f)
+        sys.exit(1)
+    print("all expectations hold")
+    sys.exit(0)
+
+
+def run_gmsh(args, timeout=900):
+    """Runs the gmsh executable; returns (exit code, combined output)."""
+    p = subprocess.run([GMSH_EXE] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       text=True, timeout=timeout, stdin=subprocess.DEVNULL)
+    return p.returncode, p.stdout
+
+
+def summary_surfaces(log):
+    """The number of surfaces in quadflow's run summary ("Quadflow: 12 surfaces (...)")."""
+    m = re.findall(r"Quadflow: (\d+) surfaces? \(", log)
+    return int(m[-1]) if m else None
+
+
+def count_cad_surfaces(path):
+    gmsh.initialize(["-noenv"], readConfigFiles=False)
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.open(path)
+    n = len(gmsh.model.getEntities(2))
+    gmsh.finalize()
+    return n
+
+
+def surface_stats():
+    """Per-surface element counts and minimum SICN of the current model's mesh."""
+    stats = []
+    for _, tag in gmsh.model.getEntities(2):
+        quads = tris = other = 0
+        min_sicn = None
+        types, elements, _ = gmsh.model.mesh.getElements(2, tag)
+        for t, tags in zip(types, elements):
+            if t == MSH_QUA_4:
+                quads += len(tags)
+            elif t == MSH_TRI_3:
+                tris += len(tags)
+            else:
+                other += len(tags)
+            if len(tags):
+                q = gmsh.model.mesh.getElementQualities(list(tags), "minSICN")
+                m = min(q)
+                min_sicn = m if min_sicn is None else min(min_sicn, m)
+        stats.append({"tag": tag, "quads": quads, "triangles": tris, "other": other,
+                      "min_sicn": min_sicn})
+    return stats
+
+
+def check_mesh_file(msh, expected_surfaces, label):
+    """Checks a mesh written by gmsh: every surface meshed, every element valid.
+    Returns the totals (quads, triangles, quad fraction, min SICN)."""
+    gmsh.initialize(["-noenv"], readConfigFiles=False)
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.open(msh)
+    stats = surface_stats()
+    gmsh.finalize()
+    return check_stats(stats, expected_surfaces, label)
+
+
+def check_stats(stats, expected_surfaces, label):
+    check(len(stats) == expected_surfaces,
+          "%s: %d surfaces in the mesh, %d in the model" % (label, len(stats), expected_surfaces))
+    empty = [s["tag"] for s in stats if s["quads"] + s["triangles"] + s["other"] == 0]
+    check(not empty, "%s: every surface is meshed (empty: %s)" % (label, empty[:20]))
+    other = sum(s["other"] for s in stats)
+    check(other == 0, "%s: only linear triangles and quads (%d others)" % (label, other))
+    sicn = [s["min_sicn"] for s in stats if s["min_sicn"] is not None]
+    min_sicn = min(sicn) if sicn else None
+    bad = [s["tag"] for s in stats if s["min_sicn"] is not None and s["min_sicn"] <= 0]
+    check(min_sicn is not None and min_sicn > 0,
+          "%s: every element valid, min SICN %s > 0 (invalid on surfaces %s)"
+          % (label, min_sicn, bad[:20]))
+    quads = sum(s["quads"] for s in stats)
+    tris = sum(s["triangles"] for s in stats)
+    frac = quads / (quads + tris) if quads + tris else 0.0
+    print("quad fraction %s: %.4f (%d quads, %d triangles, min SICN %s)"
+          % (label, frac, quads, tris, min_sicn), flush=True)
+    return {"quads": quads, "triangles": tris, "quad_fraction": frac, "min_sicn": min_sicn}
+
+
+def record(name, row):
+    """Appends one row to QUADFLOW_TEST_OUT/quad_fraction.csv (the record of each run)."""
+    path = os.path.join(OUT, "quad_fraction.csv")
+    new = not os.path.exists(path)
+    with open(path, "a", newline="") as f:
+        w = csv.writer(f)
+        if new:
+            w.writerow(["test", "quads", "triangles", "quad_fraction", "min_sicn"])
+        w.writerow([name, row["quads"], row["triangles"], "%.4f" % row["quad_fraction"],
+                    row["min_sicn"]])
