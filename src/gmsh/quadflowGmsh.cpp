@@ -20,6 +20,8 @@
 #include "meshGFace.h"
 #include "meshQuadQuasiStructured.h"
 #include "quadflowOptions.h"
+#include "quadflowParity.h"
+#include "ExtrudeParams.h"
 #include "quadflow/mesh_statistics.h"
 
 namespace {
@@ -31,6 +33,7 @@ namespace {
     bool buildingGuidingField = false;
     double guidingFieldSeconds = 0.;
     double parityStart = 0., paritySeconds = 0.;
+    QuadflowParityReport parity;
     double surfacesStart = 0.;
     std::vector<quadflow::SurfaceMeshReport> reports;
   };
@@ -98,16 +101,6 @@ namespace {
            gf->meshAttributes.method != MESH_NONE;
   }
 
-  // Sum of the segment counts on the boundary of a surface, each curve counted once per
-  // occurrence in the surface's boundary (a seam twice). Embedded curves count twice and so
-  // never change the parity; they are left out.
-  int boundarySegments(GFace *gf)
-  {
-    int n = 0;
-    for(GEdge *ge : gf->edges()) n += (int)ge->getNumMeshElements();
-    return n;
-  }
-
 } // namespace
 
 bool quadflowIsActive(GModel *m)
@@ -152,22 +145,30 @@ void quadflowBeforeMesh2D(GModel *m)
   run.reports.clear();
   run.parityStart = TimeOfDay();
 
-  // The parity stage (a minimum-cost GF(2) solve that makes every boundary even) comes here.
-  // For now the pass only measures: a surface with an odd boundary cannot be all-quad.
-  int surfaces = 0, odd = 0;
-  for(GFace *gf : m->getFaces()) {
-    if(!isQuadflowFace(gf)) continue;
-    surfaces++;
-    if(boundarySegments(gf) % 2) odd++;
-  }
-  if(!surfaces && CTX::instance()->mesh.algo2d == ALGO_2D_QUADFLOW)
+  std::vector<GFace *> faces;
+  for(GFace *gf : m->getFaces())
+    if(isQuadflowFace(gf) && gf->meshAttributes.method != MESH_TRANSFINITE &&
+       !(gf->meshAttributes.extrude && gf->meshAttributes.extrude->mesh.ExtrudeMesh))
+      faces.push_back(gf);
+  if(faces.empty() && CTX::instance()->mesh.algo2d == ALGO_2D_QUADFLOW &&
+     !m->getNumFaces())
     Msg::Error("Quadflow: the model has no surface to mesh (%lu curves, %lu "
                "points)",
                m->getNumEdges(), m->getNumVertices());
+
+  const int method = (int)quadflowSettings().parity;
+  const QuadflowParityReport p = quadflowMakeBoundariesEven(faces, method);
+  run.parity = p;
   run.paritySeconds = TimeOfDay() - run.parityStart;
-  Msg::Info("Quadflow: parity: %d of %d surfaces have an odd number of boundary "
-            "segments (no parity change yet) (%g s)",
-            odd, surfaces, run.paritySeconds);
+  static const char *names[] = {"off", "minimum cost", "seed's elimination",
+                                 "every curve even"};
+  Msg::Info("Quadflow: parity (%s): %d of %d surfaces odd, %d curves flipped "
+            "(cost %.4g, %s), %d odd after (%.3g s)",
+            names[std::max(0, std::min(3, method))], p.oddBefore, p.surfaces,
+            p.flipped, p.cost,
+            p.optimal ? "optimal" :
+                        ("lower bound " + std::to_string(p.lowerBound)).c_str(),
+            p.oddAfter, run.paritySeconds);
   run.surfacesStart = TimeOfDay();
 }
 
@@ -187,6 +188,12 @@ void quadflowMeshGFace(GFace *gf, bool print)
     Msg::Debug("Quadflow: surface %d: no guiding field, skipping Packing of "
                "Parallelograms", gf->tag());
   chain.insert(chain.end(), std::begin(chainTail), std::end(chainTail));
+
+  const int boundary = quadflowBoundarySegments(gf);
+  if(boundary % 2)
+    Msg::Warning("Quadflow: surface %d has an odd number of boundary segments (%d): "
+                 "it cannot be meshed with quads only",
+                 gf->tag(), boundary);
 
   const double minQuality = quadflowSettings().minQuality;
   const double start = TimeOfDay();
@@ -276,9 +283,10 @@ void quadflowAfterMesh2D(GModel *m)
   const double postSeconds = TimeOfDay() - postStart;
 
   Msg::Info("Quadflow: %s", quadflow::describe_counts(s).c_str());
-  Msg::Info("Quadflow: quad fraction %.4g, SICN min %.4g mean %.4g, %d surfaces "
-            "needed a fallback",
-            s.quad_fraction(), s.min_sicn, s.mean_sicn, s.fallbacks);
+  Msg::Info("Quadflow: quad fraction %.4g, SICN min %.4g mean %.4g, %d parity "
+            "flips, %d surfaces needed a fallback",
+            s.quad_fraction(), s.min_sicn, s.mean_sicn, run.parity.flipped,
+            s.fallbacks);
   Msg::Info("Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
             "post-pass %.3g s",
             run.guidingFieldSeconds, run.paritySeconds, surfacesSeconds,

@@ -8,10 +8,12 @@
 // i.e. by Gmsh's option system (CLI, .geo, API, GUI), never while surfaces are being meshed.
 struct QuadflowSettings {
   double minQuality = 0.;
+  double parity = 1.; // a QuadflowParityMethod
 };
 const QuadflowSettings &quadflowSettings();
 
 // Accessors in the form of Gmsh's opt_* functions (OPT_ARGS_NUM)
 double opt_mesh_quadflow_min_quality(int num, int action, double val);
+double opt_mesh_quadflow_parity(int num, int action, double val);
 
 #endif

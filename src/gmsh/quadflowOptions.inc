@@ -4,3 +4,7 @@
     "quality of its elements is above this value; otherwise the next method of the "
     "fallback chain is tried (PoP + Blossom, Frontal-Delaunay + Blossom, MeshAdapt + "
     "Blossom, Frontal-Delaunay triangles)" },
+  { F|O, "QuadflowParity" , opt_mesh_quadflow_parity , 1. ,
+    "QuadFlow: how the boundary of every QuadFlow surface is made even before 2D meshing "
+    "(0: not at all, 1: minimum-cost curve changes, 2: the seed's elimination with "
+    "weights 1/n, 3: every curve even)" },

@@ -1,0 +1,197 @@
+// quadflow - the global parity pass on Gmsh's 1D mesh
+// SPDX-License-Identifier: GPL-2.0-or-later
+
+#include "quadflowParity.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "BackgroundMeshTools.h"
+#include "ExtrudeParams.h"
+#include "GEdge.h"
+#include "GFace.h"
+#include "GmshDefines.h"
+#include "GmshMessage.h"
+#include "MLine.h"
+#include "MVertex.h"
+#include "meshGEdge.h"
+#include "meshGFace.h"
+#include "quadflow/parity_solver.h"
+
+namespace {
+
+  GEdge *masterOf(GEdge *ge)
+  {
+    GEdge *master = dynamic_cast<GEdge *>(ge->getMeshMaster());
+    return master ? master : ge;
+  }
+
+  // Curves quadflow may not re-mesh: the user fixed them, they come from another mesher, or
+  // they have no parametrization to put new nodes on
+  bool isLocked(GEdge *ge)
+  {
+    if(ge->lines.empty() || ge->degenerate(0) || ge->isMeshDegenerated()) return true;
+    if(ge->meshAttributes.method != MESH_UNSTRUCTURED) return true; // transfinite, none
+    if(ge->meshAttributes.extrude && ge->meshAttributes.extrude->mesh.ExtrudeMesh)
+      return true;
+    if(ge->geomType() == GEntity::BoundaryLayerCurve ||
+       ge->geomType() == GEntity::DiscreteCurve)
+      return true;
+    if(!ge->compound.empty() || ge->compoundCurve) return true;
+    return false;
+  }
+
+  // The real-valued number of segments the size field asks for on a curve, measured on its
+  // current mesh: the sum over segments of their length divided by the target size there.
+  double targetSegments(GEdge *ge)
+  {
+    double n = 0.;
+    for(MLine *l : ge->lines) {
+      MVertex *a = l->getVertex(0), *b = l->getVertex(1);
+      double ta = 0., tb = 0.;
+      bool ha = a->getParameter(0, ta), hb = b->getParameter(0, tb);
+      const double t = (ha && hb) ? 0.5 * (ta + tb) : (ha ? ta : (hb ? tb : 0.));
+      const SPoint3 m((a->x() + b->x()) / 2, (a->y() + b->y()) / 2,
+                      (a->z() + b->z()) / 2);
+      const double lc = BGM_MeshSize(ge, t, 0., m.x(), m.y(), m.z());
+      if(lc > 0. && std::isfinite(lc)) n += a->distance(b) / lc;
+    }
+    const double current = (double)ge->lines.size();
+    return (n > 0. && std::isfinite(n)) ? n : current;
+  }
+
+  // Cost of changing n segments by one, for a target of nstar: the added relative
+  // deviation from the target of the better of n + 1 and n - 1 (never below 1 segment).
+  // Returns the new count in better.
+  double flipCost(int n, double nstar, int &better)
+  {
+    auto dev = [&](int k) { return std::abs(k - nstar) / nstar; };
+    better = n + 1;
+    double added = dev(n + 1) - dev(n);
+    if(n - 1 >= 1 && dev(n - 1) - dev(n) < added) {
+      better = n - 1;
+      added = dev(n - 1) - dev(n);
+    }
+    return std::max(added, 1e-6);
+  }
+
+  // Re-meshes a curve with exactly segments segments, nodes placed by the size field
+  void remeshCurve(GEdge *ge, int segments)
+  {
+    const auto saved = ge->meshAttributes;
+    ge->meshAttributes.method = MESH_TRANSFINITE;
+    ge->meshAttributes.typeTransfinite = 4;
+    ge->meshAttributes.nbPointsTransfinite = segments + 1;
+    meshGEdge mesher;
+    mesher(ge);
+    ge->meshAttributes = saved;
+  }
+
+} // namespace
+
+int quadflowBoundarySegments(GFace *gf)
+{
+  int n = 0;
+  for(GEdge *ge : gf->edges()) n += (int)ge->getNumMeshElements();
+  return n;
+}
+
+QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &faces,
+                                                int method)
+{
+  QuadflowParityReport report;
+  report.surfaces = (int)faces.size();
+
+  // one variable per curve, a periodic master standing for its copies
+  std::map<GEdge *, int> column;
+  std::vector<GEdge *> curves;
+  quadflow::ParityProblem problem;
+  problem.surface_curves.resize(faces.size());
+  for(std::size_t i = 0; i < faces.size(); i++) {
+    for(GEdge *ge : faces[i]->edges()) {
+      GEdge *master = masterOf(ge);
+      auto it = column.find(master);
+      if(it == column.end()) {
+        it = column.insert({master, (int)curves.size()}).first;
+        curves.push_back(master);
+      }
+      problem.surface_curves[i].push_back(it->second);
+    }
+  }
+  // copies of each master in the model (slaves have the master's segment count)
+  std::map<GEdge *, std::vector<GEdge *> > copies;
+  for(GFace *gf : faces)
+    for(GEdge *ge : gf->edges())
+      if(masterOf(ge) != ge) copies[masterOf(ge)].push_back(ge);
+  for(auto &c : copies) {
+    std::set<GEdge *> unique(c.second.begin(), c.second.end());
+    c.second.assign(unique.begin(), unique.end());
+  }
+
+  std::vector<int> better(curves.size());
+  for(std::size_t j = 0; j < curves.size(); j++) {
+    GEdge *ge = curves[j];
+    const int n = (int)ge->lines.size();
+    problem.segments.push_back(n);
+    bool locked = isLocked(ge);
+    for(GEdge *s : copies[ge]) locked |= (s->meshAttributes.method != MESH_UNSTRUCTURED);
+    double cost = quadflow::kLocked;
+    better[j] = n;
+    if(!locked) {
+      const double nstar = targetSegments(ge);
+      cost = flipCost(n, nstar, better[j]) * (1 + copies[ge].size());
+      if(method == QUADFLOW_PARITY_SEED) cost = 1. / n; // the seed's weight
+    }
+    problem.flip_cost.push_back(cost);
+  }
+
+  std::vector<int> flipped;
+  try {
+    if(method == QUADFLOW_PARITY_ALL_EVEN) {
+      for(std::size_t j = 0; j < curves.size(); j++)
+        if(problem.segments[j] % 2 && std::isfinite(problem.flip_cost[j]))
+          flipped.push_back((int)j);
+      report.oddBefore = (int)quadflow::odd_surfaces(problem, {}).size();
+    }
+    else {
+      const quadflow::ParitySolution s =
+        (method == QUADFLOW_PARITY_SEED) ?
+          quadflow::solve_parity_by_elimination(problem) :
+          quadflow::solve_parity(problem);
+      flipped = s.flipped;
+      report.oddBefore = s.odd_before;
+      report.optimal = s.optimal;
+      report.lowerBound = s.lower_bound;
+    }
+  } catch(const std::exception &e) {
+    Msg::Error("Quadflow: parity: %s", e.what());
+    return report;
+  }
+
+  // re-mesh the flipped curves; the surfaces along them are meshed again by Mesh2D
+  for(int j : flipped) {
+    GEdge *ge = curves[j];
+    std::vector<GEdge *> all = copies[ge];
+    all.push_back(ge);
+    for(GEdge *c : all)
+      for(GFace *gf : c->faces()) {
+        deMeshGFace dem;
+        dem(gf);
+      }
+    remeshCurve(ge, better[j]);
+    for(GEdge *s : copies[ge]) {
+      meshGEdge mesher;
+      mesher(s);
+    }
+    report.cost += problem.flip_cost[j];
+    if((int)ge->lines.size() != better[j])
+      Msg::Warning("Quadflow: parity: curve %d has %d segments instead of %d",
+                   ge->tag(), (int)ge->lines.size(), better[j]);
+  }
+  report.flipped = (int)flipped.size();
+  for(GFace *gf : faces)
+    if(quadflowBoundarySegments(gf) % 2) report.oddAfter++;
+  return report;
+}

@@ -1,0 +1,40 @@
+// quadflow - the global parity pass on Gmsh's 1D mesh (seed, Section 2)
+// SPDX-License-Identifier: GPL-2.0-or-later
+
+#ifndef QUADFLOW_PARITY_H
+#define QUADFLOW_PARITY_H
+
+#include <vector>
+
+class GFace;
+
+// What the pass did, for the log and the run summary.
+struct QuadflowParityReport {
+  int surfaces = 0; // quadflow surfaces with an equation
+  int oddBefore = 0; // of which with an odd boundary before the pass
+  int flipped = 0; // curves re-meshed with one segment more or less
+  int oddAfter = 0; // surfaces still odd (locked curves)
+  double cost = 0.; // total cost of the flips
+  bool optimal = false; // cost proven minimal
+  double lowerBound = 0.;
+};
+
+// Parity methods (Mesh.QuadflowParity)
+enum QuadflowParityMethod {
+  QUADFLOW_PARITY_NONE = 0, // leave the 1D mesh as it is
+  QUADFLOW_PARITY_MIN_COST = 1, // minimum-cost flips (T-join, elimination)
+  QUADFLOW_PARITY_SEED = 2, // the seed's elimination with greedy improvement
+  QUADFLOW_PARITY_ALL_EVEN = 3 // make every free curve even
+};
+
+// Makes the boundary segment count of the given surfaces even, changing as few and as long
+// curves as possible; re-meshes each flipped curve (and its periodic copies) with exactly
+// one segment more or less, keeping the size field's node distribution, and restores every
+// curve attribute afterwards. Surfaces touching a flipped curve lose their mesh.
+QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &faces,
+                                                int method);
+
+// Number of boundary segments of a surface (a seam counts twice, embedded curves not at all)
+int quadflowBoundarySegments(GFace *gf);
+
+#endif
