@@ -1,6 +1,6 @@
 # quadflow: a quadrilateral surface meshing pipeline compiled into Gmsh 4.13.1
 # SPDX-License-Identifier: GPL-2.0-or-later
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.18...3.25)
 project(quadflow VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)

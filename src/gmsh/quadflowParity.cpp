@@ -59,18 +59,21 @@ namespace {
       if(lc > 0. && std::isfinite(lc)) n += a->distance(b) / lc;
     }
     const double current = (double)ge->lines.size();
-    return (n > 0. && std::isfinite(n)) ? n : current;
+    if(!(n > 0.) || !std::isfinite(n)) return current;
+    // Gmsh's own floor on the segment count (Mesh.MinimumCurveNodes, MinimumCircleNodes)
+    return std::max(n, (double)ge->minimumMeshSegments());
   }
 
   // Cost of changing n segments by one, for a target of nstar: the added relative
-  // deviation from the target of the better of n + 1 and n - 1 (never below 1 segment).
+  // deviation from the target of the better of n + 1 and n - 1 (never below 1 segment, nor
+  // below Gmsh's minimum for the curve).
   // Returns the new count in better.
-  double flipCost(int n, double nstar, int &better)
+  double flipCost(int n, double nstar, int minimum, int &better)
   {
     auto dev = [&](int k) { return std::abs(k - nstar) / nstar; };
     better = n + 1;
     double added = dev(n + 1) - dev(n);
-    if(n - 1 >= 1 && dev(n - 1) - dev(n) < added) {
+    if(n - 1 >= std::max(1, minimum) && dev(n - 1) - dev(n) < added) {
       better = n - 1;
       added = dev(n - 1) - dev(n);
     }
@@ -141,7 +144,7 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
     better[j] = n;
     if(!locked) {
       const double nstar = targetSegments(ge);
-      cost = flipCost(n, nstar, better[j]) * (1 + copies[ge].size());
+      cost = flipCost(n, nstar, ge->minimumMeshSegments(), better[j]) * (1 + copies[ge].size());
       if(method == QUADFLOW_PARITY_SEED) cost = 1. / n; // the seed's weight
     }
     problem.flip_cost.push_back(cost);
