@@ -34,7 +34,7 @@ METHODS = [
 
 
 def diagonal(gmsh, path):
-    gmsh.initialize(["-noenv"], readConfigFiles=False)
+    gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.open(path)
     x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(-1, -1)
@@ -44,7 +44,7 @@ def diagonal(gmsh, path):
 
 
 def measure(gmsh, msh):
-    gmsh.initialize(["-noenv"], readConfigFiles=False)
+    gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.open(msh)
     quads = tris = invalid = empty = 0
@@ -101,7 +101,7 @@ def main():
             if os.path.exists(out):
                 os.remove(out)
             size = args.size * diag * mult
-            cmd = [gmsh_exe, model, "-2", "-noenv", "-setnumber", "Mesh.MeshSizeMax", str(size),
+            cmd = [gmsh_exe, model, "-2", "-setnumber", "Mesh.MeshSizeMax", str(size),
                    "-o", out] + margs
             t0 = time.time()
             try:

@@ -22,6 +22,8 @@ General.ShowModuleMenu = 0;
 Mesh.SurfaceFaces = 1;
 Mesh.SurfaceEdges = 1;
 Mesh.Lines = 0;
+Mesh.LightTwoSide = 1;
+Mesh.Light = 1;
 Mesh.Points = 0;
 Mesh.ColorCarousel = 0;
 Mesh.Color.Quadrangles = {120, 170, 220};
@@ -31,5 +33,5 @@ Draw;
 Print "$out";
 Exit;
 GEO
-xvfb-run -a -s "-screen 0 1600x1200x24" "$gmsh" "$script" -noenv
+xvfb-run -a -s "-screen 0 1600x1200x24" "$gmsh" "$script"
 echo "render-picture: wrote $out"

@@ -55,7 +55,7 @@ def summary_surfaces(log):
 
 
 def count_cad_surfaces(path):
-    gmsh.initialize(["-noenv"], readConfigFiles=False)
+    gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.open(path)
     n = len(gmsh.model.getEntities(2))
@@ -89,7 +89,7 @@ def surface_stats():
 def check_mesh_file(msh, expected_surfaces, label):
     """Checks a mesh written by gmsh: every surface meshed, every element valid.
     Returns the totals (quads, triangles, quad fraction, min SICN)."""
-    gmsh.initialize(["-noenv"], readConfigFiles=False)
+    gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.open(msh)
     stats = surface_stats()

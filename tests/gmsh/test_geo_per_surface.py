@@ -15,7 +15,7 @@ check(rc == 0, ".geo per surface: gmsh exits with 0 (got %d)" % rc)
 check(qftest.summary_surfaces(log) == len(chosen),
       ".geo per surface: quadflow's summary counts surfaces %s (got %s)"
       % (chosen, qftest.summary_surfaces(log)))
-gmsh.initialize(["-noenv"], readConfigFiles=False)
+gmsh.initialize(readConfigFiles=False)
 gmsh.option.setNumber("General.Terminal", 0)
 gmsh.open(out)
 stats = qftest.surface_stats()

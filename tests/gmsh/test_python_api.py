@@ -9,7 +9,7 @@ model = os.path.join(qftest.BENCHMARKS, "step", "mambo_s34.step")
 
 
 def run(setup):
-    gmsh.initialize(["-noenv"], readConfigFiles=False)
+    gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.logger.start()
     gmsh.open(model)

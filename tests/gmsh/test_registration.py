@@ -31,7 +31,7 @@ with open(os.path.join(doc, "commandline.texi")) as f:
     check("quadflow" in f.read(), "gmsh -doc: commandline.texi lists -algo quadflow")
 
 # quadflow's own option through the API, .geo and the CLI
-gmsh.initialize(["-noenv"], readConfigFiles=False)
+gmsh.initialize(readConfigFiles=False)
 gmsh.option.setNumber("General.Terminal", 0)
 check(gmsh.option.getNumber("Mesh.QuadflowMinQuality") == 0.0,
       "API: Mesh.QuadflowMinQuality defaults to 0")
