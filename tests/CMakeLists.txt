@@ -14,3 +14,11 @@ catch_discover_tests(test_core TEST_PREFIX "core: ")
 if(QUADFLOW_BUILD_GMSH)
   add_subdirectory(gmsh)
 endif()
+
+# the build stops with what to do when it cannot get the Gmsh source
+add_test(NAME "build: a missing GMSH_SOURCE stops with what to do"
+  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/bad-source
+          -G Ninja -DGMSH_SOURCE=/nonexistent/gmsh-4.13.1)
+set_tests_properties("build: a missing GMSH_SOURCE stops with what to do" PROPERTIES
+  PASS_REGULAR_EXPRESSION
+  "GMSH_SOURCE=/nonexistent/gmsh-4.13.1 does not exist.*To build against a Gmsh 4.13.1 source")

@@ -152,7 +152,10 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
 
   std::vector<int> flipped;
   try {
-    if(method == QUADFLOW_PARITY_ALL_EVEN) {
+    if(method == QUADFLOW_PARITY_NONE) {
+      report.oddBefore = (int)quadflow::odd_surfaces(problem, {}).size();
+    }
+    else if(method == QUADFLOW_PARITY_ALL_EVEN) {
       for(std::size_t j = 0; j < curves.size(); j++)
         if(problem.segments[j] % 2 && std::isfinite(problem.flip_cost[j]))
           flipped.push_back((int)j);

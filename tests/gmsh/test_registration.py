@@ -18,6 +18,8 @@ check(line and "13: QuadFlow" in line[0],
       "-help_options: Mesh.Algorithm's help names 13: QuadFlow (%s)" % (line[:1],))
 line = [l for l in log.splitlines() if l.startswith("Mesh.QuadflowMinQuality ")]
 check(bool(line), "-help_options: Mesh.QuadflowMinQuality is listed with its help")
+line = [l for l in log.splitlines() if l.startswith("Mesh.QuadflowParity ")]
+check(line and "minimum-cost" in line[0], "-help_options: Mesh.QuadflowParity is listed with its help")
 
 doc = os.path.join(qftest.OUT, "doc")
 os.makedirs(doc, exist_ok=True)
@@ -50,6 +52,10 @@ with open(printer, "w") as f:
     f.write('Printf("value=%g", Mesh.QuadflowMinQuality);\n')
 rc, log = qftest.run_gmsh(["-setnumber", "Mesh.QuadflowMinQuality", "0.5", printer, "-0"])
 check("value=0.5" in log, "-setnumber Mesh.QuadflowMinQuality 0.5 reaches the option")
+
+rc, log = qftest.run_gmsh(["-setnumber", "Mesh.QuadflowParity", "7", printer, "-0"])
+check(rc != 0 and "Mesh.QuadflowParity must be 0, 1, 2 or 3" in log,
+      "an out-of-range Mesh.QuadflowParity is an error naming the valid values")
 
 rc, log = qftest.run_gmsh(["-algo", "nonsense", "-0"])
 check(rc != 0 and "Unknown mesh algorithm" in log, "-algo with an unknown name is an error")
