@@ -24,6 +24,12 @@
 #include "ExtrudeParams.h"
 #include "quadflow/mesh_statistics.h"
 
+// Defined by the patch in Gmsh's GmshMessage.cpp: while demoted, Msg::Error reports a
+// warning instead and counts it apart, so that a method quadflow falls back from does not
+// leave an error (and gmsh's exit code 1) behind.
+void MsgDemoteErrors(bool demote);
+int MsgDemotedErrorCount();
+
 namespace {
 
   // What one quadflow run (one call of Mesh2D) has done so far. Written by the serial passes,
@@ -204,7 +210,11 @@ void quadflowMeshGFace(GFace *gf, bool print)
     const Method &method = chain[k];
     const bool last = (k + 1 == chain.size());
     report.attempts++;
+    const int errors = MsgDemotedErrorCount();
+    if(!last) MsgDemoteErrors(true);
     meshWith(gf, method, print);
+    if(!last) MsgDemoteErrors(false);
+    const bool reportedError = MsgDemotedErrorCount() > errors;
     // boundary recovery changed a curve: Mesh2D meshes this surface again later
     if(gf->meshStatistics.status == GFace::PENDING) return;
 
@@ -212,6 +222,8 @@ void quadflowMeshGFace(GFace *gf, bool print)
     std::string reason;
     if(gf->meshStatistics.status != GFace::DONE)
       reason = "failed";
+    else if(reportedError)
+      reason = "reported an error";
     else if(q.quads + q.triangles == 0)
       reason = "produced no element";
     else if(q.minSICN <= minQuality)

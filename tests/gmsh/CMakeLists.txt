@@ -31,7 +31,11 @@ foreach(model
     step/part.step
     brep/cylinder.brep
     brep/test_11551.brep
-    occ/TrimmedSurface.brep)
+    occ/TrimmedSurface.brep
+    # PoP + Blossom crashed Gmsh 4.13.1 on this cone (a quad on two identical triangles)
+    statreport/Cone_1.brep
+    # Blossom's perfect matching fails on this torus: quadflow falls back, exit code 0
+    statreport/Torus_1.brep)
   quadflow_gmsh_test("cli ${model}" test_cli_model.py ${model})
 endforeach()
 
