@@ -34,4 +34,36 @@ check(m is not None and int(m.group(1)) > 0 and int(m.group(3)) > 0 and int(m.gr
       "parity on: the log reports odd surfaces before, flips, and none odd after")
 odd, line = odd_surfaces(0)
 check(len(odd) > 0, "parity off: some surfaces keep an odd boundary (%d)" % len(odd))
+
+# Meshing 2D on an existing 1D mesh runs the pass too; a curve it does not flip keeps its
+# 1D mesh node for node, a flipped one gains or loses exactly one segment.
+gmsh.initialize(readConfigFiles=False)
+gmsh.option.setNumber("General.Terminal", 0)
+gmsh.logger.start()
+gmsh.open(model)
+gmsh.option.setNumber("Mesh.Algorithm", 13)
+gmsh.model.mesh.generate(1)
+
+
+def curve_meshes():
+    meshes = {}
+    for _, c in gmsh.model.getEntities(1):
+        _, coords, _ = gmsh.model.mesh.getNodes(1, c, includeBoundary=True)
+        _, elements, _ = gmsh.model.mesh.getElements(1, c)
+        meshes[c] = (sum(len(e) for e in elements), [round(x, 12) for x in coords])
+    return meshes
+
+
+before = curve_meshes()
+gmsh.model.mesh.generate(2)
+after = curve_meshes()
+log = gmsh.logger.get()
+gmsh.finalize()
+m = [re.search(r"(\d+) curves flipped", l) for l in log if "Quadflow: parity" in l]
+flips = int(m[-1].group(1)) if m and m[-1] else -1
+changed = [c for c in before if before[c] != after[c]]
+check(flips > 0, "2D on an existing 1D mesh: the pass runs and flips %d curves" % flips)
+check(len(changed) >= flips and all(abs(before[c][0] - after[c][0]) == 1 for c in changed),
+      "2D on an existing 1D mesh: %d curves changed, each by one segment; the %d others are "
+      "untouched node for node" % (len(changed), len(before) - len(changed)))
 qftest.finish()
