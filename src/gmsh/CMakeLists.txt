@@ -42,3 +42,12 @@ if(HAVE_FLTK AND ENABLE_PRIVATE_API AND ENABLE_BUILD_DYNAMIC)
   set_target_properties(quadflow_gui_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY
     ${CMAKE_BINARY_DIR})
 endif()
+
+# The C++ example of README.md, built against libgmsh like any user program
+if(ENABLE_BUILD_DYNAMIC)
+  add_executable(quadflow_example_mesh_step ${QUADFLOW_ROOT}/examples/mesh_step.cpp)
+  target_link_libraries(quadflow_example_mesh_step shared)
+  target_include_directories(quadflow_example_mesh_step PRIVATE ${CMAKE_SOURCE_DIR}/api)
+  set_target_properties(quadflow_example_mesh_step PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+    ${CMAKE_BINARY_DIR})
+endif()

@@ -4,6 +4,8 @@
 #ifndef QUADFLOW_OPTIONS_H
 #define QUADFLOW_OPTIONS_H
 
+#include <string>
+
 // Values of quadflow's options, read by the adapter. Written only through the accessors below,
 // i.e. by Gmsh's option system (CLI, .geo, API, GUI), never while surfaces are being meshed.
 struct QuadflowSettings {
@@ -15,5 +17,11 @@ const QuadflowSettings &quadflowSettings();
 // Accessors in the form of Gmsh's opt_* functions (OPT_ARGS_NUM)
 double opt_mesh_quadflow_min_quality(int num, int action, double val);
 double opt_mesh_quadflow_parity(int num, int action, double val);
+
+// Mesh.Algorithm as a string: a 2D algorithm's name, as -algo spells it
+std::string opt_mesh_algo2d_name(int num, int action, const std::string &val);
+
+// The value of a 2D algorithm's name (case-insensitive) or number, -1 if unknown
+int quadflowAlgorithm2DFromName(const std::string &name);
 
 #endif
