@@ -26,6 +26,8 @@ target_include_directories(quadflow_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(quadflow_core PUBLIC Eigen3::Eigen)
 target_compile_options(quadflow_core PRIVATE -Wall -Wextra)
 
+add_subdirectory(benchmarks)
+
 if(QUADFLOW_BUILD_GMSH)
   include(cmake/GmshSuperbuild.cmake)
 endif()

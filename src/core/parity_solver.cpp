@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <queue>
 #include <stdexcept>
@@ -99,54 +100,133 @@ struct DualGraph {
   bool has_boundary = false;
 };
 
-struct ShortestPaths {
-  std::vector<double> dist;
-  std::vector<int> pred_node, pred_curve;
-};
+// Dijkstra on the dual graph that can stop early and be run many times: only the nodes it
+// touched are reset between runs.
+class Searcher {
+public:
+  Searcher(const DualGraph &g, const std::vector<double> &w)
+      : g_(g), w_(w), dist_(g.n, kLocked), pred_node_(g.n, -1), pred_curve_(g.n, -1),
+        is_terminal_(g.n, 0) {}
 
-ShortestPaths dijkstra(const DualGraph &g, const std::vector<double> &w, int source) {
-  ShortestPaths sp;
-  sp.dist.assign(g.n, kLocked);
-  sp.pred_node.assign(g.n, -1);
-  sp.pred_curve.assign(g.n, -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-  sp.dist[source] = 0.;
-  heap.push({0., source});
-  while (!heap.empty()) {
-    auto [d, u] = heap.top();
-    heap.pop();
-    if (d > sp.dist[u]) continue;
-    for (auto [v, j] : g.adj[u]) {
-      const double nd = d + w[j];
-      if (nd < sp.dist[v]) {
-        sp.dist[v] = nd;
-        sp.pred_node[v] = u;
-        sp.pred_curve[v] = j;
-        heap.push({nd, v});
+  void mark_terminal(int v) { is_terminal_[v] = 1; }
+
+  // Settles nodes from source by distance until `terminals` other terminals are settled and
+  // (when want_exit) a node with a curve to the outside is settled, or nothing is left.
+  // Stops at once when `target` (>= 0) is settled. Fills settled_terminals in the order
+  // found and the best exit (cost, node) among the settled nodes.
+  void run(int source, int terminals, bool want_exit, int target = -1) {
+    reset();
+    settled_terminals.clear();
+    exit_cost = kLocked;
+    exit_node = -1;
+    frontier = kLocked;
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    set(source, 0., -1, -1);
+    heap.push({0., source});
+    while (!heap.empty()) {
+      auto [d, u] = heap.top();
+      heap.pop();
+      if (d > dist_[u]) continue;
+      if (u == target) return;
+      if (u != source && is_terminal_[u]) settled_terminals.push_back(u);
+      if (g_.boundary_curve[u] >= 0 && d + g_.boundary_cost[u] < exit_cost) {
+        exit_cost = d + g_.boundary_cost[u];
+        exit_node = u;
+      }
+      // every node settled later is farther: its exit costs at least d
+      const bool exit_done = !want_exit || exit_cost <= d;
+      if (target < 0 && int(settled_terminals.size()) >= terminals && exit_done) {
+        frontier = d;  // every node not settled is at least this far
+        return;
+      }
+      for (auto [v, j] : g_.adj[u]) {
+        const double nd = d + w_[j];
+        if (nd < dist_[v]) {
+          set(v, nd, u, j);
+          heap.push({nd, v});
+        }
       }
     }
   }
-  return sp;
+
+  double dist(int v) const { return dist_[v]; }
+
+  void flip_path(int target, std::vector<uint8_t> &x) const {
+    for (int v = target; pred_node_[v] >= 0; v = pred_node_[v]) x[pred_curve_[v]] ^= 1;
+  }
+
+  std::vector<int> settled_terminals;
+  double exit_cost = kLocked;
+  int exit_node = -1;
+  double frontier = kLocked;  // after a run stopped early: no node closer was left out
+
+private:
+  void set(int v, double d, int pn, int pc) {
+    if (dist_[v] == kLocked) touched_.push_back(v);
+    dist_[v] = d;
+    pred_node_[v] = pn;
+    pred_curve_[v] = pc;
+  }
+  void reset() {
+    for (int v : touched_) {
+      dist_[v] = kLocked;
+      pred_node_[v] = pred_curve_[v] = -1;
+    }
+    touched_.clear();
+  }
+
+  const DualGraph &g_;
+  const std::vector<double> &w_;
+  std::vector<double> dist_;
+  std::vector<int> pred_node_, pred_curve_;
+  std::vector<char> is_terminal_;
+  std::vector<int> touched_;
+};
+
+// Each terminal is first paired with its options.nearest_terminals nearest terminals only. The
+// matching on these candidates is proven optimal for the whole metric closure when the
+// matching's dual (node potentials y, LEMON's max-weight form, weights -D) stays feasible for
+// every pair left out: y_a + y_c >= -D(a, c), where D(a, c) is at least the search radius of
+// a or c, or both terminals' ways out of the model. Otherwise the candidates are doubled, up
+// to the whole closure for components of at most kExactTerminals terminals, up to
+// kMaxNearestTerminals for larger ones, which then keep the unproven matching (optimal =
+// false).
+constexpr int kExactTerminals = 1500;
+constexpr int kMaxNearestTerminals = 40;  // for larger components
+constexpr double kCertificateBudget = 5e7;  // pair checks before giving up a certificate
+
+// True when the potentials y satisfy y_a + y_c >= -D_low(a, c) for every pair (a, c) that is
+// not a candidate, D_low = min(max(radius_a, radius_c), out_a + out_c) being a lower bound of
+// their distance in the closure. A quick test per terminal against the smallest potential
+// and the cheapest way out clears most of them; the rest are checked pair by pair.
+bool dual_feasible_elsewhere(const std::vector<double> &y, const std::vector<double> &radius,
+                             const std::vector<double> &out,
+                             const std::map<std::pair<int, int>, double> &candidates) {
+  const int k = int(y.size());
+  const double ymin = *std::min_element(y.begin(), y.end());
+  const double outmin = *std::min_element(out.begin(), out.end());
+  auto tol = [](double v) { return 1e-9 * (1. + std::abs(v)); };
+  double checks = 0.;
+  for (int a = 0; a < k; ++a) {
+    const double low = std::min(radius[a], out[a] + outmin);
+    if (y[a] + ymin >= -low - tol(low)) continue;
+    for (int c = 0; c < k; ++c) {
+      if (c == a || candidates.count({std::min(a, c), std::max(a, c)})) continue;
+      const double d = std::min(std::max(radius[a], radius[c]), out[a] + out[c]);
+      if (y[a] + y[c] < -d - tol(d)) return false;
+    }
+    checks += k;
+    if (checks > kCertificateBudget) return false;
+  }
+  return true;
 }
 
-// Cheapest way from the Dijkstra source out of the model: (cost, node where it leaves).
-std::pair<double, int> to_outside(const DualGraph &g, const ShortestPaths &sp) {
-  std::pair<double, int> best{kLocked, -1};
-  for (int v = 0; v < g.n; ++v)
-    if (g.boundary_curve[v] >= 0 && sp.dist[v] + g.boundary_cost[v] < best.first)
-      best = {sp.dist[v] + g.boundary_cost[v], v};
-  return best;
-}
-
-void flip_path(const ShortestPaths &sp, int target, std::vector<uint8_t> &x) {
-  for (int v = target; sp.pred_node[v] >= 0; v = sp.pred_node[v]) x[sp.pred_curve[v]] ^= 1;
-}
-
-// Toggles x (over global curve ids) by a minimum T-join of the component. Returns false when
-// the matching could not be completed (cannot happen on a connected component).
+// Toggles x (over global curve ids) by a T-join of the component, minimum when it returns
+// true in exact. Returns false when no matching could be completed.
 bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
-                 const std::vector<int> &terminals, std::vector<uint8_t> &x) {
+                 const std::vector<int> &terminals, int nearest_terminals,
+                 std::vector<uint8_t> &x, bool &exact) {
   DualGraph g;
   g.n = int(surfaces.size());
   std::vector<int> local(r.S, -1);
@@ -172,57 +252,97 @@ bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
     }
 
   const int k = int(terminals.size());
-  std::vector<std::vector<double>> D(k, std::vector<double>(k, kLocked));
-  std::vector<double> out(k, kLocked);
+  std::vector<int> term_of(g.n, -1);
+  Searcher search(g, r.w);
   for (int a = 0; a < k; ++a) {
-    const ShortestPaths sp = dijkstra(g, r.w, local[terminals[a]]);
-    for (int c = 0; c < k; ++c) D[a][c] = sp.dist[local[terminals[c]]];
-    out[a] = to_outside(g, sp).first;
+    term_of[local[terminals[a]]] = a;
+    search.mark_terminal(local[terminals[a]]);
   }
-
-  // Metric closure on the terminals, plus the outside node when their number is odd; two
-  // terminals may also pair through the outside (each leaves the model on its own).
-  lemon::ListGraph mg;
-  std::vector<lemon::ListGraph::Node> node(k);
-  for (int a = 0; a < k; ++a) node[a] = mg.addNode();
   const bool outside = (k % 2 == 1);
-  lemon::ListGraph::Node o;
-  if (outside) o = mg.addNode();
-  lemon::ListGraph::EdgeMap<double> weight(mg);
-  for (int a = 0; a < k; ++a) {
-    for (int c = a + 1; c < k; ++c) {
-      const double d = std::min(D[a][c], out[a] + out[c]);
-      if (std::isfinite(d)) weight[mg.addEdge(node[a], node[c])] = -d;
-    }
-    if (outside && std::isfinite(out[a])) weight[mg.addEdge(node[a], o)] = -out[a];
-  }
-  lemon::MaxWeightedPerfectMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<double>> m(
-      mg, weight);
-  if (!m.run()) return false;
 
-  std::vector<int> index(mg.maxNodeId() + 1, -1);
-  for (int a = 0; a < k; ++a) index[mg.id(node[a])] = a;
-  for (int a = 0; a < k; ++a) {
-    const lemon::ListGraph::Node mate = m.mate(node[a]);
-    const int c = (outside && mate == o) ? -1 : index[mg.id(mate)];
-    if (c >= 0 && c < a) continue;  // each pair once, from its smaller end
-    const ShortestPaths sp = dijkstra(g, r.w, local[terminals[a]]);
-    const bool leave = (c < 0) || out[a] + out[c] < D[a][c];
-    if (!leave) {
-      flip_path(sp, local[terminals[c]], x);
-      continue;
+  for (int nearest = std::min(k, std::max(1, nearest_terminals));; nearest *= 2) {
+    exact = nearest >= k - 1;
+    // candidate pairs from a search around each terminal
+    std::vector<double> out(k, kLocked), radius(k, kLocked);
+    std::vector<int> exit(k, -1);
+    std::vector<std::vector<std::pair<int, double>>> near(k);
+    for (int a = 0; a < k; ++a) {
+      search.run(local[terminals[a]], nearest, g.has_boundary);
+      out[a] = search.exit_cost;
+      exit[a] = search.exit_node;
+      radius[a] = search.frontier;
+      for (int v : search.settled_terminals) near[a].push_back({term_of[v], search.dist(v)});
     }
-    const int v = to_outside(g, sp).second;
-    flip_path(sp, v, x);
-    x[g.boundary_curve[v]] ^= 1;
-    if (c >= 0) {
-      const ShortestPaths spc = dijkstra(g, r.w, local[terminals[c]]);
-      const int vc = to_outside(g, spc).second;
-      flip_path(spc, vc, x);
-      x[g.boundary_curve[vc]] ^= 1;
+    lemon::ListGraph mg;
+    std::vector<lemon::ListGraph::Node> node(k);
+    for (int a = 0; a < k; ++a) node[a] = mg.addNode();
+    lemon::ListGraph::Node o;
+    if (outside) o = mg.addNode();
+    lemon::ListGraph::EdgeMap<double> weight(mg);
+    // the cheapest of the two ways to join a and c: a path, or both leaving the model
+    std::vector<std::pair<std::pair<int, int>, double>> pairs;
+    for (int a = 0; a < k; ++a)
+      for (auto [c, d] : near[a]) {
+        const int lo = std::min(a, c), hi = std::max(a, c);
+        pairs.push_back({{lo, hi}, std::min(d, out[a] + out[c])});
+      }
+    std::sort(pairs.begin(), pairs.end());
+    std::map<std::pair<int, int>, double> chosen;
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      if (i && pairs[i].first == pairs[i - 1].first) continue;  // same pair, smaller first
+      if (!std::isfinite(pairs[i].second)) continue;
+      chosen[pairs[i].first] = pairs[i].second;
+      weight[mg.addEdge(node[pairs[i].first.first], node[pairs[i].first.second])] =
+          -pairs[i].second;
     }
+    if (outside)
+      for (int a = 0; a < k; ++a)
+        if (std::isfinite(out[a])) weight[mg.addEdge(node[a], o)] = -out[a];
+    lemon::MaxWeightedPerfectMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<double>> m(
+        mg, weight);
+    if (!m.run()) {
+      if (exact) return false;
+      continue;  // too few candidates: search wider
+    }
+    if (!exact) {
+      std::vector<double> y(k);
+      for (int a = 0; a < k; ++a) y[a] = m.nodeValue(node[a]);
+      exact = dual_feasible_elsewhere(y, radius, out, chosen);
+      if (!exact && (k <= kExactTerminals || nearest < kMaxNearestTerminals)) continue;
+    }
+
+    std::vector<int> index(mg.maxNodeId() + 1, -1);
+    for (int a = 0; a < k; ++a) index[mg.id(node[a])] = a;
+    auto leave_model = [&](int a) {
+      search.run(local[terminals[a]], 0, false, exit[a]);
+      search.flip_path(exit[a], x);
+      x[g.boundary_curve[exit[a]]] ^= 1;
+    };
+    for (int a = 0; a < k; ++a) {
+      const lemon::ListGraph::Node mate = m.mate(node[a]);
+      const int c = (outside && mate == o) ? -1 : index[mg.id(mate)];
+      if (c >= 0 && c < a) continue;  // each pair once, from its smaller end
+      if (c < 0) {
+        leave_model(a);
+        continue;
+      }
+      const double path = [&] {
+        for (auto [t, d] : near[a])
+          if (t == c) return d;
+        for (auto [t, d] : near[c])
+          if (t == a) return d;
+        return kLocked;
+      }();
+      if (out[a] + out[c] < path) {
+        leave_model(a);
+        leave_model(c);
+      } else {
+        search.run(local[terminals[a]], 0, false, local[terminals[c]]);
+        search.flip_path(local[terminals[c]], x);
+      }
+    }
+    return true;
   }
-  return true;
 }
 
 // ---- the seed's baseline: elimination, enumeration or greedy ------------------------------
@@ -408,11 +528,17 @@ ParitySolution solve_parity(const ParityProblem &problem, const ParityOptions &o
       }
       if (odd.empty()) continue;
       std::vector<uint8_t> before = x;
-      if (solve_tjoin(r, comp, odd, x)) {
-        double c = 0.;
-        for (int j = 0; j < r.C; ++j)
-          if (x[j] != before[j]) c += r.w[j];
-        bound += c;
+      bool exact = false;
+      if (solve_tjoin(r, comp, odd, options.nearest_terminals, x, exact)) {
+        if (exact) {
+          double c = 0.;
+          for (int j = 0; j < r.C; ++j)
+            if (x[j] != before[j]) c += r.w[j];
+          bound += c;
+        } else {
+          optimal = false;
+          bound += share_bound(r, odd);
+        }
         continue;
       }
       x = before;  // not expected on a connected component; the baseline below still works

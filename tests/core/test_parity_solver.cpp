@@ -190,3 +190,45 @@ TEST_CASE("solve_parity_by_elimination: greedy when the null space is large",
     }
   }
 }
+
+namespace {
+
+// n x n surfaces on a torus (every curve between two surfaces), a fraction of the curves
+// locked and some of them merged away, random segment counts and costs
+ParityProblem torus_grid(int n, std::mt19937 &rng) {
+  ParityProblem p;
+  p.surface_curves.resize(n * n);
+  std::uniform_real_distribution<double> cost(0.05, 1.);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int other : {i * n + (j + 1) % n, ((i + 1) % n) * n + j}) {
+        const int c = int(p.segments.size());
+        p.surface_curves[i * n + j].push_back(c);
+        p.surface_curves[other].push_back(c);
+        p.segments.push_back(1 + int(rng() % 9));
+        p.flip_cost.push_back(rng() % 10 == 0 ? kLocked : cost(rng));
+      }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("solve_parity: the sparse matching is proven optimal against the full closure",
+          "[parity_solver]") {
+  std::mt19937 rng(31);
+  ParityOptions full;
+  full.nearest_terminals = 1 << 30;
+  for (int n : {6, 12, 20, 30}) {
+    for (int trial = 0; trial < 3; ++trial) {
+      const ParityProblem p = torus_grid(n, rng);
+      const ParitySolution sparse = solve_parity(p);
+      const ParitySolution dense = solve_parity(p, full);
+      INFO("n = " << n << ", odd surfaces " << sparse.odd_before);
+      CHECK(sparse.optimal);
+      CHECK(dense.optimal);
+      CHECK(sparse.cost == Approx(dense.cost).epsilon(1e-12));
+      CHECK(sparse.odd_surfaces == dense.odd_surfaces);
+      CHECK(sparse.odd_surfaces == odd_surfaces(p, sparse.flipped));
+    }
+  }
+}
