@@ -140,6 +140,22 @@ def main():
             r["model"], r["method"], r["status"], f("seconds", "%.1f"), f("quads"),
             f("triangles"), f("invalid"), f("sicn_min", "%.3f"), f("sicn_avg", "%.3f"),
             f("parity_flips")))
+    # per method: failures, models with triangles or inverted elements, medians
+    print()
+    print("| method | models | failed | with triangles | with inverted elements "
+          "| median min SICN | median mean SICN | median time (s) |")
+    print("|---|---|---|---|---|---|---|---|")
+    for method, _, _ in METHODS:
+        rs = [r for r in rows if r["method"] == method]
+        failed = sum(1 for r in rs if r["status"] != "ok" or r.get("unmeshed", 0))
+        with_tris = sum(1 for r in rs if r.get("triangles", 0) > 0)
+        inverted = sum(1 for r in rs if r.get("invalid", 0) > 0)
+        med = lambda v: sorted(v)[len(v) // 2] if v else float("nan")
+        print("| %s | %d | %d | %d | %d | %.3f | %.3f | %.2f |" % (
+            method, len(rs), failed, with_tris, inverted,
+            med([r["sicn_min"] for r in rs if "sicn_min" in r]),
+            med([r["sicn_avg"] for r in rs if "sicn_avg" in r]),
+            med([r["seconds"] for r in rs])))
     # time ratios quadflow / other, per model
     print()
     for method, _, _ in METHODS[1:]:

@@ -40,9 +40,13 @@ namespace {
     double guidingFieldSeconds = 0.;
     double parityStart = 0., paritySeconds = 0.;
     QuadflowParityReport parity;
+    int repairs = 0;
     double surfacesStart = 0.;
     std::vector<quadflow::SurfaceMeshReport> reports;
   };
+
+  // parity repairs during one Mesh2D, at most (each may send surfaces to be meshed again)
+  const int kMaxParityRepairs = 3;
 
   Run &currentRun()
   {
@@ -107,6 +111,18 @@ namespace {
            gf->meshAttributes.method != MESH_NONE;
   }
 
+  // The surfaces of the parity problem: quadflow's, except those meshed by structured
+  // methods (transfinite, extruded)
+  std::vector<GFace *> quadflowSurfaces(GModel *m)
+  {
+    std::vector<GFace *> faces;
+    for(GFace *gf : m->getFaces())
+      if(isQuadflowFace(gf) && gf->meshAttributes.method != MESH_TRANSFINITE &&
+         !(gf->meshAttributes.extrude && gf->meshAttributes.extrude->mesh.ExtrudeMesh))
+        faces.push_back(gf);
+    return faces;
+  }
+
 } // namespace
 
 bool quadflowIsActive(GModel *m)
@@ -151,11 +167,7 @@ void quadflowBeforeMesh2D(GModel *m)
   run.reports.clear();
   run.parityStart = TimeOfDay();
 
-  std::vector<GFace *> faces;
-  for(GFace *gf : m->getFaces())
-    if(isQuadflowFace(gf) && gf->meshAttributes.method != MESH_TRANSFINITE &&
-       !(gf->meshAttributes.extrude && gf->meshAttributes.extrude->mesh.ExtrudeMesh))
-      faces.push_back(gf);
+  const std::vector<GFace *> faces = quadflowSurfaces(m);
   if(faces.empty() && CTX::instance()->mesh.algo2d == ALGO_2D_QUADFLOW &&
      !m->getNumFaces())
     Msg::Error("Quadflow: the model has no surface to mesh (%lu curves, %lu "
@@ -165,6 +177,8 @@ void quadflowBeforeMesh2D(GModel *m)
   const int method = (int)quadflowSettings().parity;
   const QuadflowParityReport p = quadflowMakeBoundariesEven(faces, method);
   run.parity = p;
+  run.parity.method = method;
+  run.repairs = 0;
   run.paritySeconds = TimeOfDay() - run.parityStart;
   static const char *names[] = {"off", "minimum cost", "seed's elimination",
                                  "every curve even"};
@@ -196,10 +210,22 @@ void quadflowMeshGFace(GFace *gf, bool print)
   chain.insert(chain.end(), std::begin(chainTail), std::end(chainTail));
 
   const int boundary = quadflowBoundarySegments(gf);
-  if(boundary % 2)
-    Msg::Warning("Quadflow: surface %d has an odd number of boundary segments (%d): "
-                 "it cannot be meshed with quads only",
-                 gf->tag(), boundary);
+  if(boundary % 2 && run.parity.method != QUADFLOW_PARITY_NONE &&
+     run.repairs < kMaxParityRepairs) {
+    // boundary recovery split a curve segment since the global pass: solve again, adding
+    // nodes only, and mesh again the surfaces this touches
+    run.repairs++;
+    const QuadflowParityReport p =
+      quadflowMakeBoundariesEven(quadflowSurfaces(gf->model()), run.parity.method, true);
+    Msg::Info("Quadflow: surface %d had an odd boundary (%d segments) after boundary "
+              "recovery: parity repaired, %d curves split, %d surfaces meshed again",
+              gf->tag(), boundary, p.flipped, p.remeshed);
+    run.parity.flipped += p.flipped;
+  }
+  if(quadflowBoundarySegments(gf) % 2)
+    Msg::Warning("Quadflow: surface %d has an odd number of boundary segments (%d): it "
+                 "cannot be meshed with quads only",
+                 gf->tag(), quadflowBoundarySegments(gf));
 
   const double minQuality = quadflowSettings().minQuality;
   const double start = TimeOfDay();
@@ -263,28 +289,35 @@ void quadflowAfterMesh2D(GModel *m)
   const double surfacesSeconds = TimeOfDay() - run.surfacesStart;
   const double postStart = TimeOfDay();
 
-  // quadflow surfaces meshed without the dispatcher: transfinite, extruded, periodic copies
-  std::vector<quadflow::SurfaceMeshReport> reports = run.reports;
+  // Every quadflow surface measured on its final mesh (a surface may have been meshed again
+  // since the dispatcher measured it), with the method that made it; surfaces meshed without
+  // the dispatcher: transfinite, extruded, periodic copies.
+  std::vector<quadflow::SurfaceMeshReport> reports;
   for(GFace *gf : m->getFaces()) {
     if(!isQuadflowFace(gf)) continue;
-    bool dispatched = false;
-    for(const auto &r : run.reports) dispatched |= (r.tag == gf->tag());
-    if(dispatched) continue;
     quadflow::SurfaceMeshReport r;
     r.tag = gf->tag();
-    if(gf->getMeshMaster() != gf)
-      r.method = "copy of its periodic master";
-    else if(gf->meshAttributes.method == MESH_TRANSFINITE)
-      r.method = "transfinite";
-    else if(gf->meshAttributes.extrude)
-      r.method = "extruded";
-    else
-      r.method = "not meshed";
+    for(const auto &d : run.reports)
+      if(d.tag == gf->tag()) r = d;
+    if(r.method.empty()) {
+      if(gf->getMeshMaster() != gf)
+        r.method = "copy of its periodic master";
+      else if(gf->meshAttributes.method == MESH_TRANSFINITE)
+        r.method = "transfinite";
+      else if(gf->meshAttributes.extrude)
+        r.method = "extruded";
+      else
+        r.method = "not meshed";
+    }
     const FaceQuality q = measure(gf);
     r.quads = q.quads;
     r.triangles = q.triangles;
     r.min_sicn = q.minSICN;
     r.sum_sicn = q.sumSICN;
+    if(q.quads + q.triangles > 0 && q.minSICN <= 0.)
+      Msg::Warning("Quadflow: surface %d has an invalid element in its final mesh "
+                   "(min SICN %g, %s)",
+                   gf->tag(), q.minSICN, r.method.c_str());
     reports.push_back(r);
   }
 

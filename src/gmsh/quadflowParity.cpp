@@ -3,6 +3,7 @@
 
 #include "quadflowParity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -14,6 +15,7 @@
 #include "GFace.h"
 #include "GmshDefines.h"
 #include "GmshMessage.h"
+#include "GModel.h"
 #include "MLine.h"
 #include "MVertex.h"
 #include "meshGEdge.h"
@@ -92,6 +94,40 @@ namespace {
     ge->meshAttributes = saved;
   }
 
+  // Splits the longest segment of a curve at its parametric middle, keeping ge->lines and
+  // ge->mesh_vertices in order along the curve. Returns false if it has no usable segment.
+  bool splitLongestSegment(GEdge *ge)
+  {
+    int longest = -1;
+    double length = -1.;
+    for(std::size_t i = 0; i < ge->lines.size(); i++) {
+      const double l = ge->lines[i]->getVertex(0)->distance(ge->lines[i]->getVertex(1));
+      if(l > length) {
+        length = l;
+        longest = (int)i;
+      }
+    }
+    if(longest < 0 || !(length > 0.)) return false;
+    MLine *line = ge->lines[longest];
+    MVertex *a = line->getVertex(0), *b = line->getVertex(1);
+    double ta, tb;
+    if(!reparamMeshVertexOnEdge(a, ge, ta) || !reparamMeshVertexOnEdge(b, ge, tb))
+      return false;
+    const double t = 0.5 * (ta + tb);
+    const GPoint p = ge->point(t);
+    MEdgeVertex *v = new MEdgeVertex(p.x(), p.y(), p.z(), ge, t);
+    // mesh_vertices holds the interior nodes in curve order: the new one goes after a
+    auto it = std::find(ge->mesh_vertices.begin(), ge->mesh_vertices.end(), a);
+    if(it != ge->mesh_vertices.end())
+      ge->mesh_vertices.insert(it + 1, v);
+    else
+      ge->mesh_vertices.insert(ge->mesh_vertices.begin(), v); // a is the first end point
+    ge->lines[longest] = new MLine(a, v);
+    ge->lines.insert(ge->lines.begin() + longest + 1, new MLine(v, b));
+    delete line;
+    return true;
+  }
+
 } // namespace
 
 int quadflowBoundarySegments(GFace *gf)
@@ -102,7 +138,7 @@ int quadflowBoundarySegments(GFace *gf)
 }
 
 QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &faces,
-                                                int method)
+                                                int method, bool splitOnly)
 {
   QuadflowParityReport report;
   report.surfaces = (int)faces.size();
@@ -142,9 +178,21 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
     for(GEdge *s : copies[ge]) locked |= (s->meshAttributes.method != MESH_UNSTRUCTURED);
     double cost = quadflow::kLocked;
     better[j] = n;
-    if(!locked) {
+    if(splitOnly) {
+      // one more segment, by a split that keeps every node (those of boundary recovery too);
+      // a curve along a surface meshed already costs that surface's new mesh
+      if(!locked && copies[ge].empty()) {
+        const double nstar = targetSegments(ge);
+        better[j] = n + 1;
+        cost = std::max(std::abs(n + 1 - nstar) - std::abs(n - nstar), 1e-6) / nstar;
+        for(GFace *f : ge->faces())
+          if(f->meshStatistics.status == GFace::DONE) cost += 1.;
+      }
+    }
+    else if(!locked) {
       const double nstar = targetSegments(ge);
-      cost = flipCost(n, nstar, ge->minimumMeshSegments(), better[j]) * (1 + copies[ge].size());
+      cost = flipCost(n, nstar, ge->minimumMeshSegments(), better[j]) *
+             (1 + copies[ge].size());
       if(method == QUADFLOW_PARITY_SEED) cost = 1. / n; // the seed's weight
     }
     problem.flip_cost.push_back(cost);
@@ -163,7 +211,7 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
     }
     else {
       const quadflow::ParitySolution s =
-        (method == QUADFLOW_PARITY_SEED) ?
+        (method == QUADFLOW_PARITY_SEED && !splitOnly) ?
           quadflow::solve_parity_by_elimination(problem) :
           quadflow::solve_parity(problem);
       flipped = s.flipped;
@@ -176,16 +224,23 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
     return report;
   }
 
-  // re-mesh the flipped curves; the surfaces along them are meshed again by Mesh2D
+  // re-mesh (or split) the flipped curves; the surfaces along them are meshed again by
+  // Mesh2D (deMeshGFace sets them back to PENDING)
   for(int j : flipped) {
     GEdge *ge = curves[j];
     std::vector<GEdge *> all = copies[ge];
     all.push_back(ge);
     for(GEdge *c : all)
       for(GFace *gf : c->faces()) {
+        if(gf->meshStatistics.status == GFace::DONE) report.remeshed++;
         deMeshGFace dem;
         dem(gf);
       }
+    if(splitOnly) {
+      splitLongestSegment(ge);
+      report.cost += problem.flip_cost[j];
+      continue;
+    }
     remeshCurve(ge, better[j]);
     for(GEdge *s : copies[ge]) {
       meshGEdge mesher;
@@ -201,3 +256,4 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
     if(quadflowBoundarySegments(gf) % 2) report.oddAfter++;
   return report;
 }
+

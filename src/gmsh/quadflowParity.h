@@ -17,6 +17,8 @@ struct QuadflowParityReport {
   double cost = 0.; // total cost of the flips
   bool optimal = false; // cost proven minimal
   double lowerBound = 0.;
+  int remeshed = 0; // surfaces meshed already that must be meshed again
+  int method = 1; // the QuadflowParityMethod used
 };
 
 // Parity methods (Mesh.QuadflowParity)
@@ -30,9 +32,13 @@ enum QuadflowParityMethod {
 // Makes the boundary segment count of the given surfaces even, changing as few and as long
 // curves as possible; re-meshes each flipped curve (and its periodic copies) with exactly
 // one segment more or less, keeping the size field's node distribution, and restores every
-// curve attribute afterwards. Surfaces touching a flipped curve lose their mesh.
+// curve attribute afterwards. Surfaces touching a flipped curve lose their mesh (and are
+// PENDING again). With splitOnly (the repair during 2D, when boundary recovery has split a
+// segment since), a flipped curve instead gains one node in its longest segment, keeping all
+// its nodes, periodic curves do not change, and changing a curve along a surface meshed
+// already costs that surface's new mesh.
 QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &faces,
-                                                int method);
+                                                int method, bool splitOnly = false);
 
 // Number of boundary segments of a surface (a seam counts twice, embedded curves not at all)
 int quadflowBoundarySegments(GFace *gf);
