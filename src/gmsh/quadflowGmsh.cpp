@@ -78,8 +78,13 @@ namespace {
     double minSICN = 1., sumSICN = 0.;
   };
 
+  // Quality of the mesh as the user gets it: oriented like the CAD surface first, as
+  // GenerateMesh does at the end (the SICN of a warped or concave quad depends on the order
+  // of its nodes, so a mesh measured before could be invalid after). Orienting is idempotent.
   FaceQuality measure(GFace *gf)
   {
+    orientMeshGFace orient;
+    orient(gf);
     FaceQuality q;
     q.quads = (int)gf->quadrangles.size();
     q.triangles = (int)gf->triangles.size();
