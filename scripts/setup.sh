@@ -7,10 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 
-bash scripts/install-deps.sh
-cmake -S . -B "$build" -G Ninja
-cmake --build "$build"
-
+bash scripts/build.sh "$build"
 model="$build/gmsh-4.13.1/benchmarks/step/mambo_s34.step"
 "$build/gmsh-build/gmsh" "$model" -2 -algo quadflow -o mambo_s34.msh
 echo "setup: wrote mambo_s34.msh; run $build/gmsh-build/gmsh mambo_s34.msh to look at it"

@@ -7,7 +7,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 
-bash scripts/install-deps.sh
-cmake -S . -B "$build" -G Ninja
-cmake --build "$build"
+bash scripts/build.sh "$build"
 ctest --test-dir "$build" --output-on-failure -j 2
