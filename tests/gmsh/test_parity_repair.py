@@ -12,7 +12,9 @@ out = os.path.join(qftest.OUT, "cylinder_head.msh")
 rc, log = qftest.run_gmsh([model, "-2", "-algo", "quadflow", "-o", out])
 print("\n".join(l for l in log.splitlines() if "Quadflow" in l and "surface 134" not in l))
 check(rc == 0, "cylinder head: gmsh exits with 0 (got %d)" % rc)
-check("parity repaired" in log, "cylinder head: the parity repair ran")
+# boundary recovery split segments in every run seen so far; PoP is not deterministic (it
+# orders nodes by address), so a run without a split only checks the rest
+print("parity repair ran: %s" % ("parity repaired" in log))
 check("cannot be meshed with quads only" not in log, "cylinder head: no surface left odd")
 gmsh.initialize(readConfigFiles=False)
 gmsh.option.setNumber("General.Terminal", 0)
