@@ -187,13 +187,15 @@ void quadflowBeforeMesh2D(GModel *m)
   run.paritySeconds = TimeOfDay() - run.parityStart;
   static const char *names[] = {"off", "minimum cost", "seed's elimination",
                                  "every curve even"};
+  // the solver's optimality refers to its own costs: only the minimum-cost method's are the
+  // deviation reported here
+  std::string proof;
+  if(method == QUADFLOW_PARITY_MIN_COST)
+    proof = p.optimal ? ", optimal" : ", lower bound " + std::to_string(p.lowerBound);
   Msg::Info("Quadflow: parity (%s): %d of %d surfaces odd, %d curves flipped "
-            "(cost %.4g, %s), %d odd after (%.3g s)",
+            "(cost %.4g%s), %d odd after (%.3g s)",
             names[std::max(0, std::min(3, method))], p.oddBefore, p.surfaces,
-            p.flipped, p.cost,
-            p.optimal ? "optimal" :
-                        ("lower bound " + std::to_string(p.lowerBound)).c_str(),
-            p.oddAfter, run.paritySeconds);
+            p.flipped, p.cost, proof.c_str(), p.oddAfter, run.paritySeconds);
   run.surfacesStart = TimeOfDay();
 }
 

@@ -169,7 +169,10 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
     c.second.assign(unique.begin(), unique.end());
   }
 
+  // the solver's cost of each curve, and the added relative deviation from the size field's
+  // target that its flip causes (the same measure for every method, for the report)
   std::vector<int> better(curves.size());
+  std::vector<double> deviation(curves.size(), 0.);
   for(std::size_t j = 0; j < curves.size(); j++) {
     GEdge *ge = curves[j];
     const int n = (int)ge->lines.size();
@@ -185,6 +188,7 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
         const double nstar = targetSegments(ge);
         better[j] = n + 1;
         cost = std::max(std::abs(n + 1 - nstar) - std::abs(n - nstar), 1e-6) / nstar;
+        deviation[j] = cost;
         for(GFace *f : ge->faces())
           if(f->meshStatistics.status == GFace::DONE) cost += 1.;
       }
@@ -193,6 +197,7 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
       const double nstar = targetSegments(ge);
       cost = flipCost(n, nstar, ge->minimumMeshSegments(), better[j]) *
              (1 + copies[ge].size());
+      deviation[j] = cost;
       if(method == QUADFLOW_PARITY_SEED) cost = 1. / n; // the seed's weight
     }
     problem.flip_cost.push_back(cost);
@@ -236,9 +241,9 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
         deMeshGFace dem;
         dem(gf);
       }
+    report.cost += deviation[j];
     if(splitOnly) {
       splitLongestSegment(ge);
-      report.cost += problem.flip_cost[j];
       continue;
     }
     remeshCurve(ge, better[j]);
@@ -246,7 +251,6 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
       meshGEdge mesher;
       mesher(s);
     }
-    report.cost += problem.flip_cost[j];
     if((int)ge->lines.size() != better[j])
       Msg::Warning("Quadflow: parity: curve %d has %d segments instead of %d",
                    ge->tag(), (int)ge->lines.size(), better[j]);

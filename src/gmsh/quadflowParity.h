@@ -14,7 +14,7 @@ struct QuadflowParityReport {
   int oddBefore = 0; // of which with an odd boundary before the pass
   int flipped = 0; // curves re-meshed with one segment more or less
   int oddAfter = 0; // surfaces still odd (locked curves)
-  double cost = 0.; // total cost of the flips
+  double cost = 0.; // added relative deviation from the target sizes, summed over flips
   bool optimal = false; // cost proven minimal
   double lowerBound = 0.;
   int remeshed = 0; // surfaces meshed already that must be meshed again

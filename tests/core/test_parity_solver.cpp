@@ -116,6 +116,18 @@ TEST_CASE("solve_parity: seams cancel, degenerate curves and other surfaces do n
   CHECK(s.status == ParityStatus::Solved);
   CHECK(s.flipped.size() == 1);
   CHECK(s.flipped[0] != 2);  // flipping the seam changes nothing
+
+  // a cone's side: the apex is a degenerate curve (no segment, locked), the base circle odd;
+  // a second surface (another algorithm's) has no equation, so its curve 5 stays free and
+  // unflipped
+  ParityProblem cone;
+  cone.surface_curves = {{3, 4, 6, 6}};
+  cone.segments = {0, 0, 0, 0, 7, 3, 4};
+  cone.flip_cost = {1., 1., 1., kLocked, 0.5, 0.2, 0.1};
+  const auto c = solve_parity(cone);
+  CHECK(c.status == ParityStatus::Solved);
+  CHECK(c.flipped == std::vector<int>{4});
+  CHECK(c.optimal);
 }
 
 TEST_CASE("solve_parity: locked curves can leave a closed shell infeasible", "[parity_solver]") {
