@@ -106,7 +106,7 @@ def main():
             t0 = time.time()
             try:
                 p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                   text=True, timeout=args.timeout, stdin=subprocess.DEVNULL)
+                                   text=True, errors="replace", timeout=args.timeout, stdin=subprocess.DEVNULL)
                 status = "ok" if p.returncode == 0 else "exit %d" % p.returncode
                 log = p.stdout
             except subprocess.TimeoutExpired:

@@ -30,7 +30,7 @@ def main():
     if not models:
         bench = os.path.join(args.build, "gmsh-4.13.1", "benchmarks")
         models = [os.path.join(bench, m) for m in
-                  ["step/mambo_s34.step", "step/Block.stp", "brep/A319.brep.gz",
+                  ["step/mambo_s34.step", "step/Block.stp", "statreport/A319.brep",
                    "statreport/15_cylinder_head.brep", "step/SampleCrankshaft4A.stp"]]
         models += sorted(glob.glob(os.path.join(ROOT, "..", "shared", "models", "i*.step")))
     print("| model | surfaces | odd before | " +
@@ -44,7 +44,7 @@ def main():
             try:
                 p = subprocess.run([gmsh, model, "-2", "-algo", "quadflow", "-setnumber",
                                     "Mesh.QuadflowParity", str(method), "-o", out],
-                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace",
                                    timeout=args.timeout, stdin=subprocess.DEVNULL)
                 m = LINE.search(p.stdout)
             except subprocess.TimeoutExpired:

@@ -44,7 +44,7 @@ def finish():
 def run_gmsh(args, timeout=900):
     """Runs the gmsh executable; returns (exit code, combined output)."""
     p = subprocess.run([GMSH_EXE] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       text=True, timeout=timeout, stdin=subprocess.DEVNULL)
+                       text=True, errors="replace", timeout=timeout, stdin=subprocess.DEVNULL)
     return p.returncode, p.stdout
 
 
