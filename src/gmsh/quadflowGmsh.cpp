@@ -79,8 +79,8 @@ namespace {
   };
 
   // Quality of the mesh as the user gets it: oriented like the CAD surface first, as
-  // GenerateMesh does at the end (the SICN of a warped or concave quad depends on the order
-  // of its nodes, so a mesh measured before could be invalid after). Orienting is idempotent.
+  // GenerateMesh does at the end, and each quad in both node orders (the SICN of a warped or
+  // folded quad depends on the order of its nodes).
   FaceQuality measure(GFace *gf)
   {
     orientMeshGFace orient;
@@ -89,7 +89,15 @@ namespace {
     q.quads = (int)gf->quadrangles.size();
     q.triangles = (int)gf->triangles.size();
     for(std::size_t i = 0; i < gf->getNumMeshElements(); i++) {
-      double s = gf->getMeshElement(i)->minSICNShapeMeasure();
+      MElement *e = gf->getMeshElement(i);
+      double s = e->minSICNShapeMeasure();
+      if(e->getNumVertices() == 4) {
+        // Gmsh measures a quad against the normal of its first three nodes, so a folded
+        // quad can pass in one node order and be inverted in the other: require both
+        e->reverse();
+        s = std::min(s, e->minSICNShapeMeasure());
+        e->reverse();
+      }
       q.minSICN = std::min(q.minSICN, s);
       q.sumSICN += s;
     }
