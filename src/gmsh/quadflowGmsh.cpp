@@ -4,6 +4,7 @@
 #include "quadflowGmsh.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -242,7 +243,10 @@ void quadflowMeshGFace(GFace *gf, bool print)
                  "cannot be meshed with quads only",
                  gf->tag(), quadflowBoundarySegments(gf));
 
-  const double minQuality = quadflowSettings().minQuality;
+  // below this an element is degenerate: its SICN sign is rounding noise, and the written
+  // mesh can read back inverted (a quad with two corners of Jacobian 1e-16 did)
+  const double kDegenerateSICN = 1e-6;
+  const double minQuality = std::max(quadflowSettings().minQuality, kDegenerateSICN);
   const double start = TimeOfDay();
   quadflow::SurfaceMeshReport report;
   report.tag = gf->tag();
@@ -267,9 +271,12 @@ void quadflowMeshGFace(GFace *gf, bool print)
       reason = "reported an error";
     else if(q.quads + q.triangles == 0)
       reason = "produced no element";
-    else if(q.minSICN <= minQuality)
-      reason = "left an element of SICN " + std::to_string(q.minSICN) +
-               " (Mesh.QuadflowMinQuality = " + std::to_string(minQuality) + ")";
+    else if(q.minSICN <= minQuality) {
+      char text[128];
+      snprintf(text, sizeof(text), "left an element of SICN %g (at most %g)", q.minSICN,
+               minQuality);
+      reason = text;
+    }
 
     if(reason.empty() || last) {
       if(!reason.empty())

@@ -1,7 +1,8 @@
 // quadflow's rows of Gmsh's MeshOptions_Number[] table (included by DefaultOptions.h)
   { F|O, "QuadflowMinQuality" , opt_mesh_quadflow_min_quality , 0. ,
     "QuadFlow (Mesh.Algorithm = 13): a surface mesh is kept only if the minimum SICN "
-    "quality of its elements is above this value; otherwise the next method of the "
+    "quality of its elements is above this value (and above 1e-6, below which an element "
+    "is degenerate); otherwise the next method of the "
     "fallback chain is tried (PoP + Blossom, Frontal-Delaunay + Blossom, MeshAdapt + "
     "Blossom, Frontal-Delaunay triangles)" },
   { F|O, "QuadflowParity" , opt_mesh_quadflow_parity , 1. ,
