@@ -276,7 +276,7 @@ bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
     lemon::ListGraph mg;
     std::vector<lemon::ListGraph::Node> node(k);
     for (int a = 0; a < k; ++a) node[a] = mg.addNode();
-    lemon::ListGraph::Node o;
+    lemon::ListGraph::Node o = lemon::INVALID;
     if (outside) o = mg.addNode();
     lemon::ListGraph::EdgeMap<double> weight(mg);
     // the cheapest of the two ways to join a and c: a path, or both leaving the model

@@ -18,6 +18,7 @@
 #include "MQuadrangle.h"
 #include "MTriangle.h"
 #include "OS.h"
+#include "SVector3.h"
 #include "meshGFace.h"
 #include "meshQuadQuasiStructured.h"
 #include "quadflowOptions.h"
@@ -79,6 +80,25 @@ namespace {
     double minSICN = 1., sumSICN = 0.;
   };
 
+  // Smallest sine of the four corner angles of a quad, signed against the normal of its
+  // diagonals (which, unlike the normal of three of its nodes, stays well defined when a
+  // corner is flat). A flat or reflex corner gives 0 or less: Gmsh's SICN of such a quad is
+  // noise that can change sign when the coordinates are rounded on output.
+  double quadCornerSine(MElement *e)
+  {
+    SVector3 p[4];
+    for(int k = 0; k < 4; k++) p[k] = SVector3(e->getVertex(k)->point());
+    const SVector3 n = crossprod(p[2] - p[0], p[3] - p[1]);
+    if(norm(n) == 0.) return -1.;
+    double s = 1.;
+    for(int k = 0; k < 4; k++) {
+      const SVector3 a = p[(k + 1) % 4] - p[k], b = p[(k + 3) % 4] - p[k];
+      const double den = norm(a) * norm(b) * norm(n);
+      s = std::min(s, den > 0. ? dot(crossprod(a, b), n) / den : -1.);
+    }
+    return s;
+  }
+
   // Quality of the mesh as the user gets it: oriented like the CAD surface first, as
   // GenerateMesh does at the end, and each quad in both node orders (the SICN of a warped or
   // folded quad depends on the order of its nodes).
@@ -98,6 +118,9 @@ namespace {
         e->reverse();
         s = std::min(s, e->minSICNShapeMeasure());
         e->reverse();
+        // a flat corner makes that measure unreliable: count it as degenerate
+        const double corner = quadCornerSine(e);
+        if(corner < 1e-3) s = std::min(s, corner);
       }
       q.minSICN = std::min(q.minSICN, s);
       q.sumSICN += s;
