@@ -80,21 +80,25 @@ namespace {
     double minSICN = 1., sumSICN = 0.;
   };
 
-  // Smallest sine of the four corner angles of a quad, signed against the normal of its
-  // diagonals (which, unlike the normal of three of its nodes, stays well defined when a
-  // corner is flat). A flat or reflex corner gives 0 or less: Gmsh's SICN of such a quad is
-  // noise that can change sign when the coordinates are rounded on output.
+  // Smallest sine of the four corner angles of a quad, each signed against a normal: that
+  // of its diagonals (well defined even when a corner is flat) and that of its first three
+  // nodes (the one Gmsh's SICN uses). A flat or reflex corner, or a warped quad whose corner
+  // planes are square to the first three nodes' plane, gives 0 or less: Gmsh's SICN of such
+  // a quad is rounding noise (seen: 0.518 in memory, -0.694 after writing the coordinates
+  // with 16 digits).
   double quadCornerSine(MElement *e)
   {
     SVector3 p[4];
     for(int k = 0; k < 4; k++) p[k] = SVector3(e->getVertex(k)->point());
-    const SVector3 n = crossprod(p[2] - p[0], p[3] - p[1]);
-    if(norm(n) == 0.) return -1.;
     double s = 1.;
-    for(int k = 0; k < 4; k++) {
-      const SVector3 a = p[(k + 1) % 4] - p[k], b = p[(k + 3) % 4] - p[k];
-      const double den = norm(a) * norm(b) * norm(n);
-      s = std::min(s, den > 0. ? dot(crossprod(a, b), n) / den : -1.);
+    for(const SVector3 &n : {crossprod(p[2] - p[0], p[3] - p[1]),
+                             crossprod(p[1] - p[0], p[2] - p[0])}) {
+      if(norm(n) == 0.) return -1.;
+      for(int k = 0; k < 4; k++) {
+        const SVector3 a = p[(k + 1) % 4] - p[k], b = p[(k + 3) % 4] - p[k];
+        const double den = norm(a) * norm(b) * norm(n);
+        s = std::min(s, den > 0. ? dot(crossprod(a, b), n) / den : -1.);
+      }
     }
     return s;
   }
@@ -115,12 +119,13 @@ namespace {
       if(e->getNumVertices() == 4) {
         // Gmsh measures a quad against the normal of its first three nodes, so a folded
         // quad can pass in one node order and be inverted in the other: require both
+        double corner = quadCornerSine(e);
         e->reverse();
         s = std::min(s, e->minSICNShapeMeasure());
+        corner = std::min(corner, quadCornerSine(e));
         e->reverse();
-        // a flat corner makes that measure unreliable: count it as degenerate
-        const double corner = quadCornerSine(e);
-        if(corner < 1e-3) s = std::min(s, corner);
+        // where that measure is unreliable, count the quad as degenerate
+        if(corner < 1e-6) s = std::min(s, corner);
       }
       q.minSICN = std::min(q.minSICN, s);
       q.sumSICN += s;
