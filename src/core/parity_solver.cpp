@@ -463,6 +463,15 @@ std::vector<std::vector<int>> components(const Reduced &r) {
   return out;
 }
 
+// Cost of the curves a component's solve flipped: those where x differs from before.
+double changed_cost(const Reduced &r, const std::vector<uint8_t> &before,
+                    const std::vector<uint8_t> &x) {
+  double c = 0.;
+  for (int j = 0; j < r.C; ++j)
+    if (x[j] != before[j]) c += r.w[j];
+  return c;
+}
+
 ParitySolution finish(const ParityProblem &p, const Reduced &r, const std::vector<uint8_t> &x,
                       bool optimal) {
   ParitySolution s;
@@ -531,10 +540,7 @@ ParitySolution solve_parity(const ParityProblem &problem, const ParityOptions &o
       bool exact = false;
       if (solve_tjoin(r, comp, odd, options.nearest_terminals, x, exact)) {
         if (exact) {
-          double c = 0.;
-          for (int j = 0; j < r.C; ++j)
-            if (x[j] != before[j]) c += r.w[j];
-          bound += c;
+          bound += changed_cost(r, before, x);
         } else {
           optimal = false;
           bound += share_bound(r, odd);
@@ -552,10 +558,7 @@ ParitySolution solve_parity(const ParityProblem &problem, const ParityOptions &o
     for (int s : odd)
       if (std::find(dropped.begin(), dropped.end(), s) == dropped.end()) still_odd.push_back(s);
     if (opt) {
-      double c = 0.;
-      for (int j = 0; j < r.C; ++j)
-        if (x[j] != before[j]) c += r.w[j];
-      bound += c;
+      bound += changed_cost(r, before, x);
     } else {
       bound += share_bound(r, still_odd);
     }
