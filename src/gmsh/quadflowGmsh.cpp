@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -40,11 +41,11 @@ namespace {
     std::mutex lock;
     bool buildingGuidingField = false;
     double guidingFieldSeconds = 0.;
-    double parityStart = 0., paritySeconds = 0.;
+    double paritySeconds = 0.;
     QuadflowParityReport parity;
     int repairs = 0;
     double surfacesStart = 0.;
-    std::vector<quadflow::SurfaceMeshReport> reports;
+    std::map<int, quadflow::SurfaceMeshReport> reports; // by surface tag, the last meshing
   };
 
   // parity repairs during one Mesh2D, at most (each may send surfaces to be meshed again)
@@ -207,7 +208,7 @@ void quadflowBeforeMesh2D(GModel *m)
   if(!quadflowIsActive(m)) return;
   Run &run = currentRun();
   run.reports.clear();
-  run.parityStart = TimeOfDay();
+  const double parityStart = TimeOfDay();
 
   const std::vector<GFace *> faces = quadflowSurfaces(m);
   if(faces.empty() && CTX::instance()->mesh.algo2d == ALGO_2D_QUADFLOW &&
@@ -221,7 +222,7 @@ void quadflowBeforeMesh2D(GModel *m)
   run.parity = p;
   run.parity.method = method;
   run.repairs = 0;
-  run.paritySeconds = TimeOfDay() - run.parityStart;
+  run.paritySeconds = TimeOfDay() - parityStart;
   static const char *names[] = {"off", "minimum cost", "seed's elimination",
                                  "every curve even"};
   // the solver's optimality refers to its own costs: only the minimum-cost method's are the
@@ -324,12 +325,7 @@ void quadflowMeshGFace(GFace *gf, bool print)
   report.seconds = TimeOfDay() - start;
 
   std::lock_guard<std::mutex> guard(run.lock);
-  run.reports.erase(std::remove_if(run.reports.begin(), run.reports.end(),
-                                   [&](const quadflow::SurfaceMeshReport &r) {
-                                     return r.tag == report.tag;
-                                   }),
-                    run.reports.end());
-  run.reports.push_back(report);
+  run.reports[report.tag] = report;
 }
 
 void quadflowAfterMesh2D(GModel *m)
@@ -347,8 +343,8 @@ void quadflowAfterMesh2D(GModel *m)
     if(!isQuadflowFace(gf)) continue;
     quadflow::SurfaceMeshReport r;
     r.tag = gf->tag();
-    for(const auto &d : run.reports)
-      if(d.tag == gf->tag()) r = d;
+    auto dispatched = run.reports.find(gf->tag());
+    if(dispatched != run.reports.end()) r = dispatched->second;
     if(r.method.empty()) {
       if(gf->getMeshMaster() != gf)
         r.method = "copy of its periodic master";
