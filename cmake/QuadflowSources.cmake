@@ -4,4 +4,8 @@ set(QUADFLOW_CORE_SOURCES
   src/core/gf2_system.cpp
   src/core/mesh_statistics.cpp
   src/core/parity_solver.cpp
+  src/core/element_quality.cpp
+  src/core/triangle_removal.cpp
+  src/core/winslow_smoother.cpp
+  src/core/surface_smoother.cpp
 )

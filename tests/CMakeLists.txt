@@ -7,6 +7,8 @@ add_executable(test_core
   core/test_gf2_system.cpp
   core/test_mesh_statistics.cpp
   core/test_parity_solver.cpp
+  core/test_triangle_removal.cpp
+  core/test_winslow_smoother.cpp
 )
 target_link_libraries(test_core PRIVATE quadflow_core Catch2::Catch2)
 catch_discover_tests(test_core TEST_PREFIX "core: ")

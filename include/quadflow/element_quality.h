@@ -1,0 +1,27 @@
+// include/quadflow/element_quality.h: a signed shape measure of triangles and quads in space.
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace quadflow {
+
+/// Smallest scaled Jacobian over the corners of an element, signed against a normal.
+/// At each corner, the sine of the angle between its two edges, times the sign of their
+/// cross product along @p normal; a triangle's corners are divided by sin(60°), so that
+/// an equilateral triangle and a square both measure 1. A flat, reflex or inverted corner
+/// gives 0 or less; a degenerate edge gives -1.
+/// @param[in] points  node positions
+/// @param[in] element four node indices, or three and -1 for a triangle
+/// @param[in] normal  the surface's unit normal at the element (the side it must face)
+/// @return a value in [-1, 1]
+double scaled_jacobian(const std::vector<Eigen::Vector3d> &points,
+                       const std::array<int, 4> &element, const Eigen::Vector3d &normal);
+
+/// The same measure for a planar element, counter-clockwise meaning valid.
+double scaled_jacobian(const std::vector<Eigen::Vector2d> &points,
+                       const std::array<int, 4> &element);
+
+}  // namespace quadflow

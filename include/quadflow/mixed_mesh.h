@@ -1,0 +1,35 @@
+// include/quadflow/mixed_mesh.h: the mesh of one surface as the finishing stages see it.
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace quadflow {
+
+/// A quad-dominant surface mesh: triangles and quadrangles over shared nodes.
+/// Elements are consistently oriented (each interior edge is used once in each direction).
+struct MixedMesh {
+  /// #N node positions in space
+  std::vector<Eigen::Vector3d> points;
+  /// #N surface parameters of the nodes (may be empty when the stage needs none)
+  std::vector<Eigen::Vector2d> params;
+  /// #E elements: four node indices, or three and -1 in the last slot for a triangle
+  std::vector<std::array<int, 4>> elements;
+  /// #N flags: a locked node never moves (nodes on curves and points of the surface)
+  std::vector<char> locked;
+};
+
+/// Number of corners of an element: 3 or 4.
+inline int corner_count(const std::array<int, 4> &e) { return e[3] < 0 ? 3 : 4; }
+
+/// Number of triangles of a mesh.
+inline int triangle_count(const MixedMesh &mesh)
+{
+  int n = 0;
+  for(const auto &e : mesh.elements) n += corner_count(e) == 3;
+  return n;
+}
+
+}  // namespace quadflow

@@ -1,0 +1,34 @@
+// include/quadflow/triangle_removal.h: an all-quad mesh from a quad-dominant one, keeping
+// every node and every boundary edge.
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+#include <string>
+
+#include "quadflow/mixed_mesh.h"
+
+namespace quadflow {
+
+/// What remove_triangles did.
+struct TriangleRemovalReport {
+  int triangles_before = 0;  ///< triangles in the input
+  int merged_pairs = 0;      ///< pairs of triangles turned into one quad each
+  int moves = 0;             ///< quads a triangle was moved across (each a local re-split)
+  int triangles_left = 0;    ///< triangles no other triangle could be paired with
+  std::string error;         ///< not empty when the input was not a consistently oriented
+                             ///< manifold mesh; the mesh is then left unchanged
+};
+
+/// Pairs the triangles of a mesh and turns each pair into one quad. The triangles of a pair
+/// are joined by a shortest path of quads in the dual graph (across interior edges); the
+/// first triangle walks along it, each step re-splitting the pentagon it forms with the
+/// next quad into a quad and a triangle on the far side, until it meets the second one and
+/// the two merge. Of the two ways to split a pentagon, the one whose elements have the
+/// better shape (scaled Jacobian against the pentagon's normal) is taken; the smoother is
+/// expected to run afterwards. No node is added, moved or removed, and the edges of the
+/// boundary stay. A connected component whose boundary has an odd number of edges keeps one
+/// triangle.
+/// @param[in,out] mesh  a consistently oriented manifold mesh (points and elements are used)
+/// @return counts; mesh.elements holds the new elements
+TriangleRemovalReport remove_triangles(MixedMesh &mesh);
+
+}  // namespace quadflow

@@ -1,0 +1,329 @@
+// src/core/triangle_removal.cpp: see include/quadflow/triangle_removal.h
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "quadflow/triangle_removal.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+
+#include <Eigen/Geometry>
+
+#include "quadflow/element_quality.h"
+
+namespace quadflow {
+
+namespace {
+
+  using Element = std::array<int, 4>;
+
+  // a corner's scaled Jacobian at or below which it counts as flat
+  const double kFrozenCorner = 1e-3;
+  // paths tried per triangle before it is left alone
+  const int kMaxAttempts = 64;
+
+  std::uint64_t key(int a, int b) { return (std::uint64_t)(std::uint32_t)a << 32 | (std::uint32_t)b; }
+
+  // The elements around each directed edge, kept up to date as elements change.
+  class EdgeMap {
+  public:
+    void add(const Element &e, int id)
+    {
+      const int n = corner_count(e);
+      for(int k = 0; k < n; k++) directed_[key(e[k], e[(k + 1) % n])] = id;
+    }
+    void remove(const Element &e)
+    {
+      const int n = corner_count(e);
+      for(int k = 0; k < n; k++) directed_.erase(key(e[k], e[(k + 1) % n]));
+    }
+    // the element that has the edge b -> a, i.e. the neighbour across a -> b; -1 if none
+    int across(int a, int b) const
+    {
+      auto it = directed_.find(key(b, a));
+      return it == directed_.end() ? -1 : it->second;
+    }
+    bool has_edge(int a, int b) const
+    {
+      return directed_.count(key(a, b)) || directed_.count(key(b, a));
+    }
+    bool has_directed(int a, int b) const { return directed_.count(key(a, b)) > 0; }
+
+  private:
+    std::unordered_map<std::uint64_t, int> directed_;
+  };
+
+  // The polygon of two elements that share the edge u -> v of the first, in the first's
+  // orientation: the first from v round to u, then the second's nodes strictly between u
+  // and v.
+  std::vector<int> merge(const Element &first, const Element &second, int u, int v)
+  {
+    const int n1 = corner_count(first), n2 = corner_count(second);
+    std::vector<int> polygon;
+    int start = 0;
+    while(first[start] != v) start++;
+    for(int k = 0; k < n1; k++) polygon.push_back(first[(start + k) % n1]);
+    start = 0;
+    while(second[start] != u) start++;
+    for(int k = 1; k < n2 - 1; k++) polygon.push_back(second[(start + k) % n2]);
+    return polygon;
+  }
+
+  Eigen::Vector3d polygon_normal(const std::vector<Eigen::Vector3d> &p,
+                                 const std::vector<int> &polygon)
+  {
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    const Eigen::Vector3d &o = p[polygon[0]];
+    for(std::size_t k = 1; k + 1 < polygon.size(); k++)
+      n += (p[polygon[k]] - o).cross(p[polygon[k + 1]] - o);
+    const double len = n.norm();
+    return len > 0. ? Eigen::Vector3d(n / len) : n;
+  }
+
+  class Remover {
+  public:
+    explicit Remover(MixedMesh &mesh) : mesh_(mesh), elements_(mesh.elements)
+    {
+      for(std::size_t i = 0; i < elements_.size(); i++) edges_.add(elements_[i], (int)i);
+    }
+
+    // checks manifoldness and orientation: every directed edge once
+    std::string check() const
+    {
+      std::unordered_set<std::uint64_t> seen;
+      for(std::size_t i = 0; i < elements_.size(); i++) {
+        const Element &e = elements_[i];
+        const int n = corner_count(e);
+        for(int k = 0; k < n; k++) {
+          const int a = e[k], b = e[(k + 1) % n];
+          if(a < 0 || b < 0 || a >= (int)mesh_.points.size() || a == b)
+            return "element " + std::to_string(i) + " has an invalid node";
+          if(!seen.insert(key(a, b)).second)
+            return "edge " + std::to_string(a) + "-" + std::to_string(b) +
+                   " is used twice in the same direction (non-manifold or "
+                   "inconsistently oriented)";
+        }
+      }
+      return "";
+    }
+
+    TriangleRemovalReport run()
+    {
+      TriangleRemovalReport report;
+      for(const Element &e : elements_) report.triangles_before += corner_count(e) == 3;
+      // Each walk is planned in full before anything changes: a path whose pentagon cannot
+      // be split (both diagonals exist already, or a split leaves a flat corner on three
+      // locked nodes) excludes the quad where it stopped, a final merge that would leave
+      // such a corner excludes that partner, and the search starts again.
+      for(std::size_t t = 0; t < elements_.size(); t++) {
+        if(removed(t) || corner_count(elements_[t]) != 3) continue;
+        Avoid avoid;
+        for(int attempt = 0; attempt < kMaxAttempts; attempt++) {
+          const std::vector<int> path = shortest_path((int)t, avoid);
+          if(path.empty()) break;
+          std::vector<Element> result;
+          const int stop = plan(path, result);
+          if(stop < 0) {
+            commit(path, result);
+            report.merged_pairs++;
+            report.moves += (int)path.size() - 2;
+            break;
+          }
+          if(stop + 1 == (int)path.size())
+            avoid.merges.insert({path[stop - 1], path[stop]});
+          else
+            avoid.turns.insert({path[stop - 1], path[stop], path[stop + 1]});
+        }
+      }
+      compact();
+      report.triangles_left = triangle_count(mesh_);
+      return report;
+    }
+
+  private:
+    bool removed(std::size_t i) const { return elements_[i][0] < 0; }
+
+    // Moves a walk may not make: entering element `next` from `at` when coming from
+    // `from` (a pentagon that cannot be split that way), or merging `at` into `next`.
+    struct Avoid {
+      std::set<std::array<int, 3>> turns;
+      std::set<std::pair<int, int>> merges;
+    };
+
+    // Breadth-first search from triangle t across interior edges, through quads only, to
+    // the nearest other triangle. Its states are the steps (from, at), so that a quad a
+    // walk could not cross one way can still be crossed another way. Returns the elements
+    // of the path, t first, that triangle last, each once; empty if there is none.
+    std::vector<int> shortest_path(int t, const Avoid &avoid) const
+    {
+      using Step = std::pair<int, int>;
+      std::map<Step, Step> parent;
+      std::deque<Step> queue{{-1, t}};
+      parent[{-1, t}] = {-1, -1};
+      while(!queue.empty()) {
+        const Step step = queue.front();
+        queue.pop_front();
+        const int from = step.first, at = step.second;
+        const Element &e = elements_[at];
+        const int n = corner_count(e);
+        for(int k = 0; k < n; k++) {
+          const int next = edges_.across(e[k], e[(k + 1) % n]);
+          if(next < 0 || next == from || next == t) continue;
+          const Step to{at, next};
+          if(parent.count(to) || avoid.turns.count({from, at, next})) continue;
+          const bool triangle = corner_count(elements_[next]) == 3;
+          if(triangle && avoid.merges.count(to)) continue;
+          parent[to] = step;
+          if(!triangle) {
+            queue.push_back(to);
+            continue;
+          }
+          std::vector<int> path;
+          for(Step p = to; p.second >= 0; p = parent[p]) path.push_back(p.second);
+          std::reverse(path.begin(), path.end());
+          std::set<int> distinct(path.begin(), path.end());
+          if(distinct.size() == path.size()) return path;
+        }
+      }
+      return {};
+    }
+
+    // the edge u -> v of a whose reverse v -> u is an edge of b
+    static bool shared_edge(const Element &a, const Element &b, int &u, int &v)
+    {
+      const int na = corner_count(a), nb = corner_count(b);
+      for(int i = 0; i < na; i++)
+        for(int j = 0; j < nb; j++)
+          if(a[i] == b[(j + 1) % nb] && a[(i + 1) % na] == b[j]) {
+            u = a[i];
+            v = a[(i + 1) % na];
+            return true;
+          }
+      return false;
+    }
+
+    double shape(const Element &e, const Eigen::Vector3d &normal) const
+    {
+      return scaled_jacobian(mesh_.points, e, normal);
+    }
+
+    // true when a corner of e is flat or reflex and its three nodes are locked: no smoother
+    // can ever fix it (three nodes in a row on a straight boundary, typically)
+    bool frozen_bad(const Element &e, const Eigen::Vector3d &normal) const
+    {
+      if(mesh_.locked.size() != mesh_.points.size()) return false;
+      const int n = corner_count(e);
+      for(int k = 0; k < n; k++) {
+        const int prev = e[(k + n - 1) % n], at = e[k], next = e[(k + 1) % n];
+        if(!mesh_.locked[prev] || !mesh_.locked[at] || !mesh_.locked[next]) continue;
+        const Element corner = {prev, at, next, -1};
+        if(scaled_jacobian(mesh_.points, corner, normal) <= kFrozenCorner) return true;
+      }
+      return false;
+    }
+
+    // Plans the walk of triangle path[0] along the path and its merge with the last
+    // element, without changing the mesh: result gets the new elements, one per path
+    // element (the last one removed). Returns -1 on success, else the index in path of the
+    // element that stopped the walk.
+    int plan(const std::vector<int> &path, std::vector<Element> &result) const
+    {
+      result.clear();
+      for(int id : path) result.push_back(elements_[id]);
+      // edges the plan has added: a diagonal must be new to the mesh and to the plan
+      std::unordered_set<std::uint64_t> added;
+      auto exists = [&](int a, int b) {
+        return edges_.has_edge(a, b) || added.count(key(a, b)) || added.count(key(b, a));
+      };
+      std::size_t moving = 0;  // index in path of the element holding the triangle
+      for(std::size_t s = 1; s + 1 < path.size(); s++) {
+        int u, v, x, y;
+        if(!shared_edge(result[moving], result[s], u, v) ||
+           !shared_edge(result[s], result[s + 1], x, y))
+          return (int)s;
+        const std::vector<int> polygon = merge(result[moving], result[s], u, v);
+        std::unordered_set<int> distinct(polygon.begin(), polygon.end());
+        if(polygon.size() != 5 || distinct.size() != 5) return (int)s;
+        int i = 0;
+        while(polygon[i] != x) i++;
+        if(polygon[(i + 1) % 5] != y) return (int)s;
+        auto at = [&](int k) { return polygon[((i + k) % 5 + 5) % 5]; };
+        // the triangle keeps the exit edge x -> y, with the node before x or after y
+        const Element splits[2][2] = {
+          {{at(-1), at(0), at(1), -1}, {at(1), at(2), at(3), at(-1)}},
+          {{at(0), at(1), at(2), -1}, {at(2), at(3), at(4), at(0)}}};
+        const int diagonal[2][2] = {{at(-1), at(1)}, {at(0), at(2)}};
+        const Eigen::Vector3d normal = polygon_normal(mesh_.points, polygon);
+        int best = -1;
+        double best_shape = -2.;
+        for(int c = 0; c < 2; c++) {
+          // the diagonal must be a new edge, or the mesh would stop being manifold
+          if(exists(diagonal[c][0], diagonal[c][1])) continue;
+          if(frozen_bad(splits[c][0], normal) || frozen_bad(splits[c][1], normal)) continue;
+          const double q =
+            std::min(shape(splits[c][0], normal), shape(splits[c][1], normal));
+          if(q > best_shape) {
+            best_shape = q;
+            best = c;
+          }
+        }
+        if(best < 0) return (int)s;
+        added.insert(key(diagonal[best][0], diagonal[best][1]));
+        result[s] = splits[best][0];
+        result[moving] = splits[best][1];
+        moving = s;
+      }
+      const std::size_t last = path.size() - 1;
+      int u, v;
+      if(!shared_edge(result[moving], result[last], u, v)) return (int)last;
+      const std::vector<int> polygon = merge(result[moving], result[last], u, v);
+      std::unordered_set<int> distinct(polygon.begin(), polygon.end());
+      if(polygon.size() != 4 || distinct.size() != 4) return (int)last;
+      const Element quad = {polygon[0], polygon[1], polygon[2], polygon[3]};
+      if(frozen_bad(quad, polygon_normal(mesh_.points, polygon))) return (int)last;
+      result[moving] = quad;
+      result[last] = {-1, -1, -1, -1};
+      return -1;
+    }
+
+    void commit(const std::vector<int> &path, const std::vector<Element> &result)
+    {
+      for(int id : path) edges_.remove(elements_[id]);
+      for(std::size_t s = 0; s < path.size(); s++) {
+        elements_[path[s]] = result[s];
+        if(result[s][0] >= 0) edges_.add(result[s], path[s]);
+      }
+    }
+
+    void compact()
+    {
+      std::vector<Element> kept;
+      kept.reserve(elements_.size());
+      for(std::size_t i = 0; i < elements_.size(); i++)
+        if(!removed(i)) kept.push_back(elements_[i]);
+      mesh_.elements = kept;
+    }
+
+    MixedMesh &mesh_;
+    std::vector<Element> elements_;
+    EdgeMap edges_;
+  };
+
+}  // namespace
+
+TriangleRemovalReport remove_triangles(MixedMesh &mesh)
+{
+  Remover remover(mesh);
+  TriangleRemovalReport report;
+  report.error = remover.check();
+  if(!report.error.empty()) {
+    report.triangles_before = report.triangles_left = triangle_count(mesh);
+    return report;
+  }
+  return remover.run();
+}
+
+}  // namespace quadflow
