@@ -24,7 +24,8 @@ struct SurfaceGeometry {
 /// Settings of smooth_on_surface.
 struct SurfaceSmoothingOptions {
   double max_normal_angle = 25.;  ///< degrees: a patch grows while its nodes' normals stay
-                                  ///< within this angle of its first node's normal
+                                  ///< within this angle of its first node's normal (the
+                                  ///< first node's ring joins if within 90 degrees)
   int max_patch_nodes = 4000;     ///< a patch stops growing at this many nodes
   int max_sweeps = 4;             ///< passes over the whole mesh, at most
   double stable = 1e-3;           ///< a sweep that moves no node by more than this fraction

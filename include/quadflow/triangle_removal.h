@@ -3,6 +3,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
 #include <string>
+#include <vector>
 
 #include "quadflow/mixed_mesh.h"
 
@@ -14,6 +15,10 @@ struct TriangleRemovalReport {
   int merged_pairs = 0;      ///< pairs of triangles turned into one quad each
   int moves = 0;             ///< quads a triangle was moved across (each a local re-split)
   int triangles_left = 0;    ///< triangles no other triangle could be paired with
+  int corners_repaired = 0;  ///< elements re-split because a corner on three locked nodes
+                             ///< was nearly flat or reflex
+  std::vector<int> nodes_removed;  ///< interior nodes of two quads only, removed (the two
+                                   ///< quads merged); no element refers to them any more
   std::string error;         ///< not empty when the input was not a consistently oriented
                              ///< manifold mesh; the mesh is then left unchanged
 };
@@ -26,9 +31,21 @@ struct TriangleRemovalReport {
 /// better shape (scaled Jacobian against the pentagon's normal) is taken; the smoother is
 /// expected to run afterwards. No node is added, moved or removed, and the edges of the
 /// boundary stay. A connected component whose boundary has an odd number of edges keeps one
-/// triangle.
+/// triangle. A walk never creates a corner whose three nodes are locked and whose sine is
+/// at most 0.1; before the walks, each element with such a corner of sine at most 0.3 (an
+/// angle above about 163 degrees, or reflex: no smoother can move it) is merged with a
+/// neighbour and split again by a new edge from that corner, without adding a triangle.
+/// After the walks, an unlocked node left in exactly two quads (which no position of the node
+/// can make both valid) is removed and its two quads merged: the only nodes removed.
 /// @param[in,out] mesh  a consistently oriented manifold mesh (points and elements are used)
 /// @return counts; mesh.elements holds the new elements
 TriangleRemovalReport remove_triangles(MixedMesh &mesh);
+
+/// remove_triangles without the walks: re-splits each element with a corner on three locked
+/// nodes whose sine is at most 0.3, then removes unlocked nodes of two quads.
+/// @param[in,out] mesh        a consistently oriented manifold mesh; unchanged if it is not
+/// @param[out] nodes_removed  the nodes no element refers to any more
+/// @return the number of elements repaired
+int repair_frozen_corners(MixedMesh &mesh, std::vector<int> &nodes_removed);
 
 }  // namespace quadflow

@@ -135,8 +135,11 @@ namespace {
         for(int el : around_[at]) {
           if(in_patch_element(el)) continue;
           const auto &e = mesh_.elements[el];
+          // the seed's own ring always (a coarse mesh of a curved surface may have no
+          // element flat within the angle), within a quarter turn
+          const double limit = at == seed ? 0. : cos_max;
           bool flat = true;
-          for(int k = 0; k < corners(e) && flat; k++) flat = normals_[e[k]].dot(n0) >= cos_max;
+          for(int k = 0; k < corners(e) && flat; k++) flat = normals_[e[k]].dot(n0) > limit;
           if(!flat) continue;
           element_stamp_[el] = stamp_;
           elements.push_back(el);

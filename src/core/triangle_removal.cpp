@@ -20,8 +20,10 @@ namespace {
 
   using Element = std::array<int, 4>;
 
-  // a corner's scaled Jacobian at or below which it counts as flat
-  const double kFrozenCorner = 1e-3;
+  // the sine of a corner on three locked nodes at or below which a walk may not create it
+  const double kFrozenCorner = 0.1;
+  // and at or below which an existing one is repaired (about 163 degrees)
+  const double kRepairCorner = 0.3;
   // paths tried per triangle before it is left alone
   const int kMaxAttempts = 64;
 
@@ -110,10 +112,65 @@ namespace {
       return "";
     }
 
+    // Interior nodes in exactly two quads, which share the node's two edges: no position
+    // makes both quads valid (their angles at the node add up to a full turn). The node goes
+    // and the two quads become one.
+    std::vector<int> collapse_valence_two()
+    {
+      std::vector<int> gone;
+      std::vector<std::vector<int>> around(mesh_.points.size());
+      for(std::size_t id = 0; id < elements_.size(); id++)
+        if(!removed(id))
+          for(int k = 0; k < corner_count(elements_[id]); k++)
+            around[elements_[id][k]].push_back((int)id);
+      const bool has_locks = mesh_.locked.size() == mesh_.points.size();
+      for(std::size_t v = 0; v < around.size(); v++) {
+        if((has_locks && mesh_.locked[v]) || around[v].size() != 2) continue;
+        const int q1 = around[v][0], q2 = around[v][1];
+        if(removed(q1) || removed(q2) || corner_count(elements_[q1]) != 4 ||
+           corner_count(elements_[q2]) != 4)
+          continue;
+        // q1 = (v, a, x, b) and q2 must be (v, b, y, a)
+        const Element &e1 = elements_[q1];
+        int k = 0;
+        while(e1[k] != (int)v) k++;
+        const int a = e1[(k + 1) % 4], x = e1[(k + 2) % 4], b = e1[(k + 3) % 4];
+        const Element &e2 = elements_[q2];
+        int j = 0;
+        while(e2[j] != (int)v) j++;
+        if(e2[(j + 1) % 4] != b || e2[(j + 3) % 4] != a) continue;
+        const int y = e2[(j + 2) % 4];
+        if(x == y || edges_.has_edge(x, y)) continue;
+        const Element merged = {a, x, b, y};
+        edges_.remove(elements_[q1]);
+        edges_.remove(elements_[q2]);
+        elements_[q1] = merged;
+        elements_[q2] = {-1, -1, -1, -1};
+        edges_.add(merged, q1);
+        around[v].clear();
+        for(int n : {a, x, b, y}) {
+          auto &list = around[n];
+          list.erase(std::remove(list.begin(), list.end(), q2), list.end());
+          if(std::find(list.begin(), list.end(), q1) == list.end()) list.push_back(q1);
+        }
+        gone.push_back((int)v);
+      }
+      return gone;
+    }
+
+    int repair_only(std::vector<int> &gone)
+    {
+      const int n = repair_frozen_corners();
+      gone = collapse_valence_two();
+      compact();
+      return n;
+    }
+
     TriangleRemovalReport run()
     {
       TriangleRemovalReport report;
       for(const Element &e : elements_) report.triangles_before += corner_count(e) == 3;
+      report.corners_repaired = repair_frozen_corners();
       // Each walk is planned in full before anything changes: a path whose pentagon cannot
       // be split (both diagonals exist already, or a split leaves a flat corner on three
       // locked nodes) excludes the quad where it stopped, a final merge that would leave
@@ -138,6 +195,7 @@ namespace {
             avoid.turns.insert({path[stop - 1], path[stop], path[stop + 1]});
         }
       }
+      report.nodes_removed = collapse_valence_two();
       compact();
       report.triangles_left = triangle_count(mesh_);
       return report;
@@ -210,19 +268,97 @@ namespace {
       return scaled_jacobian(mesh_.points, e, normal);
     }
 
-    // true when a corner of e is flat or reflex and its three nodes are locked: no smoother
-    // can ever fix it (three nodes in a row on a straight boundary, typically)
-    bool frozen_bad(const Element &e, const Eigen::Vector3d &normal) const
+    // the sine of the corner prev-at-next, signed against the normal
+    double corner_sine(int prev, int at, int next, const Eigen::Vector3d &normal) const
     {
-      if(mesh_.locked.size() != mesh_.points.size()) return false;
+      const Eigen::Vector3d a = mesh_.points[next] - mesh_.points[at],
+                            b = mesh_.points[prev] - mesh_.points[at];
+      const double den = a.norm() * b.norm();
+      return den > 0. ? a.cross(b).dot(normal) / den : -1.;
+    }
+
+    // the position in e of a corner whose three nodes are locked and whose sine is at most
+    // limit: no smoother can ever fix it (three nodes in a row on a straight boundary,
+    // typically); -1 if there is none
+    int frozen_corner(const Element &e, const Eigen::Vector3d &normal, double limit) const
+    {
+      if(mesh_.locked.size() != mesh_.points.size()) return -1;
       const int n = corner_count(e);
       for(int k = 0; k < n; k++) {
         const int prev = e[(k + n - 1) % n], at = e[k], next = e[(k + 1) % n];
         if(!mesh_.locked[prev] || !mesh_.locked[at] || !mesh_.locked[next]) continue;
-        const Element corner = {prev, at, next, -1};
-        if(scaled_jacobian(mesh_.points, corner, normal) <= kFrozenCorner) return true;
+        if(corner_sine(prev, at, next, normal) <= limit) return k;
       }
-      return false;
+      return -1;
+    }
+
+    bool frozen_bad(const Element &e, const Eigen::Vector3d &normal) const
+    {
+      return frozen_corner(e, normal, kFrozenCorner) >= 0;
+    }
+
+    // Repairs elements with a frozen corner at a node b: merged with a neighbour across an
+    // edge away from b, the polygon (4 to 6 nodes) is split again by a new edge from b, so
+    // that b's angle is shared by two elements whose other nodes can move.
+    int repair_frozen_corners()
+    {
+      int repaired = 0;
+      for(std::size_t id = 0; id < elements_.size(); id++) {
+        if(removed(id)) continue;
+        const Element e = elements_[id];
+        const int n = corner_count(e);
+        std::vector<int> ring(e.begin(), e.begin() + n);
+        const int k = frozen_corner(e, polygon_normal(mesh_.points, ring), kRepairCorner);
+        if(k < 0) continue;
+        const int b = e[k];
+        double best = -2.;
+        int best_other = -1;
+        Element best_split[2];
+        for(int j = 0; j < n; j++) {
+          const int u = e[j], v = e[(j + 1) % n];
+          if(u == b || v == b) continue;
+          const int other = edges_.across(u, v);
+          if(other < 0) continue;
+          const std::vector<int> polygon = merge(e, elements_[other], u, v);
+          const int m = (int)polygon.size();
+          std::unordered_set<int> distinct(polygon.begin(), polygon.end());
+          if(m > 6 || (int)distinct.size() != m) continue;
+          const Eigen::Vector3d normal = polygon_normal(mesh_.points, polygon);
+          int i = 0;
+          while(polygon[i] != b) i++;
+          for(int step = 2; step <= m - 2; step++) {
+            const int size_a = step + 1, size_b = m - step + 1;
+            if(size_a > 4 || size_b > 4) continue;
+            // no more triangles than before
+            if((size_a == 3) + (size_b == 3) > (n == 3) + (corner_count(elements_[other]) == 3))
+              continue;
+            const int c = polygon[(i + step) % m];
+            if(edges_.has_edge(b, c)) continue;
+            Element parts[2] = {{-1, -1, -1, -1}, {-1, -1, -1, -1}};
+            for(int t = 0; t < size_a; t++) parts[0][t] = polygon[(i + t) % m];
+            for(int t = 0; t < size_b; t++) parts[1][t] = polygon[(i + step + t) % m];
+            if(frozen_corner(parts[0], normal, kRepairCorner) >= 0 ||
+               frozen_corner(parts[1], normal, kRepairCorner) >= 0)
+              continue;
+            const double q = std::min(shape(parts[0], normal), shape(parts[1], normal));
+            if(q > best) {
+              best = q;
+              best_other = other;
+              best_split[0] = parts[0];
+              best_split[1] = parts[1];
+            }
+          }
+        }
+        if(best_other < 0) continue;
+        edges_.remove(elements_[id]);
+        edges_.remove(elements_[best_other]);
+        elements_[id] = best_split[0];
+        elements_[best_other] = best_split[1];
+        edges_.add(elements_[id], (int)id);
+        edges_.add(elements_[best_other], best_other);
+        repaired++;
+      }
+      return repaired;
     }
 
     // Plans the walk of triangle path[0] along the path and its merge with the last
@@ -324,6 +460,14 @@ TriangleRemovalReport remove_triangles(MixedMesh &mesh)
     return report;
   }
   return remover.run();
+}
+
+int repair_frozen_corners(MixedMesh &mesh, std::vector<int> &nodes_removed)
+{
+  nodes_removed.clear();
+  Remover remover(mesh);
+  if(!remover.check().empty()) return 0;
+  return remover.repair_only(nodes_removed);
 }
 
 }  // namespace quadflow

@@ -6,7 +6,7 @@ set(QUADFLOW_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 get_filename_component(QUADFLOW_ROOT ${QUADFLOW_ROOT} ABSOLUTE)
 include(${QUADFLOW_ROOT}/cmake/QuadflowSources.cmake)
 
-set(ADAPTER_SRC quadflowGmsh.cpp quadflowOptions.cpp quadflowParity.cpp)
+set(ADAPTER_SRC quadflowGmsh.cpp quadflowFinish.cpp quadflowOptions.cpp quadflowParity.cpp)
 file(GLOB ADAPTER_HDR ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 
 # Gmsh builds as C++14; quadflow is C++17. The flag is set per source file, in the scope of

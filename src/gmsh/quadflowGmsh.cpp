@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <string>
@@ -22,6 +23,7 @@
 #include "SVector3.h"
 #include "meshGFace.h"
 #include "meshQuadQuasiStructured.h"
+#include "quadflowFinish.h"
 #include "quadflowOptions.h"
 #include "quadflowParity.h"
 #include "ExtrudeParams.h"
@@ -35,6 +37,26 @@ int MsgDemotedErrorCount();
 
 namespace {
 
+  // What the triangle-free finish and the smoother did, summed over surfaces.
+  struct Finished {
+    int surfaces = 0, trianglesBefore = 0, mergedPairs = 0, undone = 0;
+    int cornersRepaired = 0, nodesRemoved = 0;
+    int patches = 0, patchesRejected = 0;
+    double seconds = 0.;
+    void add(const Finished &o)
+    {
+      surfaces += o.surfaces;
+      trianglesBefore += o.trianglesBefore;
+      mergedPairs += o.mergedPairs;
+      undone += o.undone;
+      cornersRepaired += o.cornersRepaired;
+      nodesRemoved += o.nodesRemoved;
+      patches += o.patches;
+      patchesRejected += o.patchesRejected;
+      seconds += o.seconds;
+    }
+  };
+
   // What one quadflow run (one call of Mesh2D) has done so far. Written by the serial passes,
   // and by quadflowMeshGFace under the lock.
   struct Run {
@@ -46,6 +68,7 @@ namespace {
     int repairs = 0;
     double surfacesStart = 0.;
     std::map<int, quadflow::SurfaceMeshReport> reports; // by surface tag, the last meshing
+    Finished finished;
   };
 
   // parity repairs during one Mesh2D, at most (each may send surfaces to be meshed again)
@@ -148,6 +171,103 @@ namespace {
     gf->meshAttributes.recombine = recombine;
   }
 
+  // a better surface mesh: valid before invalid, then fewer triangles, then a higher
+  // minimum SICN
+  bool better(const FaceQuality &a, const FaceQuality &b)
+  {
+    if((a.minSICN > 0.) != (b.minSICN > 0.)) return a.minSICN > 0.;
+    if(a.triangles != b.triangles) return a.triangles < b.triangles;
+    return a.minSICN > b.minSICN;
+  }
+
+  // A surface's mesh taken out of it, to be put back if nothing better comes.
+  class HeldMesh {
+  public:
+    bool held = false;
+    FaceQuality quality;
+    std::string method;
+
+    void take(GFace *gf, const FaceQuality &q, const char *name)
+    {
+      release();
+      _triangles.swap(gf->triangles);
+      _quadrangles.swap(gf->quadrangles);
+      _vertices.swap(gf->mesh_vertices);
+      gf->deleteVertexArrays();
+      gf->model()->destroyMeshCaches();
+      held = true;
+      quality = q;
+      method = name;
+    }
+    void restore(GFace *gf)
+    {
+      gf->deleteMesh();
+      _triangles.swap(gf->triangles);
+      _quadrangles.swap(gf->quadrangles);
+      _vertices.swap(gf->mesh_vertices);
+      gf->meshStatistics.status = GFace::DONE;
+      held = false;
+    }
+    ~HeldMesh() { release(); }
+
+  private:
+    void release()
+    {
+      for(MTriangle *t : _triangles) delete t;
+      for(MQuadrangle *q : _quadrangles) delete q;
+      for(MVertex *v : _vertices) delete v;
+      _triangles.clear();
+      _quadrangles.clear();
+      _vertices.clear();
+      held = false;
+    }
+    std::vector<MTriangle *> _triangles;
+    std::vector<MQuadrangle *> _quadrangles;
+    std::vector<MVertex *> _vertices;
+  };
+
+  // The triangle-free finish and the smoother on the mesh a method made (quality q), kept
+  // only if the result is valid or the input was not; returns the quality of what is kept.
+  FaceQuality finish(GFace *gf, const FaceQuality &q, double minQuality, Finished &done)
+  {
+    const QuadflowSettings &settings = quadflowSettings();
+    const bool removeTriangles = settings.allQuad && q.triangles > 0;
+    if(!removeTriangles && !settings.smoothing) return q;
+    QuadflowFinishUndo undo;
+    const QuadflowFinishReport r =
+      quadflowFinishSurface(gf, removeTriangles, settings.smoothing, undo);
+    done.surfaces++;
+    done.trianglesBefore += r.trianglesBefore;
+    done.patches += r.patches;
+    done.patchesRejected += r.patchesRejected;
+    done.seconds += r.seconds;
+    if(!r.error.empty()) {
+      Msg::Warning("Quadflow: surface %d: no triangle-free finish (%s)", gf->tag(),
+                   r.error.c_str());
+      return q;
+    }
+    const FaceQuality after = measure(gf);
+    // all-quad and valid beats mixed and valid, whatever the minimum; otherwise the
+    // smoother must not have made the mesh worse
+    const bool valid = after.minSICN > minQuality;
+    const bool keep = valid && (after.triangles < q.triangles || after.minSICN >= q.minSICN ||
+                                q.minSICN <= minQuality);
+    if(!keep) {
+      quadflowUndoFinish(gf, undo);
+      done.undone++;
+      Msg::Debug("Quadflow: surface %d: finish undone (SICN %g -> %g, %d -> %d "
+                 "triangles, smoother's measure %g -> %g, %d patches, %d undone)",
+                 gf->tag(), q.minSICN, after.minSICN, q.triangles, after.triangles,
+                 r.minBefore, r.minAfter, r.patches, r.patchesRejected);
+      return measure(gf);
+    }
+    quadflowKeepFinish(undo);
+    done.mergedPairs += r.mergedPairs;
+    done.cornersRepaired += r.cornersRepaired;
+    done.nodesRemoved += r.nodesRemoved;
+    return after;
+  }
+
   bool isQuadflowFace(GFace *gf)
   {
     return gf->getMeshingAlgo() == ALGO_2D_QUADFLOW &&
@@ -208,6 +328,7 @@ void quadflowBeforeMesh2D(GModel *m)
   if(!quadflowIsActive(m)) return;
   Run &run = currentRun();
   run.reports.clear();
+  run.finished = Finished();
   const double parityStart = TimeOfDay();
 
   const std::vector<GFace *> faces = quadflowSurfaces(m);
@@ -276,10 +397,15 @@ void quadflowMeshGFace(GFace *gf, bool print)
   // mesh can read back inverted (a quad with two corners of Jacobian 1e-16 did)
   const double kDegenerateSICN = 1e-6;
   const double minQuality = std::max(quadflowSettings().minQuality, kDegenerateSICN);
+  // an odd boundary leaves one triangle at least
+  const int triangleFloor = quadflowBoundarySegments(gf) % 2;
   const double start = TimeOfDay();
   quadflow::SurfaceMeshReport report;
   report.tag = gf->tag();
   report.attempts = 0;
+  // the best valid mesh with triangles met so far, in case no method ends all-quad
+  HeldMesh best;
+  Finished finished;
   for(std::size_t k = 0; k < chain.size(); k++) {
     const Method &method = chain[k];
     const bool last = (k + 1 == chain.size());
@@ -292,7 +418,7 @@ void quadflowMeshGFace(GFace *gf, bool print)
     // boundary recovery changed a curve: Mesh2D meshes this surface again later
     if(gf->meshStatistics.status == GFace::PENDING) return;
 
-    const FaceQuality q = measure(gf);
+    FaceQuality q = measure(gf);
     std::string reason;
     if(gf->meshStatistics.status != GFace::DONE)
       reason = "failed";
@@ -300,19 +426,35 @@ void quadflowMeshGFace(GFace *gf, bool print)
       reason = "reported an error";
     else if(q.quads + q.triangles == 0)
       reason = "produced no element";
-    else if(q.minSICN <= minQuality) {
+    if(reason.empty()) q = finish(gf, q, minQuality, finished);
+    if(reason.empty() && q.minSICN <= minQuality) {
       char text[128];
       snprintf(text, sizeof(text), "left an element of SICN %g (at most %g)", q.minSICN,
                minQuality);
       reason = text;
     }
+    if(reason.empty() && q.triangles > triangleFloor && !last &&
+       quadflowSettings().allQuad) {
+      // valid, but not all-quad: kept aside while the next method tries
+      if(!best.held || better(q, best.quality)) best.take(gf, q, method.name);
+      Msg::Debug("Quadflow: surface %d: %s left %d triangles, trying %s", gf->tag(),
+                 method.name, q.triangles, chain[k + 1].name);
+      continue;
+    }
 
+    if(last && best.held && (!reason.empty() || better(best.quality, q))) {
+      best.restore(gf);
+      q = best.quality;
+      reason.clear();
+      report.method = best.method;
+    }
+    else
+      report.method = method.name;
     if(reason.empty() || last) {
       if(!reason.empty())
         Msg::Warning("Quadflow: surface %d: every method failed, the last one (%s) "
                      "%s",
                      gf->tag(), method.name, reason.c_str());
-      report.method = method.name;
       report.quads = q.quads;
       report.triangles = q.triangles;
       report.min_sicn = q.minSICN;
@@ -326,6 +468,7 @@ void quadflowMeshGFace(GFace *gf, bool print)
 
   std::lock_guard<std::mutex> guard(run.lock);
   run.reports[report.tag] = report;
+  run.finished.add(finished);
 }
 
 void quadflowAfterMesh2D(GModel *m)
@@ -378,6 +521,13 @@ void quadflowAfterMesh2D(GModel *m)
             "flips, %d surfaces needed a fallback",
             s.quad_fraction(), s.min_sicn, s.mean_sicn, run.parity.flipped,
             s.fallbacks);
+  const Finished &f = run.finished;
+  if(f.surfaces)
+    Msg::Info("Quadflow: finish: %d triangle pairs turned into quads (of %d triangles), "
+              "%d flat boundary corners split, %d nodes of two quads removed; smoothing: "
+              "%d patches (%d undone); %d of %d surfaces kept as they were (%.3g s)",
+              f.mergedPairs, f.trianglesBefore, f.cornersRepaired, f.nodesRemoved,
+              f.patches, f.patchesRejected, f.undone, f.surfaces, f.seconds);
   Msg::Info("Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
             "post-pass %.3g s",
             run.guidingFieldSeconds, run.paritySeconds, surfacesSeconds,

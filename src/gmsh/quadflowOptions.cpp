@@ -36,6 +36,18 @@ double opt_mesh_quadflow_parity(int num, int action, double val)
   return settings().parity;
 }
 
+double opt_mesh_quadflow_all_quad(int num, int action, double val)
+{
+  if(action & GMSH_SET) settings().allQuad = val != 0.;
+  return settings().allQuad ? 1. : 0.;
+}
+
+double opt_mesh_quadflow_smoothing(int num, int action, double val)
+{
+  if(action & GMSH_SET) settings().smoothing = val != 0.;
+  return settings().smoothing ? 1. : 0.;
+}
+
 namespace {
 
   struct AlgorithmName {

@@ -11,12 +11,16 @@
 struct QuadflowSettings {
   double minQuality = 0.;
   double parity = 1.; // a QuadflowParityMethod
+  bool allQuad = true; // the triangle-free finish
+  bool smoothing = true; // the Winslow smoother
 };
 const QuadflowSettings &quadflowSettings();
 
 // Accessors in the form of Gmsh's opt_* functions (OPT_ARGS_NUM)
 double opt_mesh_quadflow_min_quality(int num, int action, double val);
 double opt_mesh_quadflow_parity(int num, int action, double val);
+double opt_mesh_quadflow_all_quad(int num, int action, double val);
+double opt_mesh_quadflow_smoothing(int num, int action, double val);
 
 // Mesh.Algorithm as a string: a 2D algorithm's name, as -algo spells it
 std::string opt_mesh_algo2d_name(int num, int action, const std::string &val);

@@ -9,3 +9,10 @@
     "QuadFlow: how the boundary of every QuadFlow surface is made even before 2D meshing "
     "(0: not at all, 1: minimum-cost curve changes, 2: the seed's elimination with "
     "weights 1/n, 3: every curve even)" },
+  { F|O, "QuadflowAllQuad" , opt_mesh_quadflow_all_quad , 1. ,
+    "QuadFlow: turn the triangles a method leaves into quads (pairs of triangles joined "
+    "along paths of quads, keeping every boundary node), so that a surface with an even "
+    "boundary ends all-quad (0: keep the triangles)" },
+  { F|O, "QuadflowSmoothing" , opt_mesh_quadflow_smoothing , 1. ,
+    "QuadFlow: smooth each surface mesh with quadflow's foldover-free Winslow smoother, "
+    "on near-planar patches of the CAD surface (0: off)" },

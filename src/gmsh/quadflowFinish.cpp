@@ -1,0 +1,224 @@
+// quadflow - the all-quad finish and the smoother, applied to a surface Gmsh has meshed
+// SPDX-License-Identifier: GPL-2.0-or-later
+
+#include "quadflowFinish.h"
+
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+#include "GFace.h"
+#include "GModel.h"
+#include "MQuadrangle.h"
+#include "MTriangle.h"
+#include "MVertex.h"
+#include "OS.h"
+#include "quadflow/surface_smoother.h"
+#include "quadflow/triangle_removal.h"
+
+namespace {
+
+  // the point of gf closest to p, by Gauss-Newton from the guess (fast, and it stays on the
+  // guess's side of a seam), else by Gmsh's own global projection brought back to the
+  // guess's period
+  bool project(GFace *gf, const Eigen::Vector3d &p, const Eigen::Vector2d &guess,
+               Eigen::Vector3d &closest, Eigen::Vector2d &uv)
+  {
+    const Range<double> ub = gf->parBounds(0), vb = gf->parBounds(1);
+    const double scale = std::max(ub.high() - ub.low(), vb.high() - vb.low());
+    uv = guess;
+    for(int it = 0; it < 12; it++) {
+      const GPoint s = gf->point(uv.x(), uv.y());
+      const Pair<SVector3, SVector3> d = gf->firstDer(SPoint2(uv.x(), uv.y()));
+      const SVector3 r(s.x() - p.x(), s.y() - p.y(), s.z() - p.z());
+      const double a = dot(d.first(), d.first()), b = dot(d.first(), d.second()),
+                   c = dot(d.second(), d.second());
+      const double det = a * c - b * b;
+      if(!(det > 1e-24 * (a + c) * (a + c))) break; // singular: a pole, a degenerate edge
+      const double gu = dot(d.first(), r), gv = dot(d.second(), r);
+      const Eigen::Vector2d step((c * gu - b * gv) / det, (a * gv - b * gu) / det);
+      uv -= step;
+      if(!gf->periodic(0)) uv.x() = std::max(ub.low(), std::min(ub.high(), uv.x()));
+      if(!gf->periodic(1)) uv.y() = std::max(vb.low(), std::min(vb.high(), uv.y()));
+      if(step.norm() < 1e-12 * scale) {
+        const GPoint q = gf->point(uv.x(), uv.y());
+        closest = Eigen::Vector3d(q.x(), q.y(), q.z());
+        return true;
+      }
+    }
+    const double g[2] = {guess.x(), guess.y()};
+    const GPoint q = gf->closestPoint(SPoint3(p.x(), p.y(), p.z()), g);
+    if(!q.succeeded()) return false;
+    uv = Eigen::Vector2d(q.u(), q.v());
+    for(int dim = 0; dim < 2; dim++) {
+      if(!gf->periodic(dim)) continue;
+      const double period = gf->period(dim);
+      if(period > 0.) uv[dim] += period * std::round((guess[dim] - uv[dim]) / period);
+    }
+    closest = Eigen::Vector3d(q.x(), q.y(), q.z());
+    return true;
+  }
+
+} // namespace
+
+namespace {
+
+  // replaces gf's elements by those of the node lists (nullptr in the last slot: triangle)
+  template <class Elements>
+  void setElements(GFace *gf, const Elements &elements)
+  {
+    for(MTriangle *t : gf->triangles) delete t;
+    for(MQuadrangle *q : gf->quadrangles) delete q;
+    gf->triangles.clear();
+    gf->quadrangles.clear();
+    for(const auto &e : elements) {
+      if(!e[3])
+        gf->triangles.push_back(new MTriangle(e[0], e[1], e[2]));
+      else
+        gf->quadrangles.push_back(new MQuadrangle(e[0], e[1], e[2], e[3]));
+    }
+    gf->deleteVertexArrays();
+    gf->model()->destroyMeshCaches();
+  }
+
+} // namespace
+
+void quadflowKeepFinish(QuadflowFinishUndo &undo)
+{
+  for(MVertex *v : undo.removed) delete v;
+  undo = QuadflowFinishUndo();
+}
+
+void quadflowUndoFinish(GFace *gf, QuadflowFinishUndo &undo)
+{
+  for(MVertex *v : undo.removed) gf->mesh_vertices.push_back(v);
+  undo.removed.clear();
+  for(std::size_t i = 0; i < undo.nodes.size(); i++) {
+    const auto &p = undo.positions[i];
+    undo.nodes[i]->setXYZ(p[0], p[1], p[2]);
+    undo.nodes[i]->setParameter(0, p[3]);
+    undo.nodes[i]->setParameter(1, p[4]);
+  }
+  if(undo.elementsChanged) setElements(gf, undo.elements);
+}
+
+QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles, bool smooth,
+                                           QuadflowFinishUndo &undo)
+{
+  QuadflowFinishReport report;
+  undo = QuadflowFinishUndo();
+  const double start = TimeOfDay();
+
+  // the mesh as quadflow's core sees it
+  quadflow::MixedMesh mesh;
+  std::vector<MVertex *> nodes;
+  std::unordered_map<MVertex *, int> index;
+  auto node = [&](MVertex *v) {
+    auto it = index.find(v);
+    if(it != index.end()) return it->second;
+    const int i = (int)nodes.size();
+    index[v] = i;
+    nodes.push_back(v);
+    mesh.points.emplace_back(v->x(), v->y(), v->z());
+    SPoint2 p;
+    double u, w;
+    const bool inside = v->onWhat() == gf && v->getParameter(0, u) && v->getParameter(1, w);
+    if(inside)
+      p = SPoint2(u, w);
+    else if(!reparamMeshVertexOnFace(v, gf, p))
+      p = gf->parFromPoint(SPoint3(v->x(), v->y(), v->z()));
+    mesh.params.emplace_back(p.x(), p.y());
+    // nodes on curves, points and embedded entities stay where they are
+    mesh.locked.push_back(!inside);
+    return i;
+  };
+  for(MTriangle *t : gf->triangles)
+    mesh.elements.push_back({node(t->getVertex(0)), node(t->getVertex(1)),
+                             node(t->getVertex(2)), -1});
+  for(MQuadrangle *q : gf->quadrangles)
+    mesh.elements.push_back({node(q->getVertex(0)), node(q->getVertex(1)),
+                             node(q->getVertex(2)), node(q->getVertex(3))});
+  if(mesh.elements.empty() || !gf->polygons.empty()) {
+    report.error = mesh.elements.empty() ? "no element" : "polygons";
+    return report;
+  }
+
+  quadflow::TriangleRemovalReport removal;
+  removal.triangles_before = removal.triangles_left = quadflow::triangle_count(mesh);
+  if(removeTriangles && removal.triangles_before > 0) {
+    removal = quadflow::remove_triangles(mesh);
+    if(!removal.error.empty()) {
+      report.error = removal.error;
+      return report;
+    }
+  }
+  else
+    removal.corners_repaired = quadflow::repair_frozen_corners(mesh, removal.nodes_removed);
+  report.cornersRepaired = removal.corners_repaired;
+  report.nodesRemoved = (int)removal.nodes_removed.size();
+  // removed nodes stay where they are and are taken out of the surface below
+  for(int i : removal.nodes_removed) mesh.locked[i] = 1;
+  report.trianglesBefore = removal.triangles_before;
+  report.mergedPairs = removal.merged_pairs;
+  report.trianglesLeft = removal.triangles_left;
+
+  if(smooth) {
+    quadflow::SurfaceGeometry surface;
+    surface.project = [gf](const Eigen::Vector3d &p, const Eigen::Vector2d &guess,
+                           Eigen::Vector3d &closest, Eigen::Vector2d &uv) {
+      return project(gf, p, guess, closest, uv);
+    };
+    surface.normal = [gf](const Eigen::Vector2d &uv) {
+      const SVector3 n = gf->normal(SPoint2(uv.x(), uv.y()));
+      return Eigen::Vector3d(n.x(), n.y(), n.z());
+    };
+    const quadflow::SurfaceSmoothingReport s = quadflow::smooth_on_surface(mesh, surface);
+    report.patches = s.patches;
+    report.patchesRejected = s.patches_rejected;
+    report.minBefore = s.min_quality_before;
+    report.minAfter = s.min_quality_after;
+  }
+
+  // back into Gmsh: the interior nodes' positions and parameters, then the elements
+  for(std::size_t i = 0; i < nodes.size(); i++) {
+    if(mesh.locked[i]) continue;
+    MVertex *v = nodes[i];
+    double u = 0., w = 0.;
+    v->getParameter(0, u);
+    v->getParameter(1, w);
+    undo.nodes.push_back(v);
+    undo.positions.push_back({v->x(), v->y(), v->z(), u, w});
+    v->setXYZ(mesh.points[i].x(), mesh.points[i].y(), mesh.points[i].z());
+    v->setParameter(0, mesh.params[i].x());
+    v->setParameter(1, mesh.params[i].y());
+  }
+  if(!removal.nodes_removed.empty()) {
+    std::vector<char> gone(nodes.size(), 0);
+    for(int i : removal.nodes_removed) {
+      gone[i] = 1;
+      undo.removed.push_back(nodes[i]);
+    }
+    std::vector<MVertex *> kept;
+    for(MVertex *v : gf->mesh_vertices) {
+      auto it = index.find(v);
+      if(it == index.end() || !gone[it->second]) kept.push_back(v);
+    }
+    gf->mesh_vertices.swap(kept);
+  }
+  if(removal.merged_pairs > 0 || removal.corners_repaired > 0 ||
+     !removal.nodes_removed.empty()) {
+    undo.elementsChanged = true;
+    for(MTriangle *t : gf->triangles)
+      undo.elements.push_back({t->getVertex(0), t->getVertex(1), t->getVertex(2), nullptr});
+    for(MQuadrangle *q : gf->quadrangles)
+      undo.elements.push_back(
+        {q->getVertex(0), q->getVertex(1), q->getVertex(2), q->getVertex(3)});
+    std::vector<std::array<MVertex *, 4>> elements;
+    for(const auto &e : mesh.elements)
+      elements.push_back(
+        {nodes[e[0]], nodes[e[1]], nodes[e[2]], e[3] < 0 ? nullptr : nodes[e[3]]});
+    setElements(gf, elements);
+  }
+  report.seconds = TimeOfDay() - start;
+  return report;
+}
