@@ -1,3 +1,5 @@
 # Benchmarks of the core (compare.py drives the Gmsh build separately)
 add_executable(parity_bench parity_bench.cpp)
 target_link_libraries(parity_bench PRIVATE quadflow_core)
+add_executable(smoother_bench smoother_bench.cpp)
+target_link_libraries(smoother_bench PRIVATE quadflow_core)

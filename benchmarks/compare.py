@@ -76,6 +76,8 @@ def main():
     ap.add_argument("--size", type=float, default=0.02, help="fraction of the diagonal")
     ap.add_argument("--timeout", type=float, default=600)
     ap.add_argument("--csv", default=os.path.join(ROOT, "build", "benchmark.csv"))
+    ap.add_argument("--methods", default="",
+                    help="comma-separated prefixes of the method names to run (default: all)")
     ap.add_argument("models", nargs="*")
     args = ap.parse_args()
     gmsh_exe = os.path.join(args.build, "gmsh-build", "gmsh")
@@ -97,6 +99,9 @@ def main():
         name = os.path.basename(model).split(".")[0]
         diag, nsurf = diagonal(gmsh, model)
         for method, margs, mult in METHODS:
+            if args.methods and not any(method.lower().startswith(m.strip().lower())
+                                        for m in args.methods.split(",")):
+                continue
             out = os.path.join(work, "%s-%s.msh" % (name, re.sub(r"\W+", "_", method)))
             if os.path.exists(out):
                 os.remove(out)

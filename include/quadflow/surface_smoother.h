@@ -28,7 +28,7 @@ struct SurfaceSmoothingOptions {
                                   ///< first node's ring joins if within 90 degrees)
   int max_patch_nodes = 4000;     ///< a patch stops growing at this many nodes
   int max_sweeps = 4;             ///< passes over the whole mesh, at most
-  double stable = 1e-3;           ///< a sweep that moves no node by more than this fraction
+  double stable = 1e-2;           ///< a sweep that moves no node by more than this fraction
                                   ///< of the mean edge length ends the smoothing
   WinslowOptions winslow;         ///< settings of each patch's planar smoothing
 };

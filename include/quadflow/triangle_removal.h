@@ -29,23 +29,23 @@ struct TriangleRemovalReport {
 /// next quad into a quad and a triangle on the far side, until it meets the second one and
 /// the two merge. Of the two ways to split a pentagon, the one whose elements have the
 /// better shape (scaled Jacobian against the pentagon's normal) is taken; the smoother is
-/// expected to run afterwards. No node is added, moved or removed, and the edges of the
+/// expected to run afterwards. No node is added or moved, and the edges of the
 /// boundary stay. A connected component whose boundary has an odd number of edges keeps one
 /// triangle. A walk never creates a corner whose three nodes are locked and whose sine is
 /// at most 0.1; before the walks, each element with such a corner of sine at most 0.3 (an
 /// angle above about 163 degrees, or reflex: no smoother can move it) is merged with a
 /// neighbour and split again by a new edge from that corner, without adding a triangle.
 /// After the walks, an unlocked node left in exactly two quads (which no position of the node
-/// can make both valid) is removed and its two quads merged: the only nodes removed.
+/// can make both valid) is removed and its two quads merged, unless the merged quad would
+/// have a frozen corner: the only nodes removed.
 /// @param[in,out] mesh  a consistently oriented manifold mesh (points and elements are used)
 /// @return counts; mesh.elements holds the new elements
 TriangleRemovalReport remove_triangles(MixedMesh &mesh);
 
 /// remove_triangles without the walks: re-splits each element with a corner on three locked
 /// nodes whose sine is at most 0.3, then removes unlocked nodes of two quads.
-/// @param[in,out] mesh        a consistently oriented manifold mesh; unchanged if it is not
-/// @param[out] nodes_removed  the nodes no element refers to any more
-/// @return the number of elements repaired
-int repair_frozen_corners(MixedMesh &mesh, std::vector<int> &nodes_removed);
+/// @param[in,out] mesh  a consistently oriented manifold mesh; unchanged if it is not
+/// @return the counts and the nodes removed (merged_pairs stays 0)
+TriangleRemovalReport repair_frozen_corners(MixedMesh &mesh);
 
 }  // namespace quadflow

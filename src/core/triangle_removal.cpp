@@ -142,6 +142,7 @@ namespace {
         const int y = e2[(j + 2) % 4];
         if(x == y || edges_.has_edge(x, y)) continue;
         const Element merged = {a, x, b, y};
+        if(frozen_bad(merged, polygon_normal(mesh_.points, {a, x, b, y}))) continue;
         edges_.remove(elements_[q1]);
         edges_.remove(elements_[q2]);
         elements_[q1] = merged;
@@ -462,12 +463,15 @@ TriangleRemovalReport remove_triangles(MixedMesh &mesh)
   return remover.run();
 }
 
-int repair_frozen_corners(MixedMesh &mesh, std::vector<int> &nodes_removed)
+TriangleRemovalReport repair_frozen_corners(MixedMesh &mesh)
 {
-  nodes_removed.clear();
+  TriangleRemovalReport report;
+  report.triangles_before = report.triangles_left = triangle_count(mesh);
   Remover remover(mesh);
-  if(!remover.check().empty()) return 0;
-  return remover.repair_only(nodes_removed);
+  report.error = remover.check();
+  if(!report.error.empty()) return report;
+  report.corners_repaired = remover.repair_only(report.nodes_removed);
+  return report;
 }
 
 }  // namespace quadflow

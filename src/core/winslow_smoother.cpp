@@ -161,9 +161,9 @@ WinslowReport winslow_smooth(std::vector<Eigen::Vector2d> &points,
   param.m = 7;
   param.max_iterations = options.max_inner;
   param.epsilon = 1e-8;
-  param.epsilon_rel = 1e-6;
+  param.epsilon_rel = 1e-4;
   param.past = 2;
-  param.delta = 1e-7;
+  param.delta = 1e-5;
   param.max_linesearch = 40;
   LBFGSpp::LBFGSSolver<double> solver(param);
 

@@ -3,6 +3,7 @@
 
 #include "quadflowFinish.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 #include <vector>
@@ -93,6 +94,7 @@ void quadflowUndoFinish(GFace *gf, QuadflowFinishUndo &undo)
 {
   for(MVertex *v : undo.removed) gf->mesh_vertices.push_back(v);
   undo.removed.clear();
+
   for(std::size_t i = 0; i < undo.nodes.size(); i++) {
     const auto &p = undo.positions[i];
     undo.nodes[i]->setXYZ(p[0], p[1], p[2]);
@@ -152,9 +154,15 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles, bool
       return report;
     }
   }
-  else
-    removal.corners_repaired = quadflow::repair_frozen_corners(mesh, removal.nodes_removed);
+  else {
+    removal = quadflow::repair_frozen_corners(mesh);
+    if(!removal.error.empty()) {
+      report.error = removal.error;
+      return report;
+    }
+  }
   report.cornersRepaired = removal.corners_repaired;
+
   report.nodesRemoved = (int)removal.nodes_removed.size();
   // removed nodes stay where they are and are taken out of the surface below
   for(int i : removal.nodes_removed) mesh.locked[i] = 1;

@@ -11,8 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "GmshConfig.h"
 #include "Context.h"
 #include "GEdge.h"
+#include "Field.h"
 #include "GFace.h"
 #include "GModel.h"
 #include "GmshDefines.h"
@@ -20,6 +22,9 @@
 #include "MQuadrangle.h"
 #include "MTriangle.h"
 #include "OS.h"
+#if defined(HAVE_POST)
+#include "PView.h"
+#endif
 #include "SVector3.h"
 #include "meshGFace.h"
 #include "meshQuadQuasiStructured.h"
@@ -87,15 +92,16 @@ namespace {
     bool recombine;
   };
 
-  // The fallback chain, best first. Until the pattern and PoP stages of quadflow exist, every
-  // surface starts with Gmsh's Packing of Parallelograms plus Blossom recombination. The last
-  // method needs nothing but a valid boundary and is kept whatever its quality.
-  const Method popBlossom = {"PoP + Blossom (fallback path)", ALGO_2D_PACK_PRLGRMS,
-                             true};
+  // The fallback chain, best first; quadflow's finish (triangles paired into quads, Winslow
+  // smoothing) follows each method. Until patterns exist, every surface starts with Gmsh's
+  // Packing of Parallelograms plus Blossom recombination. The last method needs nothing but
+  // a valid boundary and is kept whatever its quality. MeshAdapt is not in the chain: with
+  // the guiding field as background size it ran without end on a cone's apex face.
+  const Method popBlossom = {"PoP + Blossom", ALGO_2D_PACK_PRLGRMS, true};
+  const Method frontalTriangles = {"Frontal-Delaunay triangles", ALGO_2D_FRONTAL, false};
   const Method chainTail[] = {
     {"Frontal-Delaunay + Blossom", ALGO_2D_FRONTAL, true},
-    {"MeshAdapt + Blossom", ALGO_2D_MESHADAPT, true},
-    {"Frontal-Delaunay triangles", ALGO_2D_FRONTAL, false},
+    frontalTriangles,
   };
 
   // Quality of the current mesh of a surface.
@@ -159,14 +165,23 @@ namespace {
 
   // Meshes the surface with a concrete Gmsh method through Gmsh's own per-surface mesher, and
   // restores the surface's own attributes afterwards.
+  // The guiding field (the model's background field while quadflow runs) is PoP's: other
+  // methods mesh without it, with the sizes of the boundary and the global options. With it,
+  // Frontal-Delaunay on the periodic face of a cone refined without end (4.4 GB after 13
+  // minutes, BDS edge collapses), the size vanishing at the apex.
   void meshWith(GFace *gf, const Method &method, bool print)
   {
     const int algorithm = gf->meshAttributes.algorithm;
     const int recombine = gf->meshAttributes.recombine;
     gf->meshAttributes.algorithm = method.algorithm;
     gf->meshAttributes.recombine = method.recombine ? 1 : 0;
+    FieldManager *fields = gf->model()->getFields();
+    const int background = fields->getBackgroundField();
+    if(method.algorithm != ALGO_2D_PACK_PRLGRMS && backgroundMeshAndGuidingFieldExists(gf->model()))
+      fields->setBackgroundFieldId(0);
     meshGFace mesher;
     mesher(gf, print);
+    fields->setBackgroundFieldId(background);
     gf->meshAttributes.algorithm = algorithm;
     gf->meshAttributes.recombine = recombine;
   }
@@ -308,6 +323,13 @@ QuadflowGuidingFieldScope::QuadflowGuidingFieldScope(bool active)
     CTX::instance()->mesh.algo2d = ALGO_2D_PACK_PRLGRMS;
     CTX::instance()->mesh.recombineAll = 0;
   }
+  // Gmsh 4.13.1 keeps the view of the last guiding field it built, for whatever model, and
+  // fills it again for this one (BuildBackgroundField): after a first model in the same
+  // process, Packing of Parallelograms looked its sizes up in a stale octree ("No vector
+  // element found ... in PostView field") and ran without end. A fresh view each time.
+#if defined(HAVE_POST)
+  while(PView *stale = PView::getViewByName("guiding_field")) delete stale;
+#endif
   currentRun().buildingGuidingField = true;
   Msg::Info("Quadflow: building the guiding field (cross field and size map) "
             "for Packing of Parallelograms");
@@ -363,7 +385,7 @@ void quadflowMeshGFace(GFace *gf, bool print)
   Run &run = currentRun();
   if(run.buildingGuidingField) {
     // inside the background triangulation that the guiding field is computed on
-    meshWith(gf, chainTail[2], print);
+    meshWith(gf, frontalTriangles, print);
     return;
   }
 
@@ -415,12 +437,23 @@ void quadflowMeshGFace(GFace *gf, bool print)
     meshWith(gf, method, print);
     if(!last) MsgDemoteErrors(false);
     const bool reportedError = MsgDemotedErrorCount() > errors;
+    // Gmsh's periodic mesher asks for every bounding curve to be split and the surface meshed
+    // again when it fails: Mesh2D then doubles those curves up to Mesh.MaxRetries times (a
+    // cone's apex face failed each time, 96 -> 98304 segments). A failure of this method.
+    bool refineRequest = false;
+    if(gf->meshStatistics.status == GFace::PENDING && gf->meshStatistics.refineAllEdges) {
+      gf->meshStatistics.refineAllEdges = false;
+      gf->meshStatistics.status = GFace::FAILED;
+      refineRequest = true;
+    }
     // boundary recovery changed a curve: Mesh2D meshes this surface again later
     if(gf->meshStatistics.status == GFace::PENDING) return;
 
     FaceQuality q = measure(gf);
     std::string reason;
-    if(gf->meshStatistics.status != GFace::DONE)
+    if(refineRequest)
+      reason = "failed (asked for its bounding curves to be refined)";
+    else if(gf->meshStatistics.status != GFace::DONE)
       reason = "failed";
     else if(reportedError)
       reason = "reported an error";
@@ -533,4 +566,46 @@ void quadflowAfterMesh2D(GModel *m)
             run.guidingFieldSeconds, run.paritySeconds, surfacesSeconds,
             postSeconds);
   run.guidingFieldSeconds = 0.;
+}
+
+void quadflowOptimizeMesh(GModel *m)
+{
+  const double start = TimeOfDay();
+  int smoothed = 0, kept = 0, patches = 0;
+  double minBefore = 1., minAfter = 1., sumBefore = 0., sumAfter = 0.;
+  std::size_t elements = 0;
+  for(GFace *gf : m->getFaces()) {
+    if(gf->getNumMeshElements() == 0 || !gf->polygons.empty()) continue;
+    const FaceQuality before = measure(gf);
+    QuadflowFinishUndo undo;
+    const QuadflowFinishReport r = quadflowFinishSurface(gf, false, true, undo);
+    FaceQuality after = before;
+    if(r.error.empty()) {
+      after = measure(gf);
+      // never worse: the minimum may not decrease, nothing may become invalid
+      if(after.minSICN < before.minSICN || after.minSICN <= 0. ||
+         after.triangles != before.triangles) {
+        quadflowUndoFinish(gf, undo);
+        after = measure(gf);
+        kept++;
+      }
+      else {
+        quadflowKeepFinish(undo);
+        smoothed++;
+        patches += r.patches;
+      }
+    }
+    else
+      Msg::Warning("Quadflow: surface %d not smoothed (%s)", gf->tag(), r.error.c_str());
+    minBefore = std::min(minBefore, before.minSICN);
+    minAfter = std::min(minAfter, after.minSICN);
+    sumBefore += before.sumSICN;
+    sumAfter += after.sumSICN;
+    elements += gf->getNumMeshElements();
+  }
+  Msg::Info("Quadflow: Winslow smoothing: %d surfaces smoothed (%d patches), %d left as "
+            "they were; SICN min %.4g -> %.4g, mean %.4g -> %.4g (%.3g s)",
+            smoothed, patches, kept, minBefore, minAfter,
+            elements ? sumBefore / elements : 0., elements ? sumAfter / elements : 0.,
+            TimeOfDay() - start);
 }

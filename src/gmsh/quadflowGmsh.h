@@ -40,4 +40,9 @@ void quadflowMeshGFace(GFace *gf, bool print);
 // Global post-pass at the end of Mesh2D: statistics of the quadflow surfaces.
 void quadflowAfterMesh2D(GModel *m);
 
+// OptimizeMesh(m, "QuadflowWinslow"), i.e. gmsh.model.mesh.optimize("QuadflowWinslow"): the
+// Winslow smoother on every meshed surface of the model, whatever made its mesh; a surface
+// whose minimum SICN would decrease, or that would get an invalid element, is left as it was.
+void quadflowOptimizeMesh(GModel *m);
+
 #endif

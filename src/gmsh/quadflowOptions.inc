@@ -3,8 +3,8 @@
     "QuadFlow (Mesh.Algorithm = 13): a surface mesh is kept only if the minimum SICN "
     "quality of its elements is above this value (and above 1e-6, below which an element "
     "is degenerate); otherwise the next method of the "
-    "fallback chain is tried (PoP + Blossom, Frontal-Delaunay + Blossom, MeshAdapt + "
-    "Blossom, Frontal-Delaunay triangles)" },
+    "fallback chain is tried (PoP + Blossom, Frontal-Delaunay + Blossom, Frontal-Delaunay "
+    "triangles, each followed by quadflow's triangle-free finish and smoothing)" },
   { F|O, "QuadflowParity" , opt_mesh_quadflow_parity , 1. ,
     "QuadFlow: how the boundary of every QuadFlow surface is made even before 2D meshing "
     "(0: not at all, 1: minimum-cost curve changes, 2: the seed's elimination with "

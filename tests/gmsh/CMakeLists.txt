@@ -39,6 +39,11 @@ foreach(model
   quadflow_gmsh_test("cli ${model}" test_cli_model.py ${model})
 endforeach()
 
+# all-quad on OpenCASCADE shapes (seams, poles, an apex, holes, fillets) and real models,
+# meshed one after the other in one process
+quadflow_gmsh_test("all quad" test_all_quad.py
+  brep/cylinder.brep step/cube_filet.stp statreport/Torus_1.brep step/mambo_s34.step)
+quadflow_gmsh_test("winslow smoothing" test_smoothing.py step/mambo_s34.step)
 quadflow_gmsh_test("python api" test_python_api.py)
 quadflow_gmsh_test("geo per surface" test_geo_per_surface.py)
 quadflow_gmsh_test("registration" test_registration.py)
