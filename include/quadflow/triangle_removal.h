@@ -36,8 +36,7 @@ struct TriangleRemovalReport {
 /// angle above about 163 degrees, or reflex: no smoother can move it) is merged with a
 /// neighbour and split again by a new edge from that corner, without adding a triangle.
 /// After the walks, an unlocked node left in exactly two quads (which no position of the node
-/// can make both valid) is removed and its two quads merged, unless the merged quad would
-/// have a frozen corner: the only nodes removed.
+/// can make both valid) is removed and its two quads merged: the only nodes removed.
 /// @param[in,out] mesh  a consistently oriented manifold mesh (points and elements are used)
 /// @return counts; mesh.elements holds the new elements
 TriangleRemovalReport remove_triangles(MixedMesh &mesh);

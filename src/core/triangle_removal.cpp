@@ -142,7 +142,6 @@ namespace {
         const int y = e2[(j + 2) % 4];
         if(x == y || edges_.has_edge(x, y)) continue;
         const Element merged = {a, x, b, y};
-        if(frozen_bad(merged, polygon_normal(mesh_.points, {a, x, b, y}))) continue;
         edges_.remove(elements_[q1]);
         edges_.remove(elements_[q2]);
         elements_[q1] = merged;

@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""quadflow's Winslow smoother side by side with Gmsh's own smoothing of quad meshes, on the
+same input meshes: each model is meshed once with quadflow without smoothing
+(Mesh.QuadflowSmoothing = 0), then every method starts from that mesh (node positions put
+back in between) and the result is measured.
+
+  python3 benchmarks/smoothing_compare.py [--build build] [--size 0.02] [MODEL ...]
+
+Methods: gmsh.model.mesh.optimize("QuadflowWinslow"), optimize("Laplace2D") with 1 and 10
+iterations (what Mesh.Smoothing does), and optimize("QuadQuasiStructured") last (it may
+change the topology). Prints, per model and method: min / mean SICN, inverted elements,
+seconds and surface nodes per second.
+"""
+import argparse
+import glob
+import math
+import os
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--size", type=float, default=0.02, help="fraction of the diagonal")
+    ap.add_argument("models", nargs="*")
+    args = ap.parse_args()
+    sys.path.insert(0, os.path.join(args.build, "gmsh-build"))
+    import gmsh
+
+    models = args.models
+    if not models:
+        bench = os.path.join(args.build, "gmsh-4.13.1", "benchmarks")
+        models = [os.path.join(bench, m) for m in
+                  ["step/mambo_s34.step", "step/cube_filet.stp", "brep/cylinder.brep"]]
+        models += sorted(glob.glob(os.path.join(ROOT, "..", "shared", "models", "i*.st*p")))
+
+    def quality():
+        values = []
+        for _, tag in gmsh.model.getEntities(2):
+            types, elements, _ = gmsh.model.mesh.getElements(2, tag)
+            for tags in elements:
+                if len(tags):
+                    values.extend(gmsh.model.mesh.getElementQualities(list(tags), "minSICN"))
+        return min(values), sum(values) / len(values), sum(1 for v in values if v <= 0)
+
+    methods = [("quadflow Winslow", "QuadflowWinslow", 1), ("Laplace2D x1", "Laplace2D", 1),
+               ("Laplace2D x10", "Laplace2D", 10), ("QQS optimizer", "QuadQuasiStructured", 1)]
+    print("| model | surface nodes | method | min SICN | mean SICN | inverted | s | nodes/s |")
+    print("|---|---|---|---|---|---|---|---|")
+    for model in models:
+        name = os.path.basename(model).split(".")[0]
+        gmsh.initialize(readConfigFiles=False)
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.open(model)
+        x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(-1, -1)
+        diag = math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2 + (z1 - z0) ** 2)
+        gmsh.option.setNumber("Mesh.Algorithm", 13)
+        gmsh.option.setNumber("Mesh.QuadflowSmoothing", 0)
+        gmsh.option.setNumber("Mesh.MeshSizeMax", args.size * diag)
+        gmsh.model.mesh.generate(2)
+        saved = []
+        for _, tag in gmsh.model.getEntities(2):
+            tags, coords, params = gmsh.model.mesh.getNodes(2, tag)
+            saved.append((tags, coords, params))
+        nodes = sum(len(t) for t, _, _ in saved)
+        q = quality()
+        print("| %s | %d | input | %.3f | %.3f | %d | - | - |" % (name, nodes, q[0], q[1], q[2]),
+              flush=True)
+        for label, method, niter in methods:
+            for tags, coords, params in saved:
+                for i, t in enumerate(tags):
+                    gmsh.model.mesh.setNode(int(t), list(coords[3 * i:3 * i + 3]),
+                                            list(params[2 * i:2 * i + 2]))
+            t0 = time.time()
+            gmsh.model.mesh.optimize(method, niter=niter)
+            seconds = time.time() - t0
+            q = quality()
+            print("| %s | %d | %s | %.3f | %.3f | %d | %.3f | %.0f |" % (
+                name, nodes, label, q[0], q[1], q[2], seconds, nodes / max(seconds, 1e-9)),
+                flush=True)
+        gmsh.finalize()
+
+
+if __name__ == "__main__":
+    main()
