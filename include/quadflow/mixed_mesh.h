@@ -19,6 +19,9 @@ struct MixedMesh {
   std::vector<std::array<int, 4>> elements;
   /// #N flags: a locked node never moves (nodes on curves and points of the surface)
   std::vector<char> locked;
+  /// #N unit normals of the surface at the nodes (may be empty; either side: the side the
+  /// elements face is taken)
+  std::vector<Eigen::Vector3d> normals;
 };
 
 /// Number of corners of an element: 3 or 4.

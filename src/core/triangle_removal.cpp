@@ -90,6 +90,31 @@ namespace {
     explicit Remover(MixedMesh &mesh) : mesh_(mesh), elements_(mesh.elements)
     {
       for(std::size_t i = 0; i < elements_.size(); i++) edges_.add(elements_[i], (int)i);
+      // the surface's normals, turned to the side the elements face
+      if(mesh_.normals.size() == mesh_.points.size()) {
+        normals_ = mesh_.normals;
+        double side = 0.;
+        for(const Element &e : elements_) {
+          std::vector<int> ring(e.begin(), e.begin() + corner_count(e));
+          Eigen::Vector3d n = Eigen::Vector3d::Zero();
+          for(int v : ring) n += normals_[v];
+          side += polygon_normal(mesh_.points, ring).dot(n);
+        }
+        if(side < 0.)
+          for(auto &n : normals_) n = -n;
+      }
+    }
+
+    // the normal an element or polygon is measured against: the mean of the surface's
+    // normals at its nodes when known (what the smoother and Gmsh's SICN see: a warped quad
+    // can look fine against its own plane), else the polygon's own
+    Eigen::Vector3d normal_of(const std::vector<int> &polygon) const
+    {
+      if(normals_.empty()) return polygon_normal(mesh_.points, polygon);
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      for(int v : polygon) n += normals_[v];
+      const double len = n.norm();
+      return len > 0. ? Eigen::Vector3d(n / len) : polygon_normal(mesh_.points, polygon);
     }
 
     // checks manifoldness and orientation: every directed edge once
@@ -308,7 +333,7 @@ namespace {
         const Element e = elements_[id];
         const int n = corner_count(e);
         std::vector<int> ring(e.begin(), e.begin() + n);
-        const int k = frozen_corner(e, polygon_normal(mesh_.points, ring), kRepairCorner);
+        const int k = frozen_corner(e, normal_of(ring), kRepairCorner);
         if(k < 0) continue;
         const int b = e[k];
         double best = -2.;
@@ -323,7 +348,7 @@ namespace {
           const int m = (int)polygon.size();
           std::unordered_set<int> distinct(polygon.begin(), polygon.end());
           if(m > 6 || (int)distinct.size() != m) continue;
-          const Eigen::Vector3d normal = polygon_normal(mesh_.points, polygon);
+          const Eigen::Vector3d normal = normal_of(polygon);
           int i = 0;
           while(polygon[i] != b) i++;
           for(int step = 2; step <= m - 2; step++) {
@@ -392,7 +417,7 @@ namespace {
           {{at(-1), at(0), at(1), -1}, {at(1), at(2), at(3), at(-1)}},
           {{at(0), at(1), at(2), -1}, {at(2), at(3), at(4), at(0)}}};
         const int diagonal[2][2] = {{at(-1), at(1)}, {at(0), at(2)}};
-        const Eigen::Vector3d normal = polygon_normal(mesh_.points, polygon);
+        const Eigen::Vector3d normal = normal_of(polygon);
         int best = -1;
         double best_shape = -2.;
         for(int c = 0; c < 2; c++) {
@@ -419,7 +444,7 @@ namespace {
       std::unordered_set<int> distinct(polygon.begin(), polygon.end());
       if(polygon.size() != 4 || distinct.size() != 4) return (int)last;
       const Element quad = {polygon[0], polygon[1], polygon[2], polygon[3]};
-      if(frozen_bad(quad, polygon_normal(mesh_.points, polygon))) return (int)last;
+      if(frozen_bad(quad, normal_of(polygon))) return (int)last;
       result[moving] = quad;
       result[last] = {-1, -1, -1, -1};
       return -1;
@@ -446,6 +471,7 @@ namespace {
     MixedMesh &mesh_;
     std::vector<Element> elements_;
     EdgeMap edges_;
+    std::vector<Eigen::Vector3d> normals_;  // empty when the mesh has none
   };
 
 }  // namespace

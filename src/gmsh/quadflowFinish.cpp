@@ -13,6 +13,7 @@
 #include "MQuadrangle.h"
 #include "MTriangle.h"
 #include "MVertex.h"
+#include "GmshMessage.h"
 #include "OS.h"
 #include "quadflow/surface_smoother.h"
 #include "quadflow/triangle_removal.h"
@@ -130,6 +131,8 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles, bool
     else if(!reparamMeshVertexOnFace(v, gf, p))
       p = gf->parFromPoint(SPoint3(v->x(), v->y(), v->z()));
     mesh.params.emplace_back(p.x(), p.y());
+    const SVector3 n = gf->normal(p);
+    mesh.normals.emplace_back(n.x(), n.y(), n.z());
     // nodes on curves, points and embedded entities stay where they are
     mesh.locked.push_back(!inside);
     return i;
@@ -169,6 +172,13 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles, bool
   report.trianglesBefore = removal.triangles_before;
   report.mergedPairs = removal.merged_pairs;
   report.trianglesLeft = removal.triangles_left;
+  int locked = 0;
+  for(char l : mesh.locked) locked += l;
+  Msg::Debug("Quadflow: surface %d: finish on %zu nodes (%d on curves or points), "
+             "%d triangles: %d pairs merged, %d left, %d corners split, %zu nodes removed",
+             gf->tag(), mesh.points.size(), locked, removal.triangles_before,
+             removal.merged_pairs, removal.triangles_left, removal.corners_repaired,
+             removal.nodes_removed.size());
 
   if(smooth) {
     quadflow::SurfaceGeometry surface;

@@ -90,9 +90,17 @@ def sweep_one(rel, work, timeout, threads):
         row["outcome"] = "error"
         row["detail"] = "no mesh written"
         return row
+    row["outcome"] = "written"
+    row["msh"] = msh
+    return row
+
+
+def measure(row):
+    """Reads a written mesh back (in the main thread: gmsh.initialize installs a signal
+    handler) and classifies it."""
     qftest.gmsh.initialize(readConfigFiles=False)
     qftest.gmsh.option.setNumber("General.Terminal", 0)
-    qftest.gmsh.open(msh)
+    qftest.gmsh.open(row.pop("msh"))
     stats = qftest.surface_stats()
     qftest.gmsh.finalize()
     quads = sum(s["quads"] for s in stats)
@@ -106,7 +114,6 @@ def sweep_one(rel, work, timeout, threads):
         row["detail"] = ("unmeshed surfaces %s" % empty[:5]) if empty else "inverted element"
     else:
         row["outcome"] = "meshed"
-    return row
 
 
 def main():
@@ -127,6 +134,9 @@ def main():
 
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         rows = list(pool.map(lambda f: sweep_one(f, work, args.timeout, args.threads), files))
+    for r in rows:
+        if r["outcome"] == "written":
+            measure(r)
 
     print("| file | outcome | s | quads | triangles | min SICN | detail |")
     print("|---|---|---|---|---|---|---|")
