@@ -214,7 +214,9 @@ namespace {
           origin + flat[i].x() * e1 + flat[i].y() * e2 + height[i] * m;
         Eigen::Vector3d closest;
         Eigen::Vector2d uv;
-        if(!surface_.project(target, mesh_.params[v], closest, uv)) continue;
+        if(!target.allFinite() || !surface_.project(target, mesh_.params[v], closest, uv) ||
+           !closest.allFinite() || !uv.allFinite())
+          continue;
         changed.push_back(v);
         old_points.push_back(mesh_.points[v]);
         old_params.push_back(mesh_.params[v]);
@@ -230,7 +232,7 @@ namespace {
       for(int el : elements) after = std::min(after, quality(el));
       // never worse: the patch's worst element may not get worse, except above the face's
       // own worst before smoothing and a comfortable level
-      const bool keep = after >= before || (after >= 0.5 && after >= floor);
+      const bool keep = std::isfinite(after) && (after >= before || (after >= 0.5 && after >= floor));
       if(!keep) {
         for(std::size_t k = 0; k < changed.size(); k++) {
           mesh_.points[changed[k]] = old_points[k];

@@ -198,6 +198,13 @@ WinslowReport winslow_smooth(std::vector<Eigen::Vector2d> &points,
   energy.scatter(x);
   energy.measure(report.min_det_after, report.energy_after);
   report.untangled = report.min_det_after > 0.;
+  // a diverged minimization leaves the points where they were
+  if(!x.allFinite() || !std::isfinite(report.min_det_after)) {
+    points = original;
+    energy.measure(report.min_det_after, report.energy_after);
+    report.untangled = report.min_det_after > 0.;
+    return report;
+  }
   // never leave a valid input folded
   if(report.min_det_before > 0. && !report.untangled) {
     points = original;

@@ -4,6 +4,7 @@
 #include "quadflowGmsh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -146,16 +147,19 @@ namespace {
     for(std::size_t i = 0; i < gf->getNumMeshElements(); i++) {
       MElement *e = gf->getMeshElement(i);
       double s = e->minSICNShapeMeasure();
+      // a degenerate element's SICN can be NaN (0/0), which no comparison would catch
+      if(!std::isfinite(s)) s = -1.;
       if(e->getNumVertices() == 4) {
         // Gmsh measures a quad against the normal of its first three nodes, so a folded
         // quad can pass in one node order and be inverted in the other: require both
         double corner = quadCornerSine(e);
         e->reverse();
-        s = std::min(s, e->minSICNShapeMeasure());
+        const double reversed = e->minSICNShapeMeasure();
+        s = std::min(s, std::isfinite(reversed) ? reversed : -1.);
         corner = std::min(corner, quadCornerSine(e));
         e->reverse();
         // where that measure is unreliable, count the quad as degenerate
-        if(corner < 1e-6) s = std::min(s, corner);
+        if(!(corner >= 1e-6)) s = std::min(s, std::isfinite(corner) ? corner : -1.);
       }
       q.minSICN = std::min(q.minSICN, s);
       q.sumSICN += s;

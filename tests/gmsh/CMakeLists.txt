@@ -44,6 +44,11 @@ endforeach()
 quadflow_gmsh_test("all quad" test_all_quad.py
   brep/cylinder.brep step/cube_filet.stp statreport/Torus_1.brep step/mambo_s34.step)
 quadflow_gmsh_test("winslow smoothing" test_smoothing.py step/mambo_s34.step)
+# every CAD file of the Gmsh benchmarks, each in its own gmsh process with a time limit,
+# against the outcomes recorded in sweep_expected.csv (two files at a time)
+quadflow_gmsh_test("sweep of the benchmark CAD files" test_sweep.py --timeout 300)
+set_tests_properties("gmsh: sweep of the benchmark CAD files" PROPERTIES TIMEOUT 3600
+  PROCESSORS 2)
 quadflow_gmsh_test("python api" test_python_api.py)
 quadflow_gmsh_test("geo per surface" test_geo_per_surface.py)
 quadflow_gmsh_test("registration" test_registration.py)
