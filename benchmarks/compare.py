@@ -3,12 +3,19 @@
 by side, each run in its own process with a time limit, and prints a Markdown table.
 
   python3 benchmarks/compare.py [--build build] [--size 0.02] [--timeout 600]
-                                [--csv out.csv] [MODEL ...]
+                                [--out build/benchmark] [--methods quadflow,QQS] [MODEL ...]
 
 Default models: the STEP/BREP files of the Gmsh source's benchmarks/ folder used by the tests,
 plus ../shared/models when it exists. The target size is a fraction of the bounding-box
 diagonal (Mesh.MeshSizeMax). Quasi-structured quad (11) and Frontal + Blossom + subdivision end
 with a midpoint subdivision that halves the size, so they get twice the size.
+
+Writes into --out: benchmark.csv and benchmark.md (a row per model and method: surfaces,
+quads, triangles, invalid elements, min / mean / 5th-percentile SICN, interior irregular
+vertices (valence 3, 5, other), parity flips, faces by method, stage times, total time, peak
+memory), the summary (medians per method, ratios quadflow / other, the models where quadflow
+loses, failures per method) and three plots: sicn_histograms.png, time_per_model.png,
+time_vs_quads.png (log-log).
 """
 import argparse
 import csv
@@ -18,6 +25,7 @@ import re
 import subprocess
 import sys
 import time
+from collections import Counter
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -44,38 +52,141 @@ def diagonal(gmsh, path):
 
 
 def measure(gmsh, msh):
+    """Counts and qualities of a written mesh; names as QQS's statistics where they apply."""
     gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.open(msh)
     quads = tris = invalid = empty = 0
     sicn = []
+    valence = Counter()
+    interior = set()
     for _, tag in gmsh.model.getEntities(2):
-        types, elements, _ = gmsh.model.mesh.getElements(2, tag)
+        node_tags, _, _ = gmsh.model.mesh.getNodes(2, tag)
+        interior.update(int(t) for t in node_tags)
+        types, elements, nodes = gmsh.model.mesh.getElements(2, tag)
         if sum(len(e) for e in elements) == 0:
             empty += 1
-        for t, tags in zip(types, elements):
+        for t, tags, en in zip(types, elements, nodes):
             if t == 3:
                 quads += len(tags)
             elif t == 2:
                 tris += len(tags)
+            for v in en:
+                valence[int(v)] += 1
             if len(tags):
                 q = gmsh.model.mesh.getElementQualities(list(tags), "minSICN")
                 sicn.extend(q)
                 invalid += sum(1 for v in q if v <= 0)
     gmsh.finalize()
     sicn.sort()
+    val = Counter(valence[v] for v in interior)
     return {"quads": quads, "triangles": tris, "invalid": invalid, "unmeshed": empty,
             "sicn_min": sicn[0] if sicn else float("nan"),
             "sicn_avg": sum(sicn) / len(sicn) if sicn else float("nan"),
-            "sicn_p5": sicn[len(sicn) // 20] if sicn else float("nan")}
+            "sicn_p5": sicn[len(sicn) // 20] if sicn else float("nan"),
+            "n_irregular": sum(n for k, n in val.items() if k != 4),
+            "n_val3": val.get(3, 0), "n_val5": val.get(5, 0),
+            "n_val_other": sum(n for k, n in val.items() if k not in (3, 4, 5))}, sicn
+
+
+def quadflow_log(log):
+    """What quadflow's summary lines say: faces by method, stage times, parity flips."""
+    row = {}
+    flips = re.findall(r"Quadflow: parity.*?(\d+) curves flipped", log)
+    row["parity_flips"] = int(flips[-1]) if flips else ""
+    faces = re.findall(r"Quadflow: \d+ surfaces? \((.*?)\), \d+ quads", log)
+    row["faces_by_method"] = faces[-1] if faces else ""
+    t = re.findall(r"Quadflow: time: guiding field ([\d.e+-]+) s, parity ([\d.e+-]+) s, "
+                   r"surfaces ([\d.e+-]+) s, post-pass ([\d.e+-]+) s", log)
+    if t:
+        row.update(dict(zip(["t_guiding_field", "t_parity", "t_surfaces", "t_post"],
+                            [float(x) for x in t[-1]])))
+    fin = re.findall(r"Quadflow: finish: .*\(([\d.e+-]+) s\)", log)
+    if fin:
+        row["t_finish"] = float(fin[-1])
+    return row
+
+
+def run_timed(cmd, timeout):
+    """Runs cmd under /usr/bin/time; returns (status, log, peak memory in MB)."""
+    full = ["/usr/bin/time", "-f", "QUADFLOW_BENCH_MAXRSS %M"] + cmd
+    try:
+        p = subprocess.run(full, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                           errors="replace", timeout=timeout, stdin=subprocess.DEVNULL)
+    except subprocess.TimeoutExpired:
+        return "timeout", "", ""
+    rss = re.findall(r"QUADFLOW_BENCH_MAXRSS (\d+)", p.stdout)
+    status = "ok" if p.returncode == 0 else "exit %d" % p.returncode
+    if re.search(r"Command terminated by signal (\d+)", p.stdout):
+        status = "crash (signal %s)" % re.findall(r"terminated by signal (\d+)", p.stdout)[0]
+    return status, p.stdout, "%.0f" % (int(rss[-1]) / 1024.) if rss else ""
+
+
+def plots(rows, sicn, out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    methods = [m for m, _, _ in METHODS if any(r["method"] == m for r in rows)]
+    fig, axes = plt.subplots(1, len(methods), figsize=(4 * len(methods), 3.2), sharey=True)
+    if len(methods) == 1:
+        axes = [axes]
+    for ax, m in zip(axes, methods):
+        values = [v for v in sicn.get(m, []) if v == v]
+        ax.hist([max(v, -0.2) for v in values], bins=60, range=(-0.2, 1.0), color="#4477aa")
+        ax.set_yscale("log")
+        ax.set_title(m, fontsize=9)
+        ax.set_xlabel("SICN (all elements, all models)")
+    axes[0].set_ylabel("elements")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "sicn_histograms.png"), dpi=110)
+    plt.close(fig)
+
+    models = sorted({r["model"] for r in rows})
+    fig, ax = plt.subplots(figsize=(max(8, 0.45 * len(models)), 4))
+    width = 0.8 / len(methods)
+    for k, m in enumerate(methods):
+        ys = []
+        for name in models:
+            r = [x for x in rows if x["model"] == name and x["method"] == m]
+            ys.append(r[0]["seconds"] if r else 0)
+        ax.bar([i + k * width for i in range(len(models))], ys, width, label=m)
+    ax.set_xticks([i + 0.4 - width / 2 for i in range(len(models))])
+    ax.set_xticklabels(models, rotation=70, fontsize=7)
+    ax.set_yscale("log")
+    ax.set_ylabel("wall time (s)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "time_per_model.png"), dpi=110)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for m in methods:
+        pts = [(r["quads"], r["seconds"]) for r in rows
+               if r["method"] == m and r.get("quads")]
+        if pts:
+            ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=14, label=m)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("quads")
+    ax.set_ylabel("wall time (s)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "time_vs_quads.png"), dpi=110)
+    plt.close(fig)
+
+
+def median(values):
+    values = sorted(v for v in values if v == v)
+    return values[len(values) // 2] if values else float("nan")
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--size", type=float, default=0.02, help="fraction of the diagonal")
-    ap.add_argument("--timeout", type=float, default=600)
-    ap.add_argument("--csv", default=os.path.join(ROOT, "build", "benchmark.csv"))
+    ap.add_argument("--timeout", type=float, default=600, help="seconds per run")
+    ap.add_argument("--out", default=os.path.join(ROOT, "build", "benchmark"),
+                    help="folder for the CSV, the Markdown tables and the plots")
     ap.add_argument("--methods", default="",
                     help="comma-separated prefixes of the method names to run (default: all)")
     ap.add_argument("models", nargs="*")
@@ -91,17 +202,17 @@ def main():
                   ["step/mambo_s34.step", "step/periodic_u_cst.step", "step/cube_filet.stp",
                    "step/part.step", "brep/cylinder.brep", "brep/test_11551.brep"]]
         models += sorted(glob.glob(os.path.join(ROOT, "..", "shared", "models", "*.st*p")))
-    work = os.path.join(args.build, "benchmark-meshes")
+    os.makedirs(args.out, exist_ok=True)
+    work = os.path.join(args.out, "meshes")
     os.makedirs(work, exist_ok=True)
+    methods = [m for m in METHODS if not args.methods or any(
+        m[0].lower().startswith(x.strip().lower()) for x in args.methods.split(","))]
 
-    rows = []
+    rows, sicn = [], {}
     for k, model in enumerate(models):
         name = os.path.basename(model).split(".")[0]
         diag, nsurf = diagonal(gmsh, model)
-        for method, margs, mult in METHODS:
-            if args.methods and not any(method.lower().startswith(m.strip().lower())
-                                        for m in args.methods.split(",")):
-                continue
+        for method, margs, mult in methods:
             out = os.path.join(work, "%s-%s.msh" % (name, re.sub(r"\W+", "_", method)))
             if os.path.exists(out):
                 os.remove(out)
@@ -109,74 +220,110 @@ def main():
             cmd = [gmsh_exe, model, "-2", "-setnumber", "Mesh.MeshSizeMax", str(size),
                    "-o", out] + margs
             t0 = time.time()
-            try:
-                p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                   text=True, errors="replace", timeout=args.timeout, stdin=subprocess.DEVNULL)
-                status = "ok" if p.returncode == 0 else "exit %d" % p.returncode
-                log = p.stdout
-            except subprocess.TimeoutExpired:
-                status, log = "timeout", ""
+            status, log, peak = run_timed(cmd, args.timeout)
             seconds = time.time() - t0
             row = {"model": name, "surfaces": nsurf, "method": method, "status": status,
-                   "seconds": seconds}
-            flips = re.findall(r"Quadflow: parity.*?(\d+) curves flipped", log)
-            row["parity_flips"] = int(flips[-1]) if flips else ""
+                   "seconds": seconds, "peak_mb": peak}
+            if method == "quadflow":
+                row.update(quadflow_log(log))
             if os.path.exists(out):
-                row.update(measure(gmsh, out))
+                stats, values = measure(gmsh, out)
+                row.update(stats)
+                sicn.setdefault(method, []).extend(values)
             rows.append(row)
             print("[%d/%d] %-24s %-32s %-8s %6.1fs quads %s tris %s invalid %s min SICN %s"
                   % (k + 1, len(models), name, method, status, seconds, row.get("quads"),
                      row.get("triangles"), row.get("invalid"),
                      "%.3f" % row["sicn_min"] if "sicn_min" in row else "-"), flush=True)
 
-    keys = ["model", "surfaces", "method", "status", "seconds", "quads", "triangles", "invalid",
-            "unmeshed", "sicn_min", "sicn_avg", "sicn_p5", "parity_flips"]
-    with open(args.csv, "w", newline="") as f:
+    keys = ["model", "surfaces", "method", "status", "seconds", "peak_mb", "quads",
+            "triangles", "invalid", "unmeshed", "sicn_min", "sicn_avg", "sicn_p5",
+            "n_irregular", "n_val3", "n_val5", "n_val_other", "parity_flips",
+            "faces_by_method", "t_guiding_field", "t_parity", "t_surfaces", "t_finish",
+            "t_post"]
+    with open(os.path.join(args.out, "benchmark.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
-    print()
-    print("| model | method | status | time (s) | quads | triangles | invalid | min SICN "
-          "| mean SICN | flips |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+
+    md = []
+    md.append("| model | method | status | time (s) | peak MB | quads | triangles | invalid "
+              "| SICN min | SICN avg | SICN 5% | irregular (3 / 5 / other) | flips | stages (s) |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        f = lambda k, fmt="%s": (fmt % r[k]) if k in r and r[k] != "" else "-"
-        print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            r["model"], r["method"], r["status"], f("seconds", "%.1f"), f("quads"),
-            f("triangles"), f("invalid"), f("sicn_min", "%.3f"), f("sicn_avg", "%.3f"),
-            f("parity_flips")))
-    # per method: failures, models with triangles or inverted elements, medians
-    print()
-    print("| method | models | failed | with triangles | with inverted elements "
-          "| median min SICN | median mean SICN | median time (s) |")
-    print("|---|---|---|---|---|---|---|---|")
-    for method, _, _ in METHODS:
+        f = lambda k, fmt="%s": (fmt % r[k]) if r.get(k, "") != "" else "-"
+        stages = "-"
+        if "t_surfaces" in r:
+            stages = "field %.2f, parity %.2f, surfaces %.2f (finish %.2f)" % (
+                r["t_guiding_field"], r["t_parity"], r["t_surfaces"], r.get("t_finish", 0.))
+        irr = "-" if "n_irregular" not in r else "%d (%d / %d / %d)" % (
+            r["n_irregular"], r["n_val3"], r["n_val5"], r["n_val_other"])
+        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["model"], r["method"], r["status"], f("seconds", "%.1f"), f("peak_mb"),
+            f("quads"), f("triangles"), f("invalid"), f("sicn_min", "%.3f"),
+            f("sicn_avg", "%.3f"), f("sicn_p5", "%.3f"), irr, f("parity_flips"), stages))
+
+    summary = ["| method | models | failed | with unmeshed surfaces | with triangles "
+               "| with inverted elements | median min SICN | median mean SICN "
+               "| median irregular vertices | median time (s) | median peak MB |",
+               "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for method, _, _ in methods:
         rs = [r for r in rows if r["method"] == method]
-        failed = sum(1 for r in rs if r["status"] != "ok" or r.get("unmeshed", 0))
-        with_tris = sum(1 for r in rs if r.get("triangles", 0) > 0)
-        inverted = sum(1 for r in rs if r.get("invalid", 0) > 0)
-        med = lambda v: sorted(v)[len(v) // 2] if v else float("nan")
-        print("| %s | %d | %d | %d | %d | %.3f | %.3f | %.2f |" % (
-            method, len(rs), failed, with_tris, inverted,
-            med([r["sicn_min"] for r in rs if "sicn_min" in r]),
-            med([r["sicn_avg"] for r in rs if "sicn_avg" in r]),
-            med([r["seconds"] for r in rs])))
-    # time ratios quadflow / other, per model
-    print()
-    for method, _, _ in METHODS[1:]:
-        ratios = []
-        for r in rows:
-            if r["method"] != "quadflow" or r["status"] != "ok":
+        summary.append("| %s | %d | %d | %d | %d | %d | %.3f | %.3f | %s | %.2f | %s |" % (
+            method, len(rs), sum(1 for r in rs if r["status"] != "ok"),
+            sum(1 for r in rs if r.get("unmeshed", 0)),
+            sum(1 for r in rs if r.get("triangles", 0) > 0),
+            sum(1 for r in rs if r.get("invalid", 0) > 0),
+            median([r["sicn_min"] for r in rs if "sicn_min" in r]),
+            median([r["sicn_avg"] for r in rs if "sicn_avg" in r]),
+            "%.0f" % median([r["n_irregular"] for r in rs if "n_irregular" in r]),
+            median([r["seconds"] for r in rs]),
+            "%.0f" % median([float(r["peak_mb"]) for r in rs if r["peak_mb"]])))
+    summary.append("")
+    failures = [("%s: %s %s" % (r["method"], r["model"], r["status"])) for r in rows
+                if r["status"] != "ok" or r.get("unmeshed", 0)]
+    summary.append("Failures (crash, timeout, non-zero exit, unmeshed surfaces): " +
+                   ("; ".join(failures) if failures else "none"))
+    summary.append("")
+    by = {(r["model"], r["method"]): r for r in rows}
+    for method, _, _ in methods:
+        if method == "quadflow":
+            continue
+        t, q, loses = [], [], []
+        for name in sorted({r["model"] for r in rows}):
+            a, b = by.get((name, "quadflow")), by.get((name, method))
+            if not a or not b or a["status"] != "ok" or b["status"] != "ok":
                 continue
-            o = [x for x in rows if x["model"] == r["model"] and x["method"] == method
-                 and x["status"] == "ok"]
-            if o:
-                ratios.append(r["seconds"] / o[0]["seconds"])
-        if ratios:
-            ratios.sort()
-            print("time quadflow / %s: median %.2f over %d models" %
-                  (method, ratios[len(ratios) // 2], len(ratios)))
-    print("wrote " + args.csv)
+            t.append(a["seconds"] / b["seconds"])
+            if "sicn_min" in a and "sicn_min" in b:
+                if b["sicn_min"] > 0 and a["sicn_min"] > 0:
+                    q.append(a["sicn_min"] / b["sicn_min"])
+                worse = a["sicn_min"] < b["sicn_min"] and not b.get("invalid")
+                slower = a["seconds"] > b["seconds"]
+                if worse or slower:
+                    loses.append("%s (%s)" % (name, ", ".join(
+                        x for x, c in (("min SICN %.3f < %.3f" % (a["sicn_min"], b["sicn_min"]),
+                                        worse), ("%.1f s > %.1f s" % (a["seconds"],
+                                        b["seconds"]), slower)) if c)))
+        if t:
+            summary.append("quadflow / %s: time ratio median %.2f over %d models, min SICN "
+                           "ratio median %.2f; quadflow loses on %d: %s" % (
+                               method, median(t), len(t), median(q), len(loses),
+                               "; ".join(loses) if loses else "none"))
+            summary.append("")
+    text = "\n".join(md) + "\n\n" + "\n".join(summary) + "\n"
+    with open(os.path.join(args.out, "benchmark.md"), "w") as f:
+        f.write("Target size %g of the diagonal (x2 for QQS and subdivision), timeout %g s, "
+                "%s\n\n" % (args.size, args.timeout, time.strftime("%Y-%m-%d")))
+        f.write(text)
+    print()
+    print(text)
+    try:
+        plots(rows, sicn, args.out)
+        print("wrote the plots into " + args.out)
+    except ImportError:
+        print("no plots: matplotlib is missing (Debian: python3-matplotlib)")
+    print("wrote %s/benchmark.csv and benchmark.md" % args.out)
 
 
 if __name__ == "__main__":

@@ -19,7 +19,7 @@ packages=(
   # quadflow's core
   catch2 liblbfgspp-dev libboost-graph-dev liblemon-dev
   # tests: Python API, GUI under a virtual X server, screenshots
-  python3 xvfb xauth x11-apps xdotool imagemagick libgl1-mesa-dri
+  python3 python3-matplotlib time xvfb xauth x11-apps xdotool imagemagick libgl1-mesa-dri
 )
 
 missing=()
