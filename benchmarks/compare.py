@@ -5,8 +5,9 @@ by side, each run in its own process with a time limit, and prints a Markdown ta
   python3 benchmarks/compare.py [--build build] [--size 0.02] [--timeout 600]
                                 [--out build/benchmark] [--methods quadflow,QQS] [MODEL ...]
 
-Default models: the STEP/BREP files of the Gmsh source's benchmarks/ folder used by the tests,
-plus ../shared/models when it exists. The target size is a fraction of the bounding-box
+Default models: every CAD file (STEP, BREP, IGES; the .gz ones decompressed) of the Gmsh
+source's benchmarks/ folder, plus ../shared/models when it exists. --quick: the 6 benchmark
+models the tests use plus ../shared/models (28 models). The target size is a fraction of the bounding-box
 diagonal (Mesh.MeshSizeMax). Quasi-structured quad (11) and Frontal + Blossom + subdivision end
 with a midpoint subdivision that halves the size, so they get twice the size.
 
@@ -20,6 +21,8 @@ time_vs_quads.png (log-log).
 import argparse
 import csv
 import glob
+import gzip
+import shutil
 import os
 import re
 import subprocess
@@ -84,6 +87,7 @@ def measure(gmsh, msh):
             "sicn_min": sicn[0] if sicn else float("nan"),
             "sicn_avg": sum(sicn) / len(sicn) if sicn else float("nan"),
             "sicn_p5": sicn[len(sicn) // 20] if sicn else float("nan"),
+            "sicn_med": sicn[len(sicn) // 2] if sicn else float("nan"),
             "n_irregular": sum(n for k, n in val.items() if k != 4),
             "n_val3": val.get(3, 0), "n_val5": val.get(5, 0),
             "n_val_other": sum(n for k, n in val.items() if k not in (3, 4, 5))}, sicn
@@ -189,20 +193,36 @@ def main():
                     help="folder for the CSV, the Markdown tables and the plots")
     ap.add_argument("--methods", default="",
                     help="comma-separated prefixes of the method names to run (default: all)")
+    ap.add_argument("--quick", action="store_true",
+                    help="6 models of the Gmsh benchmarks and ../shared/models only")
     ap.add_argument("models", nargs="*")
     args = ap.parse_args()
     gmsh_exe = os.path.join(args.build, "gmsh-build", "gmsh")
     sys.path.insert(0, os.path.join(args.build, "gmsh-build"))
     import gmsh
 
+    os.makedirs(args.out, exist_ok=True)
     models = args.models
     if not models:
         bench = os.path.join(args.build, "gmsh-4.13.1", "benchmarks")
-        models = [os.path.join(bench, m) for m in
-                  ["step/mambo_s34.step", "step/periodic_u_cst.step", "step/cube_filet.stp",
-                   "step/part.step", "brep/cylinder.brep", "brep/test_11551.brep"]]
+        if args.quick:
+            models = [os.path.join(bench, m) for m in
+                      ["step/mambo_s34.step", "step/periodic_u_cst.step",
+                       "step/cube_filet.stp", "step/part.step", "brep/cylinder.brep",
+                       "brep/test_11551.brep"]]
+        else:
+            models = sorted(p for p in glob.glob(os.path.join(bench, "**", "*"), recursive=True)
+                            if re.search(r"\.(step|stp|brep|iges|igs)(\.gz)?$", p, re.I))
         models += sorted(glob.glob(os.path.join(ROOT, "..", "shared", "models", "*.st*p")))
-    os.makedirs(args.out, exist_ok=True)
+    # Gmsh does not read compressed CAD files: a decompressed copy, as a user would make
+    unpacked = os.path.join(args.out, "models")
+    for i, model in enumerate(models):
+        if model.endswith(".gz"):
+            os.makedirs(unpacked, exist_ok=True)
+            copy = os.path.join(unpacked, os.path.basename(model)[:-3])
+            with gzip.open(model, "rb") as src, open(copy, "wb") as dst:
+                shutil.copyfileobj(src, dst)
+            models[i] = copy
     work = os.path.join(args.out, "meshes")
     os.makedirs(work, exist_ok=True)
     methods = [m for m in METHODS if not args.methods or any(
@@ -241,10 +261,16 @@ def main():
             "n_irregular", "n_val3", "n_val5", "n_val_other", "parity_flips",
             "faces_by_method", "t_guiding_field", "t_parity", "t_surfaces", "t_finish",
             "t_post"]
+    # QQS's statistics names where they apply
+    names = {"quads": "n_quads", "triangles": "n_triangles", "invalid": "n_invalid",
+             "sicn_min": "SICN_min", "sicn_avg": "SICN_avg", "sicn_med": "SICN_med",
+             "sicn_p5": "SICN_p5"}
+    keys.insert(keys.index("sicn_p5"), "sicn_med")
     with open(os.path.join(args.out, "benchmark.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
+        w = csv.writer(f)
+        w.writerow([names.get(k, k) for k in keys])
+        for r in rows:
+            w.writerow([r.get(k, "") for k in keys])
 
     md = []
     md.append("| model | method | status | time (s) | peak MB | quads | triangles | invalid "
