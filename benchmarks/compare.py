@@ -244,6 +244,11 @@ def main():
             seconds = time.time() - t0
             row = {"model": name, "surfaces": nsurf, "method": method, "status": status,
                    "seconds": seconds, "peak_mb": peak}
+            # Gmsh's own stage times, for every method
+            for stage in ("1D", "2D"):
+                wall = re.findall(r"Done meshing %s \(Wall ([\d.e+-]+)s" % stage, log)
+                if wall:
+                    row["t_mesh_" + stage] = float(wall[-1])
             if method == "quadflow":
                 row.update(quadflow_log(log))
             if os.path.exists(out):
@@ -259,7 +264,7 @@ def main():
     keys = ["model", "surfaces", "method", "status", "seconds", "peak_mb", "quads",
             "triangles", "invalid", "unmeshed", "sicn_min", "sicn_avg", "sicn_p5",
             "n_irregular", "n_val3", "n_val5", "n_val_other", "parity_flips",
-            "faces_by_method", "t_guiding_field", "t_parity", "t_surfaces", "t_finish",
+            "faces_by_method", "t_mesh_1D", "t_mesh_2D", "t_guiding_field", "t_parity", "t_surfaces", "t_finish",
             "t_post"]
     # QQS's statistics names where they apply
     names = {"quads": "n_quads", "triangles": "n_triangles", "invalid": "n_invalid",
@@ -279,8 +284,10 @@ def main():
     for r in rows:
         f = lambda k, fmt="%s": (fmt % r[k]) if r.get(k, "") != "" else "-"
         stages = "-"
+        if "t_mesh_2D" in r:
+            stages = "1D %.2f, 2D %.2f" % (r.get("t_mesh_1D", 0.), r["t_mesh_2D"])
         if "t_surfaces" in r:
-            stages = "field %.2f, parity %.2f, surfaces %.2f (finish %.2f)" % (
+            stages += "; field %.2f, parity %.2f, surfaces %.2f (finish %.2f)" % (
                 r["t_guiding_field"], r["t_parity"], r["t_surfaces"], r.get("t_finish", 0.))
         irr = "-" if "n_irregular" not in r else "%d (%d / %d / %d)" % (
             r["n_irregular"], r["n_val3"], r["n_val5"], r["n_val_other"])
