@@ -74,11 +74,15 @@ namespace {
     int repairs = 0;
     double surfacesStart = 0.;
     std::map<int, quadflow::SurfaceMeshReport> reports; // by surface tag, the last meshing
+    std::map<int, int> refineRequests; // by surface tag: curve refinements granted
     Finished finished;
   };
 
   // parity repairs during one Mesh2D, at most (each may send surfaces to be meshed again)
   const int kMaxParityRepairs = 3;
+  // requests of Gmsh's periodic mesher to split every bounding curve of a surface, granted
+  // at most (each doubles the curves' segments)
+  const int kMaxRefineRequests = 2;
 
   Run &currentRun()
   {
@@ -354,6 +358,7 @@ void quadflowBeforeMesh2D(GModel *m)
   if(!quadflowIsActive(m)) return;
   Run &run = currentRun();
   run.reports.clear();
+  run.refineRequests.clear();
   run.finished = Finished();
   const double parityStart = TimeOfDay();
 
@@ -444,8 +449,23 @@ void quadflowMeshGFace(GFace *gf, bool print)
     // Gmsh's periodic mesher asks for every bounding curve to be split and the surface meshed
     // again when it fails: Mesh2D then doubles those curves up to Mesh.MaxRetries times (a
     // cone's apex face failed each time, 96 -> 98304 segments). A failure of this method.
+    // The last method may have its request granted twice per surface (the surface is then
+    // meshed again with its curves split), so that a surface every method fails on still
+    // ends meshed: a cone's lateral face was left empty without it.
     bool refineRequest = false;
     if(gf->meshStatistics.status == GFace::PENDING && gf->meshStatistics.refineAllEdges) {
+      int granted = 0;
+      {
+        std::lock_guard<std::mutex> guard(run.lock);
+        granted = run.refineRequests[gf->tag()];
+        if(last && granted < kMaxRefineRequests) run.refineRequests[gf->tag()]++;
+      }
+      if(last && granted < kMaxRefineRequests) {
+        Msg::Warning("Quadflow: surface %d: every method failed, its bounding curves are "
+                     "split and it is meshed again (%d of %d)",
+                     gf->tag(), granted + 1, kMaxRefineRequests);
+        return;
+      }
       gf->meshStatistics.refineAllEdges = false;
       gf->meshStatistics.status = GFace::FAILED;
       refineRequest = true;
