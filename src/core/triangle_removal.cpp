@@ -52,7 +52,6 @@ namespace {
     {
       return directed_.count(key(a, b)) || directed_.count(key(b, a));
     }
-    bool has_directed(int a, int b) const { return directed_.count(key(a, b)) > 0; }
 
   private:
     std::unordered_map<std::uint64_t, int> directed_;

@@ -20,7 +20,6 @@ namespace {
   struct Triangle {
     int a, b, c;
     Eigen::Matrix2d inverse;  // (X_b - X_a, X_c - X_a)^-1
-    double inverse_det;
   };
 
   // the four corner triangles of a quad, or the triangle itself, with ideal shapes
@@ -35,13 +34,12 @@ namespace {
     Eigen::Matrix2d ideal;
     if(n == 3) {
       ideal << size, 0.5 * size, 0., 0.5 * std::sqrt(3.) * size;
-      out.push_back({e[0], e[1], e[2], ideal.inverse(), 1. / ideal.determinant()});
+      out.push_back({e[0], e[1], e[2], ideal.inverse()});
       return;
     }
     ideal << size, 0., 0., size;
     for(int k = 0; k < 4; k++)
-      out.push_back({e[k], e[(k + 1) % 4], e[(k + 3) % 4], ideal.inverse(),
-                     1. / ideal.determinant()});
+      out.push_back({e[k], e[(k + 1) % 4], e[(k + 3) % 4], ideal.inverse()});
   }
 
   class Energy {
@@ -61,16 +59,22 @@ namespace {
         if(free_[i] >= 0) points_[i] = Eigen::Vector2d(x[2 * free_[i]], x[2 * free_[i] + 1]);
     }
 
+    // J of a triangle at the current points: its edge matrix times the ideal one's inverse
+    Eigen::Matrix2d jacobian(const Triangle &t) const
+    {
+      Eigen::Matrix2d d;
+      d.col(0) = points_[t.b] - points_[t.a];
+      d.col(1) = points_[t.c] - points_[t.a];
+      return d * t.inverse;
+    }
+
     double operator()(const Eigen::VectorXd &x, Eigen::VectorXd &grad)
     {
       scatter(x);
       grad.setZero(x.size());
       double e = 0.;
       for(const Triangle &t : triangles_) {
-        Eigen::Matrix2d d;
-        d.col(0) = points_[t.b] - points_[t.a];
-        d.col(1) = points_[t.c] - points_[t.a];
-        const Eigen::Matrix2d j = d * t.inverse;
+        const Eigen::Matrix2d j = jacobian(t);
         const double det = j.determinant();
         const double c = chi(det, eps), cp = chi_prime(det, eps);
         const double s = j.squaredNorm();
@@ -95,10 +99,7 @@ namespace {
       min_det = std::numeric_limits<double>::infinity();
       energy = 0.;
       for(const Triangle &t : triangles_) {
-        Eigen::Matrix2d d;
-        d.col(0) = points_[t.b] - points_[t.a];
-        d.col(1) = points_[t.c] - points_[t.a];
-        const Eigen::Matrix2d j = d * t.inverse;
+        const Eigen::Matrix2d j = jacobian(t);
         const double det = j.determinant();
         min_det = std::min(min_det, det);
         energy += det > 0. ? (j.squaredNorm() + lambda_ * (det * det + 1.)) / det

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <string>
@@ -276,13 +275,14 @@ namespace {
     const bool keep = valid && (after.triangles < q.triangles || after.minSICN >= q.minSICN ||
                                 q.minSICN <= minQuality);
     if(!keep) {
+      // the undo restores the measured mesh exactly: its quality is q
       quadflowUndoFinish(gf, undo);
       done.undone++;
       Msg::Debug("Quadflow: surface %d: finish undone (SICN %g -> %g, %d -> %d "
                  "triangles, smoother's measure %g -> %g, %d patches, %d undone)",
                  gf->tag(), q.minSICN, after.minSICN, q.triangles, after.triangles,
                  r.minBefore, r.minAfter, r.patches, r.patchesRejected);
-      return measure(gf);
+      return q;
     }
     quadflowKeepFinish(undo);
     done.mergedPairs += r.mergedPairs;
@@ -609,8 +609,8 @@ void quadflowOptimizeMesh(GModel *m)
       // never worse: the minimum may not decrease, nothing may become invalid
       if(after.minSICN < before.minSICN || after.minSICN <= 0. ||
          after.triangles != before.triangles) {
-        quadflowUndoFinish(gf, undo);
-        after = measure(gf);
+        quadflowUndoFinish(gf, undo); // exactly the mesh measured as before
+        after = before;
         kept++;
       }
       else {
