@@ -502,6 +502,10 @@ void quadflowMeshGFace(GFace *gf, bool print)
     if(last && best.held && (!reason.empty() || better(best.quality, q))) {
       best.restore(gf);
       q = best.quality;
+      if(q.minSICN <= minQuality)
+        Msg::Warning("Quadflow: surface %d: every method failed, keeping the mesh of %s, "
+                     "which has an element of SICN %g",
+                     gf->tag(), best.method.c_str(), q.minSICN);
       reason.clear();
       report.method = best.method;
     }
@@ -520,6 +524,11 @@ void quadflowMeshGFace(GFace *gf, bool print)
     }
     Msg::Warning("Quadflow: surface %d: %s %s, falling back to %s", gf->tag(),
                  method.name, reason.c_str(), chain[k + 1].name);
+    // a complete but invalid mesh is still better than none, should every later method
+    // fail to mesh the surface at all (a cone's apex face did): held as a last resort
+    if(gf->meshStatistics.status == GFace::DONE && q.quads + q.triangles > 0 &&
+       (!best.held || better(q, best.quality)))
+      best.take(gf, q, method.name);
   }
   report.seconds = TimeOfDay() - start;
 
