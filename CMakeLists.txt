@@ -21,7 +21,10 @@ include(cmake/QuadflowSources.cmake)
 # The core: plain C++17 (std and Eigen), no Gmsh. Built here for its tests; the Gmsh build
 # compiles the same sources into Gmsh's library.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-add_library(quadflow_core STATIC ${QUADFLOW_CORE_SOURCES})
+include(cmake/EmbedPatterns.cmake)
+quadflow_embed_patterns(${CMAKE_CURRENT_BINARY_DIR}/quadflow_patterns.cpp)
+add_library(quadflow_core STATIC ${QUADFLOW_CORE_SOURCES}
+  ${CMAKE_CURRENT_BINARY_DIR}/quadflow_patterns.cpp)
 target_include_directories(quadflow_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(quadflow_core PUBLIC Eigen3::Eigen)
 target_compile_options(quadflow_core PRIVATE -Wall -Wextra)

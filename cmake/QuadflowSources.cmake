@@ -8,4 +8,8 @@ set(QUADFLOW_CORE_SOURCES
   src/core/triangle_removal.cpp
   src/core/winslow_smoother.cpp
   src/core/surface_smoother.cpp
+  src/core/pattern.cpp
+  src/core/pattern_catalogue.cpp
+  src/core/chord_quantizer.cpp
+  src/core/pattern_mesh.cpp
 )

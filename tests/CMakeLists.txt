@@ -7,10 +7,12 @@ add_executable(test_core
   core/test_gf2_system.cpp
   core/test_mesh_statistics.cpp
   core/test_parity_solver.cpp
+  core/test_patterns.cpp
   core/test_triangle_removal.cpp
   core/test_winslow_smoother.cpp
 )
 target_link_libraries(test_core PRIVATE quadflow_core Catch2::Catch2)
+target_compile_definitions(test_core PRIVATE QUADFLOW_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(test_core TEST_PREFIX "core: ")
 
 if(QUADFLOW_BUILD_GMSH)

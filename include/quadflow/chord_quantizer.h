@@ -1,0 +1,62 @@
+// include/quadflow/chord_quantizer.h: chord subdivisions of a pattern for given side counts
+// (seed, Section 3, equation 1), and the choice of a pattern for a face.
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+#include <vector>
+
+#include "quadflow/pattern_catalogue.h"
+
+namespace quadflow {
+
+enum class ChordStatus {
+  Solved,      ///< s holds strictly positive integers with sum_j w_ij s_j = N_i on every side
+  NoSolution,  ///< no such integers exist (or the sides do not match the pattern's count)
+};
+
+struct ChordSolution {
+  ChordStatus status = ChordStatus::NoSolution;
+  std::vector<int> s;  ///< #c chord subdivisions s_j >= 1
+  double score = 0.;   ///< sum_j (s_j - t_j)^2 / t_j, the deviation from the targets
+};
+
+/// Settings of quantize_chords.
+struct ChordOptions {
+  /// Free chords (those the side equations leave open) are enumerated exhaustively while
+  /// the number of candidates stays below this; beyond, each free chord is searched in a
+  /// window around its target.
+  long max_candidates = 1000000;
+};
+
+/// Among the strictly positive integer solutions of sum_j w_ij s_j = N_i (every side i), the
+/// one closest to the targets t_j, in the sense of the score above. Chords crossing no side
+/// get round(t_j), at least 1.
+/// @param[in] w       #sides by #c integers w_ij >= 0
+/// @param[in] N       #sides segment counts N_i
+/// @param[in] target  #c targets t_j > 0
+ChordSolution quantize_chords(const std::vector<std::vector<int>> &w, const std::vector<int> &N,
+                              const std::vector<double> &target,
+                              const ChordOptions &options = ChordOptions());
+
+/// The targets t_j of a pattern's chords for a face whose sides have N_i segments: the
+/// chord's drawn width times the face's mean number of segments per layout boundary edge.
+std::vector<double> chord_targets(const Pattern &p, const std::vector<int> &N);
+
+/// A pattern chosen for a face.
+struct PatternMatch {
+  int pattern = -1;    ///< index in the catalogue, -1: no pattern fits
+  int rotation = 0;    ///< pattern side i lies on the face's side (i + rotation) mod m
+  std::vector<int> s;  ///< chord subdivisions
+  double score = 0.;   ///< as in ChordSolution
+};
+
+/// The pattern with m corners (m = N.size(), a face without corners passing its whole loop
+/// as one side and m = 0) that has the fewest irregular vertices and, among those, the best
+/// score, over every rotation of the face's sides.
+/// @param[in] catalogue  completed patterns
+/// @param[in] N          the face's sides: segment counts between successive convex corners,
+///                       from its first corner; one entry for a face with 0 or 1 corner
+/// @param[in] corners    the face's number of convex corners (0 or N.size())
+PatternMatch match_pattern(const PatternCatalogue &catalogue, const std::vector<int> &N,
+                           int corners);
+
+}  // namespace quadflow

@@ -1,0 +1,200 @@
+// src/core/pattern.cpp: checks of a quad layout, and its chords.
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "quadflow/pattern.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+#include <utility>
+
+namespace quadflow {
+
+namespace {
+
+  using Edge = std::pair<int, int>;  // undirected: first < second
+  Edge undirected(int a, int b) { return a < b ? Edge(a, b) : Edge(b, a); }
+
+  int find(std::vector<int> &parent, int x)
+  {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+
+  PatternError fail(const std::string &message, int quad = -1) { return {message, quad}; }
+
+  double drawn_area(const Pattern &p, const std::array<int, 4> &q)
+  {
+    double a = 0.;
+    for(int k = 0; k < 4; k++) {
+      const Eigen::Vector2d &u = p.points[q[k]], &v = p.points[q[(k + 1) % 4]];
+      a += u.x() * v.y() - u.y() * v.x();
+    }
+    return a / 2.;
+  }
+
+}  // namespace
+
+PatternError complete_pattern(Pattern &p)
+{
+  const int V = (int)p.points.size(), B = (int)p.boundary.size(), Q = (int)p.quads.size();
+  if(V == 0) return fail("no points");
+  if(Q == 0) return fail("no quads");
+  if(B < 3) return fail("the boundary loop needs at least 3 vertices");
+
+  // vertices and quads
+  std::vector<int> quads_at(V, 0);
+  for(int q = 0; q < Q; q++) {
+    const auto &quad = p.quads[q];
+    for(int k = 0; k < 4; k++) {
+      if(quad[k] < 0 || quad[k] >= V)
+        return fail("vertex " + std::to_string(quad[k]) + " out of range 0.." +
+                      std::to_string(V - 1),
+                    q);
+      for(int l = 0; l < k; l++)
+        if(quad[l] == quad[k]) return fail("vertex " + std::to_string(quad[k]) + " twice", q);
+      quads_at[quad[k]]++;
+    }
+    if(!(drawn_area(p, quad) > 0.))
+      return fail("not counter-clockwise (or flat) in the drawing", q);
+  }
+  for(int v = 0; v < V; v++)
+    if(!quads_at[v]) return fail("point " + std::to_string(v) + " is in no quad");
+
+  // edges: how many times each is used in each direction
+  std::map<Edge, std::array<int, 2>> uses;  // [0]: as first->second, [1]: reverse
+  for(int q = 0; q < Q; q++)
+    for(int k = 0; k < 4; k++) {
+      const int a = p.quads[q][k], b = p.quads[q][(k + 1) % 4];
+      uses[undirected(a, b)][a < b ? 0 : 1]++;
+    }
+  std::set<std::pair<int, int>> open;  // directed edges used once: the boundary
+  for(const auto &[e, n] : uses) {
+    if(n[0] > 1 || n[1] > 1)
+      return fail("edge " + std::to_string(e.first) + "-" + std::to_string(e.second) +
+                  " is used twice in the same direction (quads of both orientations)");
+    if(n[0] + n[1] == 1) open.insert(n[0] ? std::make_pair(e.first, e.second)
+                                          : std::make_pair(e.second, e.first));
+  }
+  // the boundary loop: exactly the open edges, in their direction
+  std::vector<char> on_boundary(V, 0);
+  for(int k = 0; k < B; k++) {
+    const int a = p.boundary[k], b = p.boundary[(k + 1) % B];
+    if(a < 0 || a >= V) return fail("boundary vertex " + std::to_string(a) + " out of range");
+    if(on_boundary[a]) return fail("boundary vertex " + std::to_string(a) + " twice");
+    on_boundary[a] = 1;
+    if(!open.count({a, b}))
+      return fail("boundary edge " + std::to_string(a) + "-" + std::to_string(b) +
+                  (open.count({b, a}) ? " runs clockwise: the loop must be counter-clockwise"
+                                      : " is not an edge of exactly one quad"));
+  }
+  if((int)open.size() != B)
+    return fail("the quads have " + std::to_string(open.size()) +
+                " boundary edges, the loop lists " + std::to_string(B) +
+                " (a hole, or a second loop)");
+  const int E = (int)uses.size();
+  if(V - E + Q != 1)
+    return fail("not a disk: V - E + F = " + std::to_string(V - E + Q));
+
+  // corners
+  for(std::size_t i = 0; i < p.corners.size(); i++) {
+    const int c = p.corners[i];
+    if(c < 0 || c >= B) return fail("corner position " + std::to_string(c) + " not in the loop");
+    if(i && c <= p.corners[i - 1]) return fail("corner positions must ascend");
+  }
+  std::vector<char> is_corner(V, 0);
+  for(int c : p.corners) is_corner[p.boundary[c]] = 1;
+  for(int k = 0; k < B; k++) {
+    const int v = p.boundary[k];
+    const int want = is_corner[v] ? 1 : 2;
+    if(quads_at[v] != want)
+      return fail("boundary vertex " + std::to_string(v) + " is in " +
+                  std::to_string(quads_at[v]) + " quads; a " +
+                  (is_corner[v] ? "corner needs 1" : "vertex between corners needs 2"));
+  }
+
+  // chords: opposite edges of a quad belong to the same chord
+  std::map<Edge, int> edge_id;
+  for(const auto &[e, n] : uses) edge_id.emplace(e, (int)edge_id.size());
+  std::vector<int> parent(E);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto id_of = [&](const std::array<int, 4> &quad, int k) {
+    return edge_id.at(undirected(quad[k], quad[(k + 1) % 4]));
+  };
+  for(const auto &quad : p.quads)
+    for(int k = 0; k < 2; k++)
+      parent[find(parent, id_of(quad, k))] = find(parent, id_of(quad, k + 2));
+  std::vector<int> chord_of_root(E, -1);
+  int c = 0;
+  const int start = p.corners.empty() ? 0 : p.corners[0];
+  for(int k = 0; k < B; k++) {
+    const int a = p.boundary[(start + k) % B], b = p.boundary[(start + k + 1) % B];
+    const int root = find(parent, edge_id.at(undirected(a, b)));
+    if(chord_of_root[root] < 0) chord_of_root[root] = c++;
+  }
+  for(const auto &quad : p.quads)
+    for(int k = 0; k < 4; k++) {
+      const int root = find(parent, id_of(quad, k));
+      if(chord_of_root[root] < 0) chord_of_root[root] = c++;
+    }
+  p.chord_count = c;
+  p.quad_edge_chord.assign(Q, {0, 0, 0, 0});
+  for(int q = 0; q < Q; q++)
+    for(int k = 0; k < 4; k++)
+      p.quad_edge_chord[q][k] = chord_of_root[find(parent, id_of(p.quads[q], k))];
+
+  // sides and w_ij
+  const int m = p.side_count();
+  p.side_start.assign(m, 0);
+  for(int i = 0; i < (int)p.corners.size(); i++) p.side_start[i] = p.corners[i];
+  p.w.assign(m, std::vector<int>(c, 0));
+  double boundary_length = 0.;
+  for(int i = 0; i < m; i++) {
+    const int from = p.side_start[i];
+    const int to = (m == 1) ? from + B : (i + 1 < m ? p.side_start[i + 1] : p.side_start[0] + B);
+    for(int k = from; k < to; k++) {
+      const int a = p.boundary[k % B], b = p.boundary[(k + 1) % B];
+      p.w[i][chord_of_root[find(parent, edge_id.at(undirected(a, b)))]]++;
+      boundary_length += (p.points[a] - p.points[b]).norm();
+    }
+  }
+
+  // chord widths, relative to the mean boundary edge
+  std::vector<double> length(c, 0.);
+  std::vector<int> count(c, 0);
+  for(const auto &[e, n] : uses) {
+    const int j = chord_of_root[find(parent, edge_id.at(e))];
+    length[j] += (p.points[e.first] - p.points[e.second]).norm();
+    count[j]++;
+  }
+  const double mean_boundary = boundary_length / B;
+  if(!(mean_boundary > 0.)) return fail("the drawing has boundary edges of zero length");
+  p.chord_width.assign(c, 0.);
+  for(int j = 0; j < c; j++) p.chord_width[j] = length[j] / count[j] / mean_boundary;
+
+  // irregular interior vertices: valence = number of quads at an interior vertex
+  p.irregular = 0;
+  for(int v = 0; v < V; v++)
+    if(!on_boundary[v] && quads_at[v] != 4) p.irregular++;
+  return {};
+}
+
+Pattern mirrored(const Pattern &p)
+{
+  Pattern r;
+  r.name = p.name + "~";
+  r.source = p.source + " (mirrored)";
+  r.points = p.points;
+  for(auto &x : r.points) x.x() = -x.x();
+  // the reversed loop, starting at the same vertex: position k becomes (B - k) % B
+  const int B = (int)p.boundary.size();
+  r.boundary.resize(B);
+  for(int k = 0; k < B; k++) r.boundary[(B - k) % B] = p.boundary[k];
+  for(int c : p.corners) r.corners.push_back((B - c) % B);
+  std::sort(r.corners.begin(), r.corners.end());
+  for(const auto &q : p.quads) r.quads.push_back({q[3], q[2], q[1], q[0]});
+  complete_pattern(r);
+  return r;
+}
+
+}  // namespace quadflow

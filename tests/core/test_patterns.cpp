@@ -1,0 +1,332 @@
+// Tests of include/quadflow/pattern.h, pattern_catalogue.h, chord_quantizer.h, pattern_mesh.h
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "quadflow/chord_quantizer.h"
+#include "quadflow/pattern_catalogue.h"
+#include "quadflow/pattern_mesh.h"
+
+using quadflow::Pattern;
+
+namespace {
+
+const quadflow::PatternCatalogue &catalogue()
+{
+  static const quadflow::CatalogueReading c = quadflow::builtin_patterns();
+  return c.catalogue;
+}
+
+const Pattern &named(const std::string &name)
+{
+  for(const Pattern &p : catalogue().patterns)
+    if(p.name == name) return p;
+  FAIL("no pattern " << name);
+  throw 0;
+}
+
+std::vector<int> sides_of(const Pattern &p, const std::vector<int> &s)
+{
+  std::vector<int> N(p.side_count(), 0);
+  for(int i = 0; i < p.side_count(); i++)
+    for(int j = 0; j < p.chord_count; j++) N[i] += p.w[i][j] * s[j];
+  return N;
+}
+
+// valence (number of quads) of every node of a mesh
+std::vector<int> quads_at(const quadflow::PatternMesh &m)
+{
+  std::vector<int> n(m.node_count, 0);
+  for(const auto &q : m.quads)
+    for(int v : q) n[v]++;
+  return n;
+}
+
+// directed edges used once
+std::set<std::pair<int, int>> open_edges(const quadflow::PatternMesh &m)
+{
+  std::map<std::pair<int, int>, int> uses;
+  for(const auto &q : m.quads)
+    for(int k = 0; k < 4; k++) uses[{q[k], q[(k + 1) % 4]}]++;
+  std::set<std::pair<int, int>> open;
+  for(const auto &[e, n] : uses) {
+    REQUIRE(n == 1);  // one orientation: no directed edge twice
+    if(!uses.count({e.second, e.first})) open.insert(e);
+  }
+  return open;
+}
+
+double area(const std::vector<Eigen::Vector2d> &x, const std::array<int, 4> &q)
+{
+  double a = 0.;
+  for(int k = 0; k < 4; k++) {
+    const auto &u = x[q[k]], &v = x[q[(k + 1) % 4]];
+    a += u.x() * v.y() - u.y() * v.x();
+  }
+  return a / 2.;
+}
+
+quadflow::PatternReading read_text(const std::string &text)
+{
+  std::istringstream in(text);
+  return quadflow::read_pattern(in, "test.pat");
+}
+
+}  // namespace
+
+TEST_CASE("builtin_patterns: the seed's nine kinds and more, all valid", "[patterns]")
+{
+  const quadflow::CatalogueReading c = quadflow::builtin_patterns();
+  for(const auto &e : c.errors) FAIL_CHECK(e);
+  CHECK(c.errors.empty());
+  std::map<int, int> by_corners;
+  for(const Pattern &p : c.catalogue.patterns) by_corners[(int)p.corners.size()]++;
+  // the seed's Figure 2: four patterns with 4 corners, one each with 3, 5, 0, 1, 2
+  for(int m = 0; m <= 5; m++) CHECK(by_corners[m] >= 1);
+  CHECK(by_corners[4] >= 4);
+  CHECK(named("quad4").irregular == 0);
+  CHECK(named("tri3").irregular == 1);
+  CHECK(named("pent5").irregular == 1);
+  CHECK(named("disk0").irregular == 4);
+  CHECK(named("lens2").irregular == 2);
+  CHECK(named("drop1").irregular == 3);
+  // the mirror image of an asymmetric pattern is in the catalogue too
+  CHECK(named("quad4-l~").w.size() == 4);
+}
+
+TEST_CASE("complete_pattern: tri3 of the style sketch, chords and w_ij", "[patterns]")
+{
+  const Pattern &p = named("tri3");
+  REQUIRE(p.chord_count == 3);
+  CHECK(p.w == std::vector<std::vector<int>>{{1, 1, 0}, {1, 0, 1}, {0, 1, 1}});
+  // seed, equation (1): N_1 = s_1 + s_2 and so on
+  CHECK(sides_of(p, {2, 3, 4}) == std::vector<int>{5, 6, 7});
+}
+
+TEST_CASE("mirrored: reverses the sides and keeps the layout valid", "[patterns]")
+{
+  const Pattern &p = named("quad4-l");
+  const Pattern r = quadflow::mirrored(p);
+  CHECK(r.chord_count == p.chord_count);
+  CHECK(r.irregular == p.irregular);
+  // side i of the mirror image is side (m - 1 - i) of the original, for the same chords
+  std::vector<int> s = {1, 2, 3, 1, 2, 1};
+  REQUIRE(r.w.size() == 4);
+  // the side counts of the mirror are those of the original in reverse order, for some
+  // chord vector: check that the solution sets match by solving one from the other
+  const std::vector<int> N = sides_of(p, s);
+  const std::vector<int> reversed = {N[3], N[2], N[1], N[0]};
+  const auto sol = quadflow::quantize_chords(r.w, reversed, quadflow::chord_targets(r, reversed));
+  CHECK(sol.status == quadflow::ChordStatus::Solved);
+}
+
+TEST_CASE("pattern_mesh: every pattern over many side counts", "[patterns]")
+{
+  std::mt19937 rng(2026);
+  std::uniform_int_distribution<int> chord(1, 7);
+  int meshes = 0;
+  for(const Pattern &p : catalogue().patterns) {
+    for(int trial = 0; trial < 60; trial++) {
+      std::vector<int> s(p.chord_count);
+      for(int &x : s) x = chord(rng);
+      const std::vector<int> N = sides_of(p, s);
+      // the quantizer finds a solution with exactly these side counts
+      const auto sol = quadflow::quantize_chords(p.w, N, quadflow::chord_targets(p, N));
+      INFO(p.name << " trial " << trial);
+      REQUIRE(sol.status == quadflow::ChordStatus::Solved);
+      CHECK(sides_of(p, sol.s) == N);
+      for(int x : sol.s) CHECK(x >= 1);
+
+      const quadflow::PatternMesh m = quadflow::pattern_mesh(p, sol.s);
+      const int total = std::accumulate(N.begin(), N.end(), 0);
+      REQUIRE(m.boundary_nodes == total);
+      // the boundary loop is nodes 0..total-1 in order, counter-clockwise
+      std::set<std::pair<int, int>> loop;
+      for(int b = 0; b < total; b++) loop.insert({b, (b + 1) % total});
+      CHECK(open_edges(m) == loop);
+      // a disk: V - E + F = 1
+      std::set<std::pair<int, int>> edges;
+      for(const auto &q : m.quads)
+        for(int k = 0; k < 4; k++)
+          edges.insert({std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4])});
+      CHECK(m.node_count - (int)edges.size() + (int)m.quads.size() == 1);
+      // corners: one quad at each pattern corner, two at every other boundary node; the
+      // interior irregular nodes are exactly the pattern's
+      const std::vector<int> n = quads_at(m);
+      std::set<int> corner_nodes;
+      for(int c : p.corners) corner_nodes.insert(m.layout_node[p.boundary[c]]);
+      int irregular = 0;
+      for(int v = 0; v < m.node_count; v++) {
+        if(v < total) CHECK(n[v] == (corner_nodes.count(v) ? 1 : 2));
+        else if(n[v] != 4) irregular++;
+      }
+      CHECK(irregular == p.irregular);
+      // side i runs from corner i to corner i+1 with N_i segments
+      if(p.corners.size() >= 2) {
+        int at = 0;
+        for(int i = 0; i < p.side_count(); i++) {
+          CHECK(corner_nodes.count(at) == 1);
+          at += N[i];
+        }
+      }
+      // on a convex boundary (a circle), the harmonic placement folds no quad
+      std::vector<Eigen::Vector2d> circle(total);
+      for(int b = 0; b < total; b++)
+        circle[b] = Eigen::Vector2d(std::cos(2 * M_PI * b / total), std::sin(2 * M_PI * b / total));
+      const auto x = quadflow::harmonic_positions(m, circle);
+      for(const auto &q : m.quads) CHECK(area(x, q) > 0.);
+      meshes++;
+    }
+  }
+  CHECK(meshes == 60 * (int)catalogue().patterns.size());
+}
+
+TEST_CASE("quantize_chords: no solution is a clean result", "[patterns]")
+{
+  using quadflow::ChordStatus;
+  const Pattern &quad = named("quad4"), &tri = named("tri3"), &pent = named("pent5");
+  auto solve = [](const Pattern &p, const std::vector<int> &N) {
+    return quadflow::quantize_chords(p.w, N, quadflow::chord_targets(p, N)).status;
+  };
+  CHECK(solve(quad, {4, 3, 4, 3}) == ChordStatus::Solved);
+  CHECK(solve(quad, {4, 3, 6, 3}) == ChordStatus::NoSolution);  // opposite sides differ
+  CHECK(solve(tri, {3, 4, 5}) == ChordStatus::Solved);          // s = (1, 2, 3)
+  CHECK(solve(tri, {2, 2, 6}) == ChordStatus::NoSolution);      // s_1 = -1
+  CHECK(solve(tri, {2, 3, 4}) == ChordStatus::NoSolution);      // odd: s not integer
+  CHECK(solve(tri, {2, 2, 2}) == ChordStatus::Solved);          // s = (1, 1, 1)
+  CHECK(solve(pent, {2, 2, 2, 2, 2}) == ChordStatus::Solved);
+  CHECK(solve(pent, {2, 2, 2, 2, 12}) == ChordStatus::NoSolution);
+  // the wrong number of sides
+  CHECK(solve(tri, {2, 2}) == ChordStatus::NoSolution);
+  // the objective: among several solutions, the one nearest the targets
+  const std::vector<std::vector<int>> w = {{1, 1}};
+  const auto sol = quadflow::quantize_chords(w, {10}, {7., 3.});
+  REQUIRE(sol.status == ChordStatus::Solved);
+  CHECK(sol.s == std::vector<int>{7, 3});
+}
+
+TEST_CASE("quantize_chords: exact optimum against brute force", "[patterns]")
+{
+  std::mt19937 rng(11);
+  for(const Pattern &p : catalogue().patterns) {
+    for(int trial = 0; trial < 20; trial++) {
+      std::vector<int> s(p.chord_count);
+      for(int &x : s) x = 1 + (int)(rng() % 5);
+      const std::vector<int> N = sides_of(p, s);
+      const std::vector<double> t = quadflow::chord_targets(p, N);
+      const auto sol = quadflow::quantize_chords(p.w, N, t);
+      REQUIRE(sol.status == quadflow::ChordStatus::Solved);
+      // brute force: every s_j from 1 up, pruned when a side's sum (the chords not yet
+      // chosen at 1) exceeds N_i
+      double best = 1e300;
+      const int top = *std::max_element(N.begin(), N.end());
+      std::vector<int> v(p.chord_count, 1);
+      std::function<void(int)> assign = [&](int j) {
+        for(int i = 0; i < p.side_count(); i++) {
+          int sum = 0;
+          for(int k = 0; k < p.chord_count; k++) sum += p.w[i][k] * (k < j ? v[k] : 1);
+          if(sum > N[i]) return;
+        }
+        if(j == p.chord_count) {
+          if(sides_of(p, v) != N) return;
+          double e = 0.;
+          for(int k = 0; k < p.chord_count; k++) {
+            const double tk = std::max(t[k], 1.);
+            e += (v[k] - tk) * (v[k] - tk) / tk;
+          }
+          best = std::min(best, e);
+          return;
+        }
+        // a chord crossing no side is free: the quantizer takes round(t_j)
+        const bool crosses = std::any_of(p.w.begin(), p.w.end(),
+                                         [&](const std::vector<int> &r) { return r[j] > 0; });
+        if(!crosses) {
+          v[j] = std::max(1, (int)std::lround(t[j]));
+          assign(j + 1);
+          return;
+        }
+        for(v[j] = 1; v[j] <= top; v[j]++) assign(j + 1);
+        v[j] = 1;
+      };
+      assign(0);
+      INFO(p.name << " trial " << trial);
+      CHECK(sol.score == Approx(best));
+    }
+  }
+}
+
+TEST_CASE("match_pattern: the fewest irregular vertices, over rotations", "[patterns]")
+{
+  auto name = [](const quadflow::PatternMatch &m) {
+    return m.pattern < 0 ? std::string("none") : catalogue().patterns[m.pattern].name;
+  };
+  CHECK(name(quadflow::match_pattern(catalogue(), {5, 3, 5, 3}, 4)) == "quad4");
+  // side 3 longer than side 1 by 4, sides 2 and 4 equal: the U transition, rotated
+  const auto u = quadflow::match_pattern(catalogue(), {3, 4, 7, 4}, 4);
+  CHECK(name(u) == "quad4-u");
+  CHECK(u.rotation == 2);
+  // two adjacent sides longer by the same count
+  const auto l = quadflow::match_pattern(catalogue(), {4, 9, 9, 4}, 4);
+  CHECK(name(l).rfind("quad4-l", 0) == 0);
+  CHECK(name(quadflow::match_pattern(catalogue(), {4, 5, 7}, 3)) == "tri3");
+  CHECK(name(quadflow::match_pattern(catalogue(), {2, 2, 2, 2, 2}, 5)) == "pent5");
+  CHECK(name(quadflow::match_pattern(catalogue(), {6, 8}, 2)) == "lens2");
+  CHECK(name(quadflow::match_pattern(catalogue(), {40}, 1)) == "drop1");
+  CHECK(name(quadflow::match_pattern(catalogue(), {40}, 0)) == "disk0");
+  // no 6-corner pattern; and a triangle too thin for tri3
+  CHECK(name(quadflow::match_pattern(catalogue(), {2, 2, 2, 2, 2, 2}, 6)) == "none");
+  CHECK(name(quadflow::match_pattern(catalogue(), {2, 2, 8}, 3)) == "none");
+  // the ring of disk0 follows the drawing: about a quarter of the radius in segments
+  const auto d = quadflow::match_pattern(catalogue(), {80}, 0);
+  const Pattern &disk = catalogue().patterns[d.pattern];
+  CHECK(d.s[0] + d.s[1] == 40);
+  CHECK(d.s[2] >= 3);
+  CHECK(d.s[2] <= 12);
+  CHECK(disk.w[0][2] == 0);
+}
+
+TEST_CASE("read_pattern: bad files name the file, the line and the fault", "[patterns]")
+{
+  const std::string dir = QUADFLOW_TEST_DATA "/patterns/";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+    {"clockwise.pat", "clockwise.pat:11: quad 0: not counter-clockwise"},
+    {"wrong_w.pat", "wrong_w.pat:14: side 2: the layout's chords give w = 0 1"},
+    {"hole.pat", "hole.pat:14: the quads have 8 boundary edges, the loop lists 4"},
+    {"out_of_range.pat", "out_of_range.pat:11: quad 0: vertex 7 out of range 0..3"},
+    {"truncated.pat", "truncated.pat:11: the file ends 1 lines too early"},
+    {"flat_corner.pat", "flat_corner.pat:12: boundary vertex 3 is in 1 quads"},
+    {"unknown_keyword.pat", "unknown_keyword.pat:2: unknown keyword 'pionts'"},
+  };
+  for(const auto &[file, message] : cases) {
+    const quadflow::CatalogueReading c = quadflow::read_pattern_files({dir + file});
+    INFO(file);
+    REQUIRE(c.errors.size() == 1);
+    CHECK_THAT(c.errors[0], Catch::Contains(message));
+    CHECK(c.catalogue.patterns.empty());
+  }
+  const auto missing = quadflow::read_pattern_files({dir + "no_such_file.pat"});
+  REQUIRE(missing.errors.size() == 1);
+  CHECK_THAT(missing.errors[0], Catch::Contains("cannot be read"));
+  // two files defining the same name
+  const auto twice = quadflow::read_pattern_files({dir + "../../../patterns/quad4.pat",
+                                                   dir + "../../../patterns/quad4.pat"});
+  CHECK(twice.catalogue.patterns.size() == 1);
+  REQUIRE(twice.errors.size() == 1);
+  CHECK_THAT(twice.errors[0], Catch::Contains("a pattern named 'quad4' exists already"));
+}
+
+TEST_CASE("read_pattern: text errors", "[patterns]")
+{
+  CHECK_THAT(read_text("pattern a\npoints x\n").error, Catch::Contains("test.pat:2: 'points'"));
+  CHECK_THAT(read_text("pattern a\npattern b\n").error, Catch::Contains("given twice"));
+  CHECK_THAT(read_text("pattern a\n").error, Catch::Contains("'points' is missing"));
+  CHECK_THAT(read_text("pattern a\npoints 1\n 0 zero\n").error,
+             Catch::Contains("test.pat:3: not a number: zero"));
+  CHECK_THAT(read_text("mirror maybe\n").error, Catch::Contains("yes or no"));
+}
