@@ -6,7 +6,8 @@ set(QUADFLOW_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 get_filename_component(QUADFLOW_ROOT ${QUADFLOW_ROOT} ABSOLUTE)
 include(${QUADFLOW_ROOT}/cmake/QuadflowSources.cmake)
 
-set(ADAPTER_SRC quadflowGmsh.cpp quadflowFinish.cpp quadflowOptions.cpp quadflowParity.cpp)
+set(ADAPTER_SRC quadflowGmsh.cpp quadflowFinish.cpp quadflowOptions.cpp quadflowParity.cpp
+  quadflowPatterns.cpp)
 file(GLOB ADAPTER_HDR ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 
 # Gmsh builds as C++14; quadflow is C++17. The flag is set per source file, in the scope of
@@ -18,6 +19,9 @@ endforeach()
 foreach(f ${QUADFLOW_CORE_SOURCES})
   list(APPEND QUADFLOW_ALL_SRC ${QUADFLOW_ROOT}/${f})
 endforeach()
+include(${QUADFLOW_ROOT}/cmake/EmbedPatterns.cmake)
+quadflow_embed_patterns(${CMAKE_CURRENT_BINARY_DIR}/quadflow_patterns.cpp)
+list(APPEND QUADFLOW_ALL_SRC ${CMAKE_CURRENT_BINARY_DIR}/quadflow_patterns.cpp)
 set_source_files_properties(${QUADFLOW_ALL_SRC} DIRECTORY ${CMAKE_SOURCE_DIR}
   PROPERTIES COMPILE_OPTIONS "-std=gnu++17")
 

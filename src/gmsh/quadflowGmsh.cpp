@@ -31,6 +31,7 @@
 #include "quadflowFinish.h"
 #include "quadflowOptions.h"
 #include "quadflowParity.h"
+#include "quadflowPatterns.h"
 #include "ExtrudeParams.h"
 #include "quadflow/mesh_statistics.h"
 
@@ -75,6 +76,10 @@ namespace {
     std::map<int, quadflow::SurfaceMeshReport> reports; // by surface tag, the last meshing
     std::map<int, int> refineRequests; // by surface tag: curve refinements granted
     Finished finished;
+    // patterns: surfaces that could take one (disks with at most 5 convex corners), those
+    // meshed with one, kept, and why candidates got none
+    int patternCandidates = 0, patternMeshes = 0, patternKept = 0;
+    std::map<std::string, int> patternMisses;
   };
 
   // parity repairs during one Mesh2D, at most (each may send surfaces to be meshed again)
@@ -360,6 +365,11 @@ void quadflowBeforeMesh2D(GModel *m)
   run.reports.clear();
   run.refineRequests.clear();
   run.finished = Finished();
+  run.patternCandidates = run.patternMeshes = run.patternKept = 0;
+  run.patternMisses.clear();
+  if(quadflowSettings().patterns)
+    for(const std::string &e : quadflowPatternErrors())
+      Msg::Error("Quadflow: pattern catalogue: %s", e.c_str());
   const double parityStart = TimeOfDay();
 
   const std::vector<GFace *> faces = quadflowSurfaces(m);
@@ -434,9 +444,41 @@ void quadflowMeshGFace(GFace *gf, bool print)
   quadflow::SurfaceMeshReport report;
   report.tag = gf->tag();
   report.attempts = 0;
-  // the best valid mesh with triangles met so far, in case no method ends all-quad
+  // the best valid mesh with triangles met so far, in case no method ends all-quad (or a
+  // valid pattern mesh not good enough to be kept without trying PoP)
   HeldMesh best;
   Finished finished;
+  std::string patternName;
+  QuadflowPatternAttempt pattern;
+  if(quadflowSettings().patterns && !triangleFloor) {
+    pattern = quadflowMeshWithPattern(gf);
+    if(pattern.meshed) {
+      report.attempts++;
+      patternName = "pattern " + pattern.pattern;
+      FaceQuality q = finish(gf, measure(gf), minQuality, finished);
+      if(q.minSICN > minQuality && q.triangles == 0 &&
+         q.minSICN >= quadflowSettings().patternQuality) {
+        report.method = patternName;
+        report.quads = q.quads;
+        report.triangles = q.triangles;
+        report.min_sicn = q.minSICN;
+        report.sum_sicn = q.sumSICN;
+        chain.clear();
+      }
+      else if(q.minSICN > minQuality) {
+        Msg::Debug("Quadflow: surface %d: %s has min SICN %g, trying %s too", gf->tag(),
+                   patternName.c_str(), q.minSICN, chain[0].name);
+        best.take(gf, q, patternName.c_str());
+      }
+      else {
+        Msg::Debug("Quadflow: surface %d: %s left an element of SICN %g", gf->tag(),
+                   patternName.c_str(), q.minSICN);
+        gf->deleteMesh();
+      }
+    }
+    else
+      Msg::Debug("Quadflow: surface %d: no pattern (%s)", gf->tag(), pattern.reason.c_str());
+  }
   for(std::size_t k = 0; k < chain.size(); k++) {
     const Method &method = chain[k];
     const bool last = (k + 1 == chain.size());
@@ -499,7 +541,9 @@ void quadflowMeshGFace(GFace *gf, bool print)
       continue;
     }
 
-    if(last && best.held && (!reason.empty() || better(best.quality, q))) {
+    // a held mesh wins over this one when it is better: a mesh with triangles never beats an
+    // all-quad valid one, a pattern mesh can
+    if(best.held && (last || reason.empty()) && (!reason.empty() || better(best.quality, q))) {
       best.restore(gf);
       q = best.quality;
       if(q.minSICN <= minQuality)
@@ -535,6 +579,13 @@ void quadflowMeshGFace(GFace *gf, bool print)
   std::lock_guard<std::mutex> guard(run.lock);
   run.reports[report.tag] = report;
   run.finished.add(finished);
+  if(pattern.candidate) {
+    run.patternCandidates++;
+    if(pattern.meshed) run.patternMeshes++;
+    else run.patternMisses[pattern.reason]++;
+    if(pattern.meshed && report.method == patternName) run.patternKept++;
+    else if(pattern.meshed) run.patternMisses["the pattern mesh was worse"]++;
+  }
 }
 
 void quadflowAfterMesh2D(GModel *m)
@@ -594,6 +645,16 @@ void quadflowAfterMesh2D(GModel *m)
               "%d patches (%d undone); %d of %d surfaces kept as they were (%.3g s)",
               f.mergedPairs, f.trianglesBefore, f.cornersRepaired, f.nodesRemoved,
               f.patches, f.patchesRejected, f.undone, f.surfaces, f.seconds);
+  if(quadflowSettings().patterns) {
+    std::string misses;
+    for(const auto &[why, n] : run.patternMisses)
+      misses += (misses.empty() ? "; not: " : ", ") + std::to_string(n) + " " + why;
+    Msg::Info("Quadflow: patterns: %d of %d disk surfaces with at most 5 convex corners "
+              "meshed by a pattern (%d pattern meshes made, %d patterns in the "
+              "catalogue)%s",
+              run.patternKept, run.patternCandidates, run.patternMeshes,
+              quadflowPatternCount(), misses.c_str());
+  }
   Msg::Info("Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
             "post-pass %.3g s",
             run.guidingFieldSeconds, run.paritySeconds, surfacesSeconds,

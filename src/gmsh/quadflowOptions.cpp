@@ -48,6 +48,18 @@ double opt_mesh_quadflow_smoothing(int num, int action, double val)
   return settings().smoothing ? 1. : 0.;
 }
 
+double opt_mesh_quadflow_patterns(int num, int action, double val)
+{
+  if(action & GMSH_SET) settings().patterns = val != 0.;
+  return settings().patterns ? 1. : 0.;
+}
+
+double opt_mesh_quadflow_pattern_quality(int num, int action, double val)
+{
+  if(action & GMSH_SET) settings().patternQuality = val;
+  return settings().patternQuality;
+}
+
 namespace {
 
   struct AlgorithmName {

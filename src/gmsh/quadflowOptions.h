@@ -13,6 +13,8 @@ struct QuadflowSettings {
   double parity = 1.; // a QuadflowParityMethod
   bool allQuad = true; // the triangle-free finish
   bool smoothing = true; // the Winslow smoother
+  bool patterns = true; // quad patterns for disk-like surfaces
+  double patternQuality = 0.5; // a pattern mesh this good is kept without PoP
 };
 const QuadflowSettings &quadflowSettings();
 
@@ -21,6 +23,8 @@ double opt_mesh_quadflow_min_quality(int num, int action, double val);
 double opt_mesh_quadflow_parity(int num, int action, double val);
 double opt_mesh_quadflow_all_quad(int num, int action, double val);
 double opt_mesh_quadflow_smoothing(int num, int action, double val);
+double opt_mesh_quadflow_patterns(int num, int action, double val);
+double opt_mesh_quadflow_pattern_quality(int num, int action, double val);
 
 // Mesh.Algorithm as a string: a 2D algorithm's name, as -algo spells it
 std::string opt_mesh_algo2d_name(int num, int action, const std::string &val);

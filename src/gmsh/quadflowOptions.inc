@@ -16,3 +16,11 @@
   { F|O, "QuadflowSmoothing" , opt_mesh_quadflow_smoothing , 1. ,
     "QuadFlow: smooth each surface mesh with quadflow's foldover-free Winslow smoother, "
     "on near-planar patches of the CAD surface (0: off)" },
+  { F|O, "QuadflowPatterns" , opt_mesh_quadflow_patterns , 1. ,
+    "QuadFlow: mesh disk-like surfaces with at most 5 convex corners by a quad pattern of "
+    "quadflow's catalogue when their side counts allow one (0: never, every surface goes to "
+    "Packing of Parallelograms)" },
+  { F|O, "QuadflowPatternQuality" , opt_mesh_quadflow_pattern_quality , 0.5 ,
+    "QuadFlow: a pattern mesh (after smoothing) whose minimum SICN reaches this value is kept "
+    "without trying Packing of Parallelograms; below it, both are made and the better kept "
+    "(valid first, then fewer triangles, then the higher minimum SICN)" },

@@ -66,3 +66,6 @@ add_test(NAME "gmsh: gui algorithm list"
           ${QUADFLOW_GMSH_BINARY_DIR}/quadflow_gui_check)
 set_tests_properties("gmsh: gui algorithm list" PROPERTIES TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "FAIL")
+# quad patterns on plates built with OpenCASCADE (one per kind of pattern), a filleted box
+# and a MAMBO model
+quadflow_gmsh_test("patterns" test_patterns.py step/mambo_s34.step)

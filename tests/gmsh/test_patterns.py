@@ -1,0 +1,175 @@
+"""Quad patterns on disk-like faces (issue #4): plates built with OpenCASCADE whose side
+counts call for each kind of pattern, a filleted box (curved four-sided faces), and the real
+models given on the command line. On every face a pattern is expected on, the log must name
+that pattern, the face must be all-quad with min SICN >= 0.5, its interior irregular
+vertices must be exactly the pattern's, and its nodes must lie on the CAD surface."""
+import math
+import re
+import sys
+
+import qftest
+from qftest import check, gmsh
+
+# irregular interior vertices each pattern prescribes (patterns/README.md)
+IRREGULAR = {"quad4": 0, "quad4-u": 4, "quad4-l": 2, "quad4-l~": 2, "tri3": 1, "pent5": 1,
+             "disk0": 4, "lens2": 2, "drop1": 3}
+
+
+def polygon(occ, points):
+    tags = [occ.addPoint(x, y, 0) for x, y in points]
+    lines = [occ.addLine(tags[k], tags[(k + 1) % len(tags)]) for k in range(len(tags))]
+    return occ.addPlaneSurface([occ.addCurveLoop(lines)])
+
+
+def half_disk(occ):
+    arc = occ.addCircle(0, 0, 0, 1, angle1=0, angle2=math.pi)
+    a, b = occ.addPoint(1, 0, 0), occ.addPoint(-1, 0, 0)
+    occ.synchronize()
+    line = occ.addLine(b, a)
+    surface = occ.addPlaneSurface([occ.addCurveLoop([arc, line])])
+    occ.removeAllDuplicates()
+    return surface
+
+
+def drop(occ):
+    # a circle of radius 1 and the two tangents from (0, -2): one corner of 60 degrees, two
+    # smooth junctions
+    arc = occ.addCircle(0, 0, 0, 1, angle1=-math.pi / 6, angle2=7 * math.pi / 6)
+    occ.synchronize()
+    ends = [t for _, t in gmsh.model.getBoundary([(1, arc)], oriented=False)]
+    tip = occ.addPoint(0, -2, 0)
+    lines = [occ.addLine(tip, ends[0]), occ.addLine(ends[1], tip)]
+    return occ.addPlaneSurface([occ.addCurveLoop([lines[0], arc, lines[1]])])
+
+
+def regular(n, r=1.):
+    return [(r * math.cos(2 * math.pi * k / n), r * math.sin(2 * math.pi * k / n))
+            for k in range(n)]
+
+
+# name: (builder, mesh size, the patterns expected on its faces)
+SHAPES = {
+    "box": (lambda occ: occ.addBox(0, 0, 0, 1, 1, 1), 0.1, {"quad4"}),
+    "triangle": (lambda occ: polygon(occ, [(0, 0), (2, 0), (0.8, 1.5)]), 0.1, {"tri3"}),
+    "pentagon": (lambda occ: polygon(occ, regular(5)), 0.1, {"pent5"}),
+    "disk": (lambda occ: occ.addDisk(0, 0, 0, 1, 1), 0.1, {"disk0"}),
+    "half disk": (half_disk, 0.1, {"lens2"}),
+    "drop": (drop, 0.1, {"drop1"}),
+    "trapezoid": (lambda occ: polygon(occ, [(0, 0), (2, 0), (1.5, 1), (0.5, 1)]), 0.1,
+                  {"quad4-u"}),
+    "kite": (lambda occ: polygon(occ, [(0, 0), (1, 0), (2, 2), (0, 1)]), 0.1,
+             {"quad4-l", "quad4-l~"}),
+    # the fillets are curved four-sided faces
+    "filleted box": (lambda occ: occ.fillet([occ.addBox(0, 0, 0, 2, 1, 1)], [1, 2, 3, 4],
+                                            [0.2]), 0.1, None),
+}
+
+
+def face_patterns(log):
+    """{surface tag: pattern} from the dispatcher's debug lines is not available at the
+    default verbosity: the summary's counts by method are used instead."""
+    m = re.findall(r"Quadflow: \d+ surfaces? \((.*?)\), \d+ quads", log)
+    counts = {}
+    for part in (m[-1].split(", ") if m else []):
+        n, method = part.split(" ", 1)
+        counts[method] = counts.get(method, 0) + int(n)
+    return counts
+
+
+def interior_irregular(tag):
+    """Interior nodes of a surface's mesh with a number of quads other than 4."""
+    types, _, nodes = gmsh.model.mesh.getElements(2, tag)
+    valence = {}
+    for t, n in zip(types, nodes):
+        k = 4 if t == qftest.MSH_QUA_4 else 3
+        for v in n:
+            valence[v] = valence.get(v, 0) + 1
+    inner, _, _ = gmsh.model.mesh.getNodes(2, tag, includeBoundary=False)
+    return sum(1 for v in inner if valence.get(v, 0) != 4)
+
+
+def off_surface(tag):
+    """Largest distance from a node of the surface's interior to the CAD surface."""
+    _, coords, _ = gmsh.model.mesh.getNodes(2, tag, includeBoundary=False)
+    if not len(coords):
+        return 0.
+    closest, _ = gmsh.model.getClosestPoint(2, tag, list(coords))
+    return max(math.dist(coords[3 * k:3 * k + 3], closest[3 * k:3 * k + 3])
+               for k in range(len(coords) // 3))
+
+
+def mesh_and_check(label, size, expected):
+    gmsh.option.setNumber("Mesh.Algorithm", 13)
+    gmsh.option.setNumber("Mesh.MeshSizeMax", size)
+    gmsh.option.setNumber("Mesh.MeshSizeMin", size)
+    gmsh.logger.start()
+    gmsh.model.mesh.generate(2)
+    log = "\n".join(gmsh.logger.get())
+    gmsh.logger.stop()
+    stats = qftest.surface_stats()
+    qftest.check_stats(stats, len(gmsh.model.getEntities(2)), label)
+    counts = face_patterns(log)
+    patterns = {m[len("pattern "):]: n for m, n in counts.items() if m.startswith("pattern ")}
+    line = re.findall(r"Quadflow: patterns: (\d+) of (\d+) disk surfaces", log)
+    check(bool(line), "%s: the log has the patterns line" % label)
+    print("  %s: %s; %s" % (label, counts, line[-1] if line else ""))
+    if expected is not None:
+        check(set(patterns) <= expected and sum(patterns.values()) == len(stats),
+              "%s: every face meshed by %s (got %s)" % (label, sorted(expected), counts))
+    else:
+        check(sum(patterns.values()) >= 1, "%s: some faces meshed by patterns" % label)
+    worst = 1.
+    for s in stats:
+        if s["quads"] + s["triangles"] == 0:
+            continue
+        worst = min(worst, s["min_sicn"])
+    if expected is not None:
+        check(worst >= 0.5, "%s: min SICN %.3f >= 0.5 on pattern faces" % (label, worst))
+        check(all(s["triangles"] == 0 for s in stats), "%s: all-quad" % label)
+        irregular = sum(interior_irregular(s["tag"]) for s in stats)
+        want = sum(IRREGULAR[p] * n for p, n in patterns.items())
+        check(irregular == want, "%s: %d interior irregular vertices, the patterns "
+              "prescribe %d" % (label, irregular, want))
+    far = max(off_surface(s["tag"]) for s in stats)
+    check(far < 1e-6 * 10, "%s: interior nodes on the CAD surface (%.2e)" % (label, far))
+    return patterns
+
+
+def main():
+    gmsh.initialize(readConfigFiles=False)
+    gmsh.option.setNumber("General.Terminal", 0)
+    for label, (build, size, expected) in SHAPES.items():
+        gmsh.clear()
+        gmsh.model.add(label)
+        build(gmsh.model.occ)
+        gmsh.model.occ.synchronize()
+        mesh_and_check(label, size, expected)
+
+    # patterns off: the same plate goes to Packing of Parallelograms
+    gmsh.clear()
+    gmsh.model.add("off")
+    polygon(gmsh.model.occ, [(0, 0), (2, 0), (0.8, 1.5)])
+    gmsh.model.occ.synchronize()
+    gmsh.option.setNumber("Mesh.QuadflowPatterns", 0)
+    gmsh.option.setNumber("Mesh.Algorithm", 13)
+    gmsh.logger.start()
+    gmsh.model.mesh.generate(2)
+    log = "\n".join(gmsh.logger.get())
+    gmsh.logger.stop()
+    check(not any(m.startswith("pattern") for m in face_patterns(log)),
+          "Mesh.QuadflowPatterns = 0: no pattern used (%s)" % face_patterns(log))
+    gmsh.option.setNumber("Mesh.QuadflowPatterns", 1)
+
+    # real models: a share of the faces by patterns, everything valid and all-quad
+    for model in sys.argv[1:]:
+        gmsh.clear()
+        gmsh.open(qftest.BENCHMARKS + "/" + model)
+        diagonal = math.dist(*[gmsh.model.getBoundingBox(-1, -1)[k:k + 3] for k in (0, 3)])
+        patterns = mesh_and_check(model, 0.02 * diagonal, None)
+        print("  %s: %d faces by patterns" % (model, sum(patterns.values())))
+    gmsh.finalize()
+    qftest.finish()
+
+
+if __name__ == "__main__":
+    main()
