@@ -282,8 +282,9 @@ def main():
 
     md = []
     md.append("| model | method | status | time (s) | peak MB | quads | triangles | invalid "
-              "| SICN min | SICN avg | SICN 5% | irregular (3 / 5 / other) | flips | stages (s) |")
-    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+              "| SICN min | SICN avg | SICN 5% | irregular (3 / 5 / other) | flips "
+              "| faces by pattern | stages (s) |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         f = lambda k, fmt="%s": (fmt % r[k]) if r.get(k, "") != "" else "-"
         stages = "-"
@@ -294,10 +295,12 @@ def main():
                 r["t_guiding_field"], r["t_parity"], r["t_surfaces"], r.get("t_finish", 0.))
         irr = "-" if "n_irregular" not in r else "%d (%d / %d / %d)" % (
             r["n_irregular"], r["n_val3"], r["n_val5"], r["n_val_other"])
-        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+        pat = "-" if r.get("faces_pattern", "") == "" else "%d of %s (%d candidates)" % (
+            r["faces_pattern"], r.get("surfaces", "?"), r["pattern_candidates"])
+        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             r["model"], r["method"], r["status"], f("seconds", "%.1f"), f("peak_mb"),
             f("quads"), f("triangles"), f("invalid"), f("sicn_min", "%.3f"),
-            f("sicn_avg", "%.3f"), f("sicn_p5", "%.3f"), irr, f("parity_flips"), stages))
+            f("sicn_avg", "%.3f"), f("sicn_p5", "%.3f"), irr, f("parity_flips"), pat, stages))
 
     summary = ["| method | models | failed | with unmeshed surfaces | with triangles "
                "| with inverted elements | median min SICN | median mean SICN "
@@ -316,6 +319,15 @@ def main():
             median([r["seconds"] for r in rs]),
             "%.0f" % median([float(r["peak_mb"]) for r in rs if r["peak_mb"]])))
     summary.append("")
+    pr = [r for r in rows if r["method"] == "quadflow" and r.get("faces_pattern", "") != ""]
+    if pr:
+        kept, cand = sum(r["faces_pattern"] for r in pr), sum(r["pattern_candidates"] for r in pr)
+        faces = sum(int(r["surfaces"]) for r in pr if str(r.get("surfaces", "")).isdigit())
+        summary.append("quadflow patterns: %d of %d disk faces with at most 5 convex corners "
+                       "(%.1f%%), %d of %d faces in all (%.1f%%), over %d models" % (
+                           kept, cand, 100. * kept / max(cand, 1), kept, faces,
+                           100. * kept / max(faces, 1), len(pr)))
+        summary.append("")
     failures = [("%s: %s %s" % (r["method"], r["model"], r["status"])) for r in rows
                 if r["status"] != "ok" or r.get("unmeshed", 0)]
     summary.append("Failures (crash, timeout, non-zero exit, unmeshed surfaces): " +

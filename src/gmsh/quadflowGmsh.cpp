@@ -79,6 +79,8 @@ namespace {
     // patterns: surfaces that could take one (disks with at most 5 convex corners), those
     // meshed with one, kept, and why candidates got none
     int patternCandidates = 0, patternMeshes = 0, patternKept = 0;
+    double patternMinSICN = 1., patternSumSICN = 0.; // over the elements of kept ones
+    int patternElements = 0, patternBelowTarget = 0; // ... and those below the option
     std::map<std::string, int> patternMisses;
   };
 
@@ -366,6 +368,9 @@ void quadflowBeforeMesh2D(GModel *m)
   run.refineRequests.clear();
   run.finished = Finished();
   run.patternCandidates = run.patternMeshes = run.patternKept = 0;
+  run.patternMinSICN = 1.;
+  run.patternSumSICN = 0.;
+  run.patternElements = run.patternBelowTarget = 0;
   run.patternMisses.clear();
   if(quadflowSettings().patterns)
     for(const std::string &e : quadflowPatternErrors())
@@ -477,7 +482,12 @@ void quadflowMeshGFace(GFace *gf, bool print)
       }
     }
     else
-      Msg::Debug("Quadflow: surface %d: no pattern (%s)", gf->tag(), pattern.reason.c_str());
+    {
+      std::string sides;
+      for(int n : pattern.sides) sides += " " + std::to_string(n);
+      Msg::Debug("Quadflow: surface %d: no pattern (%s; %d corners, sides%s)", gf->tag(),
+                 pattern.reason.c_str(), pattern.corners, sides.c_str());
+    }
   }
   for(std::size_t k = 0; k < chain.size(); k++) {
     const Method &method = chain[k];
@@ -575,6 +585,9 @@ void quadflowMeshGFace(GFace *gf, bool print)
       best.take(gf, q, method.name);
   }
   report.seconds = TimeOfDay() - start;
+  Msg::Debug("Quadflow: surface %d: kept %s, %d quads, %d triangles, min SICN %g",
+             gf->tag(), report.method.c_str(), report.quads, report.triangles,
+             report.min_sicn);
 
   std::lock_guard<std::mutex> guard(run.lock);
   run.reports[report.tag] = report;
@@ -583,7 +596,13 @@ void quadflowMeshGFace(GFace *gf, bool print)
     run.patternCandidates++;
     if(pattern.meshed) run.patternMeshes++;
     else run.patternMisses[pattern.reason]++;
-    if(pattern.meshed && report.method == patternName) run.patternKept++;
+    if(pattern.meshed && report.method == patternName) {
+      run.patternKept++;
+      run.patternMinSICN = std::min(run.patternMinSICN, report.min_sicn);
+      run.patternSumSICN += report.sum_sicn;
+      run.patternElements += report.quads + report.triangles;
+      if(report.min_sicn < quadflowSettings().patternQuality) run.patternBelowTarget++;
+    }
     else if(pattern.meshed) run.patternMisses["the pattern mesh was worse"]++;
   }
 }
@@ -650,9 +669,11 @@ void quadflowAfterMesh2D(GModel *m)
     for(const auto &[why, n] : run.patternMisses)
       misses += (misses.empty() ? "; not: " : ", ") + std::to_string(n) + " " + why;
     Msg::Info("Quadflow: patterns: %d of %d disk surfaces with at most 5 convex corners "
-              "meshed by a pattern (%d pattern meshes made, %d patterns in the "
-              "catalogue)%s",
-              run.patternKept, run.patternCandidates, run.patternMeshes,
+              "meshed by a pattern, SICN min %.4g mean %.4g, %d below %g (%d pattern "
+              "meshes made, %d patterns in the catalogue)%s",
+              run.patternKept, run.patternCandidates, run.patternMinSICN,
+              run.patternElements ? run.patternSumSICN / run.patternElements : 0.,
+              run.patternBelowTarget, quadflowSettings().patternQuality, run.patternMeshes,
               quadflowPatternCount(), misses.c_str());
   }
   Msg::Info("Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "

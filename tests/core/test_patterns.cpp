@@ -271,9 +271,15 @@ TEST_CASE("match_pattern: the fewest irregular vertices, over rotations", "[patt
   const auto u = quadflow::match_pattern(catalogue(), {3, 4, 7, 4}, 4);
   CHECK(name(u) == "quad4-u");
   CHECK(u.rotation == 2);
-  // two adjacent sides longer by the same count
-  const auto l = quadflow::match_pattern(catalogue(), {4, 9, 9, 4}, 4);
-  CHECK(name(l).rfind("quad4-l", 0) == 0);
+  // two adjacent sides longer by the same count: a turning chord (quad4-t), or two
+  // (quad4-l), both with two irregular vertices; by one, only quad4-t
+  const auto l = name(quadflow::match_pattern(catalogue(), {4, 9, 9, 4}, 4));
+  CHECK((l.rfind("quad4-t", 0) == 0 || l.rfind("quad4-l", 0) == 0));
+  CHECK(name(quadflow::match_pattern(catalogue(), {11, 11, 10, 10}, 4)).rfind("quad4-t", 0) == 0);
+  // differences 3 and 1: a turn and a U together
+  CHECK(name(quadflow::match_pattern(catalogue(), {12, 11, 9, 10}, 4)).rfind("quad4-tu", 0) == 0);
+  // a pentagon pent5 cannot take (s_4 would be 0), pent5-t can
+  CHECK(name(quadflow::match_pattern(catalogue(), {5, 4, 3, 3, 5}, 5)).rfind("pent5-t", 0) == 0);
   CHECK(name(quadflow::match_pattern(catalogue(), {4, 5, 7}, 3)) == "tri3");
   CHECK(name(quadflow::match_pattern(catalogue(), {2, 2, 2, 2, 2}, 5)) == "pent5");
   CHECK(name(quadflow::match_pattern(catalogue(), {6, 8}, 2)) == "lens2");

@@ -11,8 +11,9 @@ import qftest
 from qftest import check, gmsh
 
 # irregular interior vertices each pattern prescribes (patterns/README.md)
-IRREGULAR = {"quad4": 0, "quad4-u": 4, "quad4-l": 2, "quad4-l~": 2, "tri3": 1, "pent5": 1,
-             "disk0": 4, "lens2": 2, "drop1": 3}
+IRREGULAR = {"quad4": 0, "quad4-u": 4, "quad4-l": 2, "quad4-t": 2, "quad4-tu": 6, "tri3": 1,
+             "pent5": 1, "pent5-t": 3, "disk0": 4, "lens2": 2, "drop1": 3}
+IRREGULAR.update({k + "~": v for k, v in list(IRREGULAR.items())})
 
 
 def polygon(occ, points):
@@ -58,7 +59,10 @@ SHAPES = {
     "trapezoid": (lambda occ: polygon(occ, [(0, 0), (2, 0), (1.5, 1), (0.5, 1)]), 0.1,
                   {"quad4-u"}),
     "kite": (lambda occ: polygon(occ, [(0, 0), (1, 0), (2, 2), (0, 1)]), 0.1,
-             {"quad4-l", "quad4-l~"}),
+             {"quad4-l", "quad4-l~", "quad4-t", "quad4-t~"}),
+    # sides 1 and 2 longer than 3 and 4 by one segment each
+    "skewed quad": (lambda occ: polygon(occ, [(0, 0), (1.05, 0), (1.05, 1.05), (0, 1)]), 0.1,
+                    {"quad4-t", "quad4-t~"}),
     # the fillets are curved four-sided faces
     "filleted box": (lambda occ: occ.fillet([occ.addBox(0, 0, 0, 2, 1, 1)], [1, 2, 3, 4],
                                             [0.2]), 0.1, None),
