@@ -79,6 +79,13 @@ namespace {
     return unit(SVector3(b->x() - a->x(), b->y() - a->y(), b->z() - a->z()));
   }
 
+  // Su x Sv (not normalized, zero at a pole)
+  SVector3 surfaceNormal(GFace *gf, const SPoint2 &uv)
+  {
+    const Pair<SVector3, SVector3> d = gf->firstDer(uv);
+    return crossprod(d.first(), d.second());
+  }
+
   double signedArea(const std::vector<SPoint2> &p)
   {
     double a = 0.;
@@ -109,11 +116,16 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
 
   // the loop's curves and nodes
   std::vector<LoopCurve> curves;
+  int poles = 0;
   std::set<GEdge *> seen;
   for(const GEdgeSigned &es : gf->edgeLoops[0]) {
     GEdge *ge = es.getEdge();
     if(!seen.insert(ge).second) return skip("a seam (a curve twice in the loop)");
-    if(ge->degenerate(0)) return skip("a degenerate curve (a pole)");
+    if(ge->degenerate(0)) {
+      // a pole: a point of the loop, where the curves before and after it meet
+      poles++;
+      continue;
+    }
     LoopCurve c{ge, es.getSign(), {}};
     if(!curveNodes(ge, c.nodes)) return skip("a curve without a 1D mesh");
     if(c.sign < 0) std::reverse(c.nodes.begin(), c.nodes.end());
@@ -158,8 +170,11 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
     SVector3 tin = tangent(in, true), tout = tangent(curves[k], false);
     if(norm(tin) == 0.) tin = segment(loop[(at + total - 1) % total], loop[at]);
     if(norm(tout) == 0.) tout = segment(loop[at], loop[(at + 1) % total]);
-    const Pair<SVector3, SVector3> d = gf->firstDer(uv[at]);
-    SVector3 n = crossprod(d.first(), d.second());
+    SVector3 n = surfaceNormal(gf, uv[at]);
+    // at a pole Su x Sv vanishes: the normals at the neighbouring nodes instead
+    if(norm(n) < 1e-14)
+      n = unit(surfaceNormal(gf, uv[(at + total - 1) % total])) +
+          unit(surfaceNormal(gf, uv[(at + 1) % total]));
     if(norm(n) < 1e-14 || norm(tin) == 0. || norm(tout) == 0.)
       return skip("a corner where the surface or a curve has no tangent");
     n = unit(n);
@@ -212,16 +227,33 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
     nodes[b] = loop[k];
   }
   const std::vector<Eigen::Vector2d> x = quadflow::harmonic_positions(mesh, boundary);
+  // Next to a pole the parametric plane squeezes a segment into a point: the harmonic map is
+  // then taken in space, each node projected onto the surface from its parameters
+  std::vector<Eigen::Vector2d> xy, z;
+  if(poles) {
+    std::vector<Eigen::Vector2d> bxy(total), bz(total);
+    for(int b = 0; b < total; b++) {
+      MVertex *v = nodes[b];
+      bxy[b] = Eigen::Vector2d(v->x(), v->y());
+      bz[b] = Eigen::Vector2d(v->z(), 0.);
+    }
+    xy = quadflow::harmonic_positions(mesh, bxy);
+    z = quadflow::harmonic_positions(mesh, bz);
+  }
 
   gf->deleteMesh();
   for(int v = total; v < mesh.node_count; v++) {
-    const GPoint g = gf->point(x[v].x(), x[v].y());
+    GPoint g = gf->point(x[v].x(), x[v].y());
+    if(poles) {
+      const double guess[2] = {x[v].x(), x[v].y()};
+      g = gf->closestPoint(SPoint3(xy[v].x(), xy[v].y(), z[v].x()), guess);
+    }
     if(!g.succeeded()) {
       gf->deleteMesh();
       a.reason = "a node off the surface's parametrization";
       return a;
     }
-    MFaceVertex *fv = new MFaceVertex(g.x(), g.y(), g.z(), gf, x[v].x(), x[v].y());
+    MFaceVertex *fv = new MFaceVertex(g.x(), g.y(), g.z(), gf, g.u(), g.v());
     gf->mesh_vertices.push_back(fv);
     nodes[v] = fv;
   }

@@ -63,6 +63,10 @@ SHAPES = {
     # sides 1 and 2 longer than 3 and 4 by one segment each
     "skewed quad": (lambda occ: polygon(occ, [(0, 0), (1.05, 0), (1.05, 1.05), (0, 1)]), 0.1,
                     {"quad4-t", "quad4-t~"}),
+    # every edge rounded: quarter-cylinders, and spherical triangles whose corner is a pole
+    # of the sphere (a degenerate curve in the loop): any pattern, on every face
+    "rounded box": (lambda occ: occ.fillet([occ.addBox(0, 0, 0, 2, 1, 1)], list(range(1, 13)),
+                                           [0.2]), 0.05, set(IRREGULAR)),
     # the fillets are curved four-sided faces
     "filleted box": (lambda occ: occ.fillet([occ.addBox(0, 0, 0, 2, 1, 1)], [1, 2, 3, 4],
                                             [0.2]), 0.1, None),
