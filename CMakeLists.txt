@@ -12,6 +12,14 @@ endif()
 
 option(QUADFLOW_BUILD_GMSH "Build Gmsh 4.13.1 with quadflow compiled in" ON)
 option(QUADFLOW_BUILD_TESTS "Build quadflow's tests" ON)
+option(QUADFLOW_SANITIZE "Build the core and its tests with AddressSanitizer and UBSan" OFF)
+option(QUADFLOW_FUZZ "Build the core's libFuzzer targets (fuzz/; needs clang)" OFF)
+if(QUADFLOW_SANITIZE OR QUADFLOW_FUZZ)
+  # every translation unit, so that Catch2 and Eigen code inlined into the tests is checked too
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 set(GMSH_SOURCE "" CACHE PATH
   "Gmsh 4.13.1 source tree or tarball; empty: Debian's source package, fetched with apt-get")
 
@@ -30,6 +38,9 @@ target_link_libraries(quadflow_core PUBLIC Eigen3::Eigen)
 target_compile_options(quadflow_core PRIVATE -Wall -Wextra)
 
 add_subdirectory(benchmarks)
+if(QUADFLOW_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(QUADFLOW_BUILD_GMSH)
   include(cmake/GmshSuperbuild.cmake)

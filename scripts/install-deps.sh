@@ -18,6 +18,8 @@ packages=(
   libxcursor-dev libxinerama-dev libxft-dev libxfixes-dev libxrender-dev
   # quadflow's core
   catch2 liblbfgspp-dev libboost-graph-dev liblemon-dev
+  # the core under sanitizers, and its fuzzers (libFuzzer comes with clang)
+  clang
   # tests: Python API, GUI under a virtual X server, screenshots
   python3 python3-matplotlib time xvfb xauth x11-apps xdotool imagemagick libgl1-mesa-dri
 )

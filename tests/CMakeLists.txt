@@ -26,3 +26,10 @@ add_test(NAME "build: a missing GMSH_SOURCE stops with what to do"
 set_tests_properties("build: a missing GMSH_SOURCE stops with what to do" PROPERTIES
   PASS_REGULAR_EXPRESSION
   "GMSH_SOURCE=/nonexistent/gmsh-4.13.1 does not exist.*To build against a Gmsh 4.13.1 source")
+
+# the core under AddressSanitizer and UBSan (clang), and its libFuzzer targets for 20 s each
+# over fuzz/corpus/ (seeds and the crashes found so far)
+add_test(NAME "sanitize: core tests under ASan and UBSan, fuzzing the pattern reader, the parity solver and the chord quantizer"
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/sanitize.sh ${CMAKE_BINARY_DIR}/sanitize 20)
+set_tests_properties("sanitize: core tests under ASan and UBSan, fuzzing the pattern reader, the parity solver and the chord quantizer"
+  PROPERTIES TIMEOUT 1800)

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "quadflow/pattern_catalogue.h"
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
@@ -140,8 +141,10 @@ PatternReading read_pattern(std::istream &in, const std::string &origin)
         else {
           std::array<int, 4> q;
           for(int k = 0; k < 4; k++) {
+            // (a double beyond int's range must not be converted: undefined behaviour)
+            if(!(std::abs(row[k]) < 1e9) || row[k] != std::floor(row[k]))
+              return error(at, "vertex ids are integers");
             q[k] = (int)row[k];
-            if(q[k] != row[k]) return error(at, "vertex ids are integers");
           }
           p.quads.push_back(q);
           quad_line.push_back(at);

@@ -335,4 +335,7 @@ TEST_CASE("read_pattern: text errors", "[patterns]")
   CHECK_THAT(read_text("pattern a\npoints 1\n 0 zero\n").error,
              Catch::Contains("test.pat:3: not a number: zero"));
   CHECK_THAT(read_text("mirror maybe\n").error, Catch::Contains("yes or no"));
+  // found by fuzz_pattern_reader: an id beyond int's range was converted (undefined)
+  CHECK_THAT(read_text("pattern a\nquads 1\n 0 1 2 1e300\n").error,
+             Catch::Contains("test.pat:3: vertex ids are integers"));
 }

@@ -1,0 +1,2 @@
+pattern  unknown
+pionts   4
