@@ -105,9 +105,13 @@ def quadflow_log(log):
     if t:
         row.update(dict(zip(["t_guiding_field", "t_parity", "t_surfaces", "t_post"],
                             [float(x) for x in t[-1]])))
-    pat = re.findall(r"Quadflow: patterns: (\d+) of (\d+) disk surfaces", log)
+    pat = re.findall(r"Quadflow: patterns: (\d+) of (\d+) disk surfaces.*?SICN min ([\d.e+-]+) "
+                     r"mean ([\d.e+-]+), (\d+) below", log)
     if pat:
         row["faces_pattern"], row["pattern_candidates"] = int(pat[-1][0]), int(pat[-1][1])
+        if int(pat[-1][0]):
+            row["pattern_sicn_min"], row["pattern_sicn_avg"] = float(pat[-1][2]), float(pat[-1][3])
+            row["pattern_faces_below_target"] = int(pat[-1][4])
     fin = re.findall(r"Quadflow: finish: .*\(([\d.e+-]+) s\)", log)
     if fin:
         row["t_finish"] = float(fin[-1])
@@ -267,7 +271,8 @@ def main():
     keys = ["model", "surfaces", "method", "status", "seconds", "peak_mb", "quads",
             "triangles", "invalid", "unmeshed", "sicn_min", "sicn_avg", "sicn_p5",
             "n_irregular", "n_val3", "n_val5", "n_val_other", "parity_flips",
-            "faces_by_method", "faces_pattern", "pattern_candidates", "t_mesh_1D", "t_mesh_2D", "t_guiding_field", "t_parity", "t_surfaces", "t_finish",
+            "faces_by_method", "faces_pattern", "pattern_candidates", "pattern_sicn_min",
+            "pattern_sicn_avg", "pattern_faces_below_target", "t_mesh_1D", "t_mesh_2D", "t_guiding_field", "t_parity", "t_surfaces", "t_finish",
             "t_post"]
     # QQS's statistics names where they apply
     names = {"quads": "n_quads", "triangles": "n_triangles", "invalid": "n_invalid",

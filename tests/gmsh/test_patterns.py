@@ -118,14 +118,20 @@ def mesh_and_check(label, size, expected):
     qftest.check_stats(stats, len(gmsh.model.getEntities(2)), label)
     counts = face_patterns(log)
     patterns = {m[len("pattern "):]: n for m, n in counts.items() if m.startswith("pattern ")}
-    line = re.findall(r"Quadflow: patterns: (\d+) of (\d+) disk surfaces", log)
+    line = re.findall(r"Quadflow: patterns: (\d+) of (\d+) disk surfaces.*?SICN min "
+                      r"([\d.e+-]+) mean ([\d.e+-]+), (\d+) below", log)
     check(bool(line), "%s: the log has the patterns line" % label)
     print("  %s: %s; %s" % (label, counts, line[-1] if line else ""))
     if expected is not None:
         check(set(patterns) <= expected and sum(patterns.values()) == len(stats),
               "%s: every face meshed by %s (got %s)" % (label, sorted(expected), counts))
-    else:
-        check(sum(patterns.values()) >= 1, "%s: some faces meshed by patterns" % label)
+    elif line:
+        kept, candidates, pattern_min = int(line[-1][0]), int(line[-1][1]), float(line[-1][2])
+        # issue 04's target is 85% on the MAMBO models at 2% of the diagonal; here a floor
+        check(kept >= 0.7 * candidates, "%s: %d of %d disk faces by patterns (70%% at least)"
+              % (label, kept, candidates))
+        check(pattern_min >= 0.5, "%s: min SICN %.3f >= 0.5 over the pattern faces"
+              % (label, pattern_min))
     worst = 1.
     for s in stats:
         if s["quads"] + s["triangles"] == 0:
