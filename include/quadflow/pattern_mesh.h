@@ -34,4 +34,21 @@ PatternMesh pattern_mesh(const Pattern &p, const std::vector<int> &s);
 std::vector<Eigen::Vector2d> harmonic_positions(const PatternMesh &mesh,
                                                 const std::vector<Eigen::Vector2d> &boundary);
 
+/// Transfinite (Coons) interpolation of a structured grid from its four sides: the interior
+/// node (i, j), 0 < i < N, 0 < j < M, at
+///   (1 - t) bottom_i + t top_i + (1 - s) left_j + s right_j - (the bilinear corner terms),
+/// with s = i / N and t = j / M.
+///          top[0] ......... top[N]
+///   left[M]  |               |  right[M]
+///   left[0]  |               |  right[0]
+///          bottom[0] ...... bottom[N]
+/// @param[in] bottom, top  #N+1 points each, from the left side to the right side
+/// @param[in] left, right  #M+1 points each, from the bottom to the top; the corners must
+///                         agree (bottom[0] = left[0] and so on)
+/// @return (N-1) (M-1) points, row by row from the bottom (index (j - 1) (N - 1) + i - 1)
+std::vector<Eigen::Vector2d> transfinite_interior(const std::vector<Eigen::Vector2d> &bottom,
+                                                  const std::vector<Eigen::Vector2d> &top,
+                                                  const std::vector<Eigen::Vector2d> &left,
+                                                  const std::vector<Eigen::Vector2d> &right);
+
 }  // namespace quadflow

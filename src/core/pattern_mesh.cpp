@@ -3,6 +3,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "quadflow/pattern_mesh.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -112,6 +113,27 @@ std::vector<Eigen::Vector2d> harmonic_positions(const PatternMesh &mesh,
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
   const Eigen::MatrixXd y = solver.solve(rhs);
   for(int k = 0; k < ni; k++) x[nb + k] = y.row(k).transpose();
+  return x;
+}
+
+std::vector<Eigen::Vector2d> transfinite_interior(const std::vector<Eigen::Vector2d> &bottom,
+                                                  const std::vector<Eigen::Vector2d> &top,
+                                                  const std::vector<Eigen::Vector2d> &left,
+                                                  const std::vector<Eigen::Vector2d> &right)
+{
+  const int N = (int)bottom.size() - 1, M = (int)left.size() - 1;
+  if(N < 1 || M < 1 || (int)top.size() != N + 1 || (int)right.size() != M + 1)
+    throw std::invalid_argument("transfinite_interior: sides of N+1 and M+1 points");
+  std::vector<Eigen::Vector2d> x;
+  x.reserve(std::max(0, (N - 1) * (M - 1)));
+  const Eigen::Vector2d &p00 = bottom[0], &p10 = bottom[N], &p01 = top[0], &p11 = top[N];
+  for(int j = 1; j < M; j++)
+    for(int i = 1; i < N; i++) {
+      const double s = double(i) / N, t = double(j) / M;
+      x.push_back((1 - t) * bottom[i] + t * top[i] + (1 - s) * left[j] + s * right[j] -
+                  ((1 - s) * (1 - t) * p00 + s * (1 - t) * p10 + (1 - s) * t * p01 +
+                   s * t * p11));
+    }
   return x;
 }
 

@@ -143,65 +143,105 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
   QuadflowParityReport report;
   report.surfaces = (int)faces.size();
 
-  // one variable per curve, a periodic master standing for its copies
+  // The two circles of a tube (a face whose loop is A, S, B, S^-1, S a seam: the lateral face
+  // of a cylinder) with as many segments are one variable, flipped together, so that the
+  // tube keeps its structured grid (quadflowPatterns.cpp). Dropped if that leaves no solution.
+  std::map<GEdge *, GEdge *> tie; // a curve -> the curve it follows
+  auto rootOf = [&](GEdge *ge) {
+    for(auto it = tie.find(ge); it != tie.end(); it = tie.find(ge)) ge = it->second;
+    return ge;
+  };
+  if(!splitOnly && method == QUADFLOW_PARITY_MIN_COST)
+    for(GFace *gf : faces) {
+      if(gf->edgeLoops.size() != 1) continue;
+      std::vector<GEdge *> l;
+      for(const GEdgeSigned &es : gf->edgeLoops[0]) l.push_back(es.getEdge());
+      if(l.size() != 4) continue;
+      for(int r = 0; r < 2; r++) {
+        GEdge *a = l[r], *seam = l[r + 1], *b = l[r + 2];
+        if(seam != l[(r + 3) % 4] || a == b || a == seam || b == seam) continue;
+        if(a->degenerate(0) || b->degenerate(0) || masterOf(a) != a || masterOf(b) != b)
+          continue;
+        if(a->lines.size() != b->lines.size() || isLocked(a) || isLocked(b)) continue;
+        GEdge *ra = rootOf(a), *rb = rootOf(b);
+        if(ra != rb) tie[rb] = ra;
+      }
+    }
+
+  // one variable per curve, a periodic master standing for its copies (and a tube's first
+  // circle for its second)
   std::map<GEdge *, int> column;
   std::vector<GEdge *> curves;
   quadflow::ParityProblem problem;
-  problem.surface_curves.resize(faces.size());
-  for(std::size_t i = 0; i < faces.size(); i++) {
-    for(GEdge *ge : faces[i]->edges()) {
-      GEdge *master = masterOf(ge);
-      auto it = column.find(master);
-      if(it == column.end()) {
-        it = column.insert({master, (int)curves.size()}).first;
-        curves.push_back(master);
+  // copies of each master in the model (slaves have the master's segment count), and the
+  // curves tied to it
+  std::map<GEdge *, std::vector<GEdge *> > copies, tied;
+  std::vector<int> better;
+  std::vector<double> deviation;
+  auto build = [&]() {
+    column.clear();
+    curves.clear();
+    copies.clear();
+    tied.clear();
+    problem = quadflow::ParityProblem();
+    problem.surface_curves.resize(faces.size());
+    for(std::size_t i = 0; i < faces.size(); i++) {
+      for(GEdge *ge : faces[i]->edges()) {
+        GEdge *master = rootOf(masterOf(ge));
+        auto it = column.find(master);
+        if(it == column.end()) {
+          it = column.insert({master, (int)curves.size()}).first;
+          curves.push_back(master);
+        }
+        problem.surface_curves[i].push_back(it->second);
       }
-      problem.surface_curves[i].push_back(it->second);
     }
-  }
-  // copies of each master in the model (slaves have the master's segment count)
-  std::map<GEdge *, std::vector<GEdge *> > copies;
-  for(GFace *gf : faces)
-    for(GEdge *ge : gf->edges())
-      if(masterOf(ge) != ge) copies[masterOf(ge)].push_back(ge);
-  for(auto &c : copies) {
-    std::set<GEdge *> unique(c.second.begin(), c.second.end());
-    c.second.assign(unique.begin(), unique.end());
-  }
+    for(GFace *gf : faces)
+      for(GEdge *ge : gf->edges()) {
+        if(masterOf(ge) != ge) copies[masterOf(ge)].push_back(ge);
+        if(rootOf(ge) != ge) tied[rootOf(ge)].push_back(ge);
+      }
+    for(auto *m : {&copies, &tied})
+      for(auto &c : *m) {
+        std::set<GEdge *> unique(c.second.begin(), c.second.end());
+        c.second.assign(unique.begin(), unique.end());
+      }
 
-  // the solver's cost of each curve, and the added relative deviation from the size field's
-  // target that its flip causes (the same measure for every method, for the report)
-  std::vector<int> better(curves.size());
-  std::vector<double> deviation(curves.size(), 0.);
-  for(std::size_t j = 0; j < curves.size(); j++) {
-    GEdge *ge = curves[j];
-    const int n = (int)ge->lines.size();
-    problem.segments.push_back(n);
-    bool locked = isLocked(ge);
-    for(GEdge *s : copies[ge]) locked |= (s->meshAttributes.method != MESH_UNSTRUCTURED);
-    double cost = quadflow::kLocked;
-    better[j] = n;
-    if(splitOnly) {
-      // one more segment, by a split that keeps every node (those of boundary recovery too);
-      // a curve along a surface meshed already costs that surface's new mesh
-      if(!locked && copies[ge].empty()) {
-        const double nstar = targetSegments(ge);
-        better[j] = n + 1;
-        cost = std::max(std::abs(n + 1 - nstar) - std::abs(n - nstar), 1e-6) / nstar;
-        deviation[j] = cost;
-        for(GFace *f : ge->faces())
-          if(f->meshStatistics.status == GFace::DONE) cost += 1.;
+    // the solver's cost of each curve, and the added relative deviation from the size
+    // field's target that its flip causes (the same measure for every method, for the report)
+    better.assign(curves.size(), 0);
+    deviation.assign(curves.size(), 0.);
+    for(std::size_t j = 0; j < curves.size(); j++) {
+      GEdge *ge = curves[j];
+      const int n = (int)ge->lines.size();
+      problem.segments.push_back(n);
+      bool locked = isLocked(ge);
+      for(GEdge *s : copies[ge]) locked |= (s->meshAttributes.method != MESH_UNSTRUCTURED);
+      double cost = quadflow::kLocked;
+      better[j] = n;
+      if(splitOnly) {
+        // one more segment, by a split that keeps every node (those of boundary recovery
+        // too); a curve along a surface meshed already costs that surface's new mesh
+        if(!locked && copies[ge].empty() && tied[ge].empty()) {
+          const double nstar = targetSegments(ge);
+          better[j] = n + 1;
+          cost = std::max(std::abs(n + 1 - nstar) - std::abs(n - nstar), 1e-6) / nstar;
+          deviation[j] = cost;
+          for(GFace *f : ge->faces())
+            if(f->meshStatistics.status == GFace::DONE) cost += 1.;
+        }
       }
+      else if(!locked) {
+        const double nstar = targetSegments(ge);
+        cost = flipCost(n, nstar, ge->minimumMeshSegments(), better[j]) *
+               (1 + copies[ge].size() + tied[ge].size());
+        deviation[j] = cost;
+        if(method == QUADFLOW_PARITY_SEED) cost = 1. / n; // the seed's weight
+      }
+      problem.flip_cost.push_back(cost);
     }
-    else if(!locked) {
-      const double nstar = targetSegments(ge);
-      cost = flipCost(n, nstar, ge->minimumMeshSegments(), better[j]) *
-             (1 + copies[ge].size());
-      deviation[j] = cost;
-      if(method == QUADFLOW_PARITY_SEED) cost = 1. / n; // the seed's weight
-    }
-    problem.flip_cost.push_back(cost);
-  }
+  };
+  build();
 
   std::vector<int> flipped;
   try {
@@ -215,10 +255,15 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
       report.oddBefore = (int)quadflow::odd_surfaces(problem, {}).size();
     }
     else {
-      const quadflow::ParitySolution s =
+      quadflow::ParitySolution s =
         (method == QUADFLOW_PARITY_SEED && !splitOnly) ?
           quadflow::solve_parity_by_elimination(problem) :
           quadflow::solve_parity(problem);
+      if(s.status != quadflow::ParityStatus::Solved && !tie.empty()) {
+        tie.clear();
+        build();
+        s = quadflow::solve_parity(problem);
+      }
       flipped = s.flipped;
       report.oddBefore = s.odd_before;
       report.optimal = s.optimal;
@@ -250,6 +295,14 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
     for(GEdge *s : copies[ge]) {
       meshGEdge mesher;
       mesher(s);
+    }
+    for(GEdge *t : tied[ge]) {
+      for(GFace *gf : t->faces()) {
+        if(gf->meshStatistics.status == GFace::DONE) report.remeshed++;
+        deMeshGFace dem;
+        dem(gf);
+      }
+      remeshCurve(t, better[j]);
     }
     if((int)ge->lines.size() != better[j])
       Msg::Warning("Quadflow: parity: curve %d has %d segments instead of %d",

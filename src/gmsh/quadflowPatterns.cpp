@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "GEdge.h"
@@ -102,6 +103,272 @@ const std::vector<std::string> &quadflowPatternErrors() { return catalogue().err
 
 int quadflowPatternCount() { return (int)catalogue().catalogue.patterns.size(); }
 
+namespace {
+
+  // Lays a pattern refined by chord counts s on gf: its boundary nodes are the loop's nodes
+  // from position start on (loop runs counter-clockwise in the parameter plane, or clockwise:
+  // the harmonic map does not care), interior nodes placed by a harmonic map in the
+  // parameter plane, or in space and projected onto the surface when inSpace (next to a
+  // pole, where the parameter plane squeezes a segment into a point).
+  QuadflowPatternAttempt placePattern(GFace *gf, const quadflow::Pattern &p,
+                                      const std::vector<int> &s,
+                                      const std::vector<MVertex *> &loop,
+                                      const std::vector<Eigen::Vector2d> &loopUV, int start,
+                                      bool inSpace = false)
+  {
+    QuadflowPatternAttempt a;
+    const int total = (int)loop.size();
+    const quadflow::PatternMesh mesh = quadflow::pattern_mesh(p, s);
+    if(mesh.boundary_nodes != total) {
+      a.reason = "the pattern's boundary does not match (a bug)";
+      return a;
+    }
+    std::vector<Eigen::Vector2d> boundary(total);
+    std::vector<MVertex *> nodes(mesh.node_count, nullptr);
+    for(int b = 0; b < total; b++) {
+      const int k = (start + b) % total;
+      boundary[b] = loopUV[k];
+      nodes[b] = loop[k];
+    }
+    const std::vector<Eigen::Vector2d> x = quadflow::harmonic_positions(mesh, boundary);
+    std::vector<Eigen::Vector2d> xy, z;
+    if(inSpace) {
+      std::vector<Eigen::Vector2d> bxy(total), bz(total);
+      for(int b = 0; b < total; b++) {
+        MVertex *v = nodes[b];
+        bxy[b] = Eigen::Vector2d(v->x(), v->y());
+        bz[b] = Eigen::Vector2d(v->z(), 0.);
+      }
+      xy = quadflow::harmonic_positions(mesh, bxy);
+      z = quadflow::harmonic_positions(mesh, bz);
+    }
+    gf->deleteMesh();
+    for(int v = total; v < mesh.node_count; v++) {
+      GPoint g = gf->point(x[v].x(), x[v].y());
+      if(inSpace) {
+        const double guess[2] = {x[v].x(), x[v].y()};
+        g = gf->closestPoint(SPoint3(xy[v].x(), xy[v].y(), z[v].x()), guess);
+      }
+      if(!g.succeeded()) {
+        gf->deleteMesh();
+        a.reason = "a node off the surface's parametrization";
+        return a;
+      }
+      MFaceVertex *fv = new MFaceVertex(g.x(), g.y(), g.z(), gf, g.u(), g.v());
+      gf->mesh_vertices.push_back(fv);
+      nodes[v] = fv;
+    }
+    for(const auto &q : mesh.quads) {
+      for(int k = 0; k < 4; k++)
+        if(nodes[q[k]] == nodes[q[(k + 1) % 4]] || nodes[q[k]] == nodes[q[(k + 2) % 4]]) {
+          gf->deleteMesh();
+          a.reason = "a quad on a node twice (a side of one segment around a seam)";
+          return a;
+        }
+      gf->quadrangles.push_back(
+        new MQuadrangle(nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]));
+    }
+    gf->meshStatistics.status = GFace::DONE;
+    a.meshed = true;
+    a.pattern = p.name;
+    return a;
+  }
+
+} // namespace
+
+namespace {
+
+  // The nodes of an oriented curve of the loop with their parameters on the curve, from its
+  // start to its end (both included), in the loop's direction.
+  bool orientedCurveNodes(GEdge *ge, int sign, std::vector<std::pair<MVertex *, double>> &out)
+  {
+    std::vector<MVertex *> nodes;
+    if(!curveNodes(ge, nodes)) return false;
+    const Range<double> r = ge->parBounds(0);
+    out.clear();
+    for(std::size_t k = 0; k < nodes.size(); k++) {
+      double t = k == 0 ? r.low() : (k + 1 == nodes.size() ? r.high() : 0.);
+      if(k > 0 && k + 1 < nodes.size()) nodes[k]->getParameter(0, t);
+      out.emplace_back(nodes[k], t);
+    }
+    if(sign < 0) std::reverse(out.begin(), out.end());
+    return true;
+  }
+
+  // A face whose loop is four chains of curves (a, b, a', b'), where a and a' have as many
+  // segments, and b and b': the lateral face of a cylinder (a, a' its two circles, b and b'
+  // the two sides of its seam) or of a torus (two seams). Its mesh: the structured grid, by
+  // transfinite interpolation in the parametric plane, where the seams are two sides of a
+  // rectangle.
+  QuadflowPatternAttempt meshPeriodicGrid(GFace *gf)
+  {
+    QuadflowPatternAttempt a;
+    auto skip = [&](const std::string &why) {
+      a.reason = why;
+      return a;
+    };
+    std::vector<std::pair<GEdge *, int>> loop;
+    std::map<GEdge *, int> count;
+    for(const GEdgeSigned &es : gf->edgeLoops[0]) {
+      if(es.getEdge()->degenerate(0)) return skip("a seam and a degenerate curve (a cone?)");
+      loop.emplace_back(es.getEdge(), es.getSign());
+      count[es.getEdge()]++;
+    }
+    // chains: each seam occurrence alone, the curves between them together
+    int first = -1;
+    for(std::size_t k = 0; k < loop.size(); k++)
+      if(count[loop[k].first] == 2) {
+        first = (int)k;
+        break;
+      }
+    if(first < 0) return skip("no seam");
+    std::vector<std::vector<std::pair<GEdge *, int>>> chains;
+    for(std::size_t k = 0; k < loop.size(); k++) {
+      const auto &e = loop[(first + k) % loop.size()];
+      if(count[e.first] > 2) return skip("a curve three times in the loop");
+      const bool seam = count[e.first] == 2;
+      if(seam || chains.empty() || count[chains.back().back().first] == 2)
+        chains.emplace_back();
+      chains.back().push_back(e);
+    }
+    if(chains.size() != 4) return skip("a seam, but not a tube or a torus");
+    // the seam occurrences: each may take either of the seam's two parametric curves
+    std::vector<int> seamChain;
+    for(int c = 0; c < 4; c++)
+      if(count[chains[c][0].first] == 2) seamChain.push_back(c);
+    std::vector<std::vector<std::pair<MVertex *, double>>> nodes(4);
+    std::vector<std::vector<std::pair<GEdge *, double>>> curveOf(4);
+    for(int c = 0; c < 4; c++)
+      for(const auto &[ge, sign] : chains[c]) {
+        std::vector<std::pair<MVertex *, double>> n;
+        if(!orientedCurveNodes(ge, sign, n)) return skip("a curve without a 1D mesh");
+        if(!nodes[c].empty()) {
+          if(nodes[c].back().first != n.front().first)
+            return skip("a chain of curves that does not join");
+          nodes[c].pop_back();
+          curveOf[c].pop_back();
+        }
+        for(const auto &x : n) {
+          nodes[c].push_back(x);
+          curveOf[c].emplace_back(ge, x.second);
+        }
+      }
+    for(int c = 0; c < 4; c++)
+      if(nodes[c].size() < 2) return skip("a side without segments");
+    for(int c = 0; c < 4; c++)
+      if(nodes[c].back().first != nodes[(c + 1) % 4].front().first)
+        return skip("chains that do not meet at their ends");
+
+    // parameters: try both parametric curves of each seam occurrence until the corners of the
+    // rectangle agree
+    std::vector<std::vector<Eigen::Vector2d>> uv(4);
+    bool found = false;
+    for(int combo = 0; combo < (1 << seamChain.size()) && !found; combo++) {
+      for(int c = 0; c < 4; c++) {
+        int dir = 1;
+        for(std::size_t k = 0; k < seamChain.size(); k++)
+          if(seamChain[k] == c) dir = (combo >> k & 1) ? -1 : 1;
+        uv[c].clear();
+        for(const auto &[ge, t] : curveOf[c]) {
+          const SPoint2 p = ge->reparamOnFace(gf, t, dir);
+          uv[c].emplace_back(p.x(), p.y());
+        }
+      }
+      double size = 0.;
+      for(int c = 0; c < 4; c++)
+        for(const auto &p : uv[c]) size = std::max(size, (p - uv[0][0]).norm());
+      found = size > 0.;
+      for(int c = 0; c < 4 && found; c++)
+        found = (uv[c].back() - uv[(c + 1) % 4].front()).norm() <= 1e-6 * size;
+    }
+    if(!found) return skip("the seam's parametric curves do not close a rectangle");
+
+    const int N = (int)nodes[0].size() - 1, M = (int)nodes[1].size() - 1;
+    const int N2 = (int)nodes[2].size() - 1, M3 = (int)nodes[3].size() - 1;
+    if(N2 != N || M3 != M) {
+      // a tube whose circles differ (the seam's two sides always agree): cut open along
+      // the seam, it is a four-sided face with two equal opposite sides, which quad4-u
+      // takes when the difference is even (the parity pass makes it so); the seam's nodes
+      // close the mesh around
+      if(seamChain.size() != 2 || N2 != N || (M3 - M) % 2)
+        return skip("opposite sides with different segment counts (" + std::to_string(N) +
+                    " and " + std::to_string(N2) + ", " + std::to_string(M) + " and " +
+                    std::to_string(M3) + ")");
+      const quadflow::Pattern *u = nullptr;
+      for(const quadflow::Pattern &p : catalogue().catalogue.patterns)
+        if(p.name == "quad4-u") u = &p;
+      if(!u) return skip("no quad4-u pattern in the catalogue");
+      const std::vector<int> sides = {N, M, N2, M3};
+      const int rotation = M > M3 ? 1 : 3; // pattern side 1 (the longer) on a circle
+      std::vector<int> rotated(4);
+      for(int i = 0; i < 4; i++) rotated[i] = sides[(i + rotation) % 4];
+      const quadflow::ChordSolution sol =
+        quadflow::quantize_chords(u->w, rotated, quadflow::chord_targets(*u, rotated));
+      if(sol.status != quadflow::ChordStatus::Solved)
+        return skip("circles too different for quad4-u (" + std::to_string(M) + " and " +
+                    std::to_string(M3) + " segments)");
+      std::vector<MVertex *> loop;
+      std::vector<Eigen::Vector2d> loopUV;
+      for(int c = 0; c < 4; c++)
+        for(std::size_t k = 0; k + 1 < nodes[c].size(); k++) {
+          loop.push_back(nodes[c][k].first);
+          loopUV.push_back(uv[c][k]);
+        }
+      int start = 0;
+      for(int i = 0; i < rotation; i++) start += sides[i];
+      const QuadflowPatternAttempt made = placePattern(gf, *u, sol.s, loop, loopUV, start);
+      if(!made.meshed) return made;
+      a = made;
+      a.pattern = "quad4-u on a tube";
+      return a;
+    }
+
+    // the grid: bottom chain 0, right chain 1, top chain 2 reversed, left chain 3 reversed
+    std::vector<Eigen::Vector2d> bottom = uv[0], right = uv[1], top(uv[2].rbegin(), uv[2].rend()),
+                                 left(uv[3].rbegin(), uv[3].rend());
+    const std::vector<Eigen::Vector2d> inner =
+      quadflow::transfinite_interior(bottom, top, left, right);
+    std::vector<MVertex *> grid((N + 1) * (M + 1), nullptr);
+    auto at = [&](int i, int j) -> MVertex *& { return grid[j * (N + 1) + i]; };
+    for(int i = 0; i <= N; i++) {
+      at(i, 0) = nodes[0][i].first;
+      at(i, M) = nodes[2][N - i].first;
+    }
+    for(int j = 0; j <= M; j++) {
+      at(N, j) = nodes[1][j].first;
+      at(0, j) = nodes[3][M - j].first;
+    }
+    gf->deleteMesh();
+    for(int j = 1; j < M; j++)
+      for(int i = 1; i < N; i++) {
+        const Eigen::Vector2d &p = inner[(j - 1) * (N - 1) + i - 1];
+        const GPoint g = gf->point(p.x(), p.y());
+        if(!g.succeeded()) {
+          gf->deleteMesh();
+          return skip("a node off the surface's parametrization");
+        }
+        MFaceVertex *v = new MFaceVertex(g.x(), g.y(), g.z(), gf, p.x(), p.y());
+        gf->mesh_vertices.push_back(v);
+        at(i, j) = v;
+      }
+    for(int j = 0; j < M; j++)
+      for(int i = 0; i < N; i++) {
+        MVertex *q[4] = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
+        if(q[0] == q[1] || q[1] == q[2] || q[2] == q[3] || q[3] == q[0] || q[0] == q[2] ||
+           q[1] == q[3]) {
+          gf->deleteMesh();
+          return skip("a degenerate cell (a side of one segment on a closed curve)");
+        }
+        gf->quadrangles.push_back(new MQuadrangle(q[0], q[1], q[2], q[3]));
+      }
+    gf->meshStatistics.status = GFace::DONE;
+    a.meshed = true;
+    a.pattern = seamChain.size() == 4 ? "periodic grid (torus)" : "periodic grid (tube)";
+    return a;
+  }
+
+} // namespace
+
 QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
 {
   QuadflowPatternAttempt a;
@@ -120,7 +387,8 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
   std::set<GEdge *> seen;
   for(const GEdgeSigned &es : gf->edgeLoops[0]) {
     GEdge *ge = es.getEdge();
-    if(!seen.insert(ge).second) return skip("a seam (a curve twice in the loop)");
+    // a seam: the lateral face of a cylinder or a torus gets a structured grid, if any
+    if(!seen.insert(ge).second) return meshPeriodicGrid(gf);
     if(ge->degenerate(0)) {
       // a pole: a point of the loop, where the curves before and after it meet
       poles++;
@@ -211,56 +479,13 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
     quadflow::match_pattern(catalogue().catalogue, a.sides, m);
   if(match.pattern < 0) return skip("no pattern solves its side counts");
   const quadflow::Pattern &p = catalogue().catalogue.patterns[match.pattern];
-  const quadflow::PatternMesh mesh = quadflow::pattern_mesh(p, match.s);
-  if(mesh.boundary_nodes != total) {
-    a.reason = "the pattern's boundary does not match (a bug)";
-    return a;
-  }
   // pattern side 0 starts at the face's corner `rotation`
   int start = first;
   for(int i = 0; i < match.rotation; i++) start += a.sides[i];
-  std::vector<Eigen::Vector2d> boundary(total);
-  std::vector<MVertex *> nodes(mesh.node_count, nullptr);
-  for(int b = 0; b < total; b++) {
-    const int k = (start + b) % total;
-    boundary[b] = Eigen::Vector2d(uv[k].x(), uv[k].y());
-    nodes[b] = loop[k];
-  }
-  const std::vector<Eigen::Vector2d> x = quadflow::harmonic_positions(mesh, boundary);
-  // Next to a pole the parametric plane squeezes a segment into a point: the harmonic map is
-  // then taken in space, each node projected onto the surface from its parameters
-  std::vector<Eigen::Vector2d> xy, z;
-  if(poles) {
-    std::vector<Eigen::Vector2d> bxy(total), bz(total);
-    for(int b = 0; b < total; b++) {
-      MVertex *v = nodes[b];
-      bxy[b] = Eigen::Vector2d(v->x(), v->y());
-      bz[b] = Eigen::Vector2d(v->z(), 0.);
-    }
-    xy = quadflow::harmonic_positions(mesh, bxy);
-    z = quadflow::harmonic_positions(mesh, bz);
-  }
-
-  gf->deleteMesh();
-  for(int v = total; v < mesh.node_count; v++) {
-    GPoint g = gf->point(x[v].x(), x[v].y());
-    if(poles) {
-      const double guess[2] = {x[v].x(), x[v].y()};
-      g = gf->closestPoint(SPoint3(xy[v].x(), xy[v].y(), z[v].x()), guess);
-    }
-    if(!g.succeeded()) {
-      gf->deleteMesh();
-      a.reason = "a node off the surface's parametrization";
-      return a;
-    }
-    MFaceVertex *fv = new MFaceVertex(g.x(), g.y(), g.z(), gf, g.u(), g.v());
-    gf->mesh_vertices.push_back(fv);
-    nodes[v] = fv;
-  }
-  for(const auto &q : mesh.quads)
-    gf->quadrangles.push_back(
-      new MQuadrangle(nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]));
-  gf->meshStatistics.status = GFace::DONE;
+  std::vector<Eigen::Vector2d> loopUV(total);
+  for(int k = 0; k < total; k++) loopUV[k] = Eigen::Vector2d(uv[k].x(), uv[k].y());
+  const QuadflowPatternAttempt made = placePattern(gf, p, match.s, loop, loopUV, start, poles);
+  if(!made.meshed) return skip(made.reason.c_str());
   a.meshed = true;
   a.pattern = p.name;
   return a;

@@ -339,3 +339,36 @@ TEST_CASE("read_pattern: text errors", "[patterns]")
   CHECK_THAT(read_text("pattern a\nquads 1\n 0 1 2 1e300\n").error,
              Catch::Contains("test.pat:3: vertex ids are integers"));
 }
+
+TEST_CASE("transfinite_interior: a grid from its four sides", "[patterns]")
+{
+  // a unit square with uniform sides: the interior of the regular grid, exactly
+  const int N = 4, M = 3;
+  std::vector<Eigen::Vector2d> bottom, top, left, right;
+  for(int i = 0; i <= N; i++) {
+    bottom.emplace_back(double(i) / N, 0.);
+    top.emplace_back(double(i) / N, 1.);
+  }
+  for(int j = 0; j <= M; j++) {
+    left.emplace_back(0., double(j) / M);
+    right.emplace_back(1., double(j) / M);
+  }
+  auto x = quadflow::transfinite_interior(bottom, top, left, right);
+  REQUIRE(x.size() == (N - 1) * (M - 1));
+  for(int j = 1; j < M; j++)
+    for(int i = 1; i < N; i++) {
+      CHECK(x[(j - 1) * (N - 1) + i - 1].x() == Approx(double(i) / N));
+      CHECK(x[(j - 1) * (N - 1) + i - 1].y() == Approx(double(j) / M));
+    }
+  // a periodic strip in a parametric plane (a cylinder): the right side is the left one
+  // shifted by the period, the interior rows are straight
+  for(auto &p : right) p.x() = 2 * M_PI;
+  for(int i = 0; i <= N; i++) bottom[i].x() = top[i].x() = 2 * M_PI * i / N;
+  x = quadflow::transfinite_interior(bottom, top, left, right);
+  for(int j = 1; j < M; j++)
+    for(int i = 1; i < N; i++) {
+      CHECK(x[(j - 1) * (N - 1) + i - 1].x() == Approx(2 * M_PI * i / N));
+      CHECK(x[(j - 1) * (N - 1) + i - 1].y() == Approx(double(j) / M));
+    }
+  CHECK_THROWS(quadflow::transfinite_interior(bottom, left, left, right));
+}

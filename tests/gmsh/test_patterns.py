@@ -14,6 +14,9 @@ from qftest import check, gmsh
 IRREGULAR = {"quad4": 0, "quad4-u": 4, "quad4-l": 2, "quad4-t": 2, "quad4-tu": 6, "tri3": 1,
              "pent5": 1, "pent5-t": 3, "disk0": 4, "lens2": 2, "drop1": 3}
 IRREGULAR.update({k + "~": v for k, v in list(IRREGULAR.items())})
+# faces with a seam: the structured grid of a tube or a torus, quad4-u cut open along the seam
+IRREGULAR.update({"periodic grid (tube)": 0, "periodic grid (torus)": 0,
+                  "quad4-u on a tube": 4})
 
 
 def polygon(occ, points):
@@ -63,6 +66,14 @@ SHAPES = {
     # sides 1 and 2 longer than 3 and 4 by one segment each
     "skewed quad": (lambda occ: polygon(occ, [(0, 0), (1.05, 0), (1.05, 1.05), (0, 1)]), 0.1,
                     {"quad4-t", "quad4-t~"}),
+    # a tube between two disks, a torus, a frustum (its circles differ: a U transition
+    # around the tube; one U only, so a steep frustum (radii 1 and 0.6) drops to min SICN
+    # 0.31, kept because PoP does worse)
+    "cylinder": (lambda occ: occ.addCylinder(0, 0, 0, 0, 0, 2, 0.5), 0.1,
+                 {"periodic grid (tube)", "disk0"}),
+    "torus": (lambda occ: occ.addTorus(0, 0, 0, 1, 0.3), 0.1, {"periodic grid (torus)"}),
+    "frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.85), 0.1,
+                {"quad4-u on a tube", "disk0"}),
     # every edge rounded: quarter-cylinders, and spherical triangles whose corner is a pole
     # of the sphere (a degenerate curve in the loop): any pattern, on every face
     "rounded box": (lambda occ: occ.fillet([occ.addBox(0, 0, 0, 2, 1, 1)], list(range(1, 13)),
