@@ -114,7 +114,7 @@ namespace {
                                       const std::vector<int> &s,
                                       const std::vector<MVertex *> &loop,
                                       const std::vector<Eigen::Vector2d> &loopUV, int start,
-                                      bool inSpace = false)
+                                      bool inSpace = false, bool append = false)
   {
     QuadflowPatternAttempt a;
     const int total = (int)loop.size();
@@ -142,7 +142,7 @@ namespace {
       xy = quadflow::harmonic_positions(mesh, bxy);
       z = quadflow::harmonic_positions(mesh, bz);
     }
-    gf->deleteMesh();
+    if(!append) gf->deleteMesh();
     for(int v = total; v < mesh.node_count; v++) {
       GPoint g = gf->point(x[v].x(), x[v].y());
       if(inSpace) {
@@ -298,28 +298,86 @@ namespace {
       for(const quadflow::Pattern &p : catalogue().catalogue.patterns)
         if(p.name == "quad4-u") u = &p;
       if(!u) return skip("no quad4-u pattern in the catalogue");
-      const std::vector<int> sides = {N, M, N2, M3};
-      const int rotation = M > M3 ? 1 : 3; // pattern side 1 (the longer) on a circle
-      std::vector<int> rotated(4);
-      for(int i = 0; i < 4; i++) rotated[i] = sides[(i + rotation) % 4];
-      const quadflow::ChordSolution sol =
-        quadflow::quantize_chords(u->w, rotated, quadflow::chord_targets(*u, rotated));
-      if(sol.status != quadflow::ChordStatus::Solved)
-        return skip("circles too different for quad4-u (" + std::to_string(M) + " and " +
-                    std::to_string(M3) + " segments)");
-      std::vector<MVertex *> loop;
-      std::vector<Eigen::Vector2d> loopUV;
-      for(int c = 0; c < 4; c++)
-        for(std::size_t k = 0; k + 1 < nodes[c].size(); k++) {
-          loop.push_back(nodes[c][k].first);
-          loopUV.push_back(uv[c][k]);
+      // Around the tube: Ar the first circle (chain 1), Br the second reversed (chain 3),
+      // both from the seam's start side; V_0 the seam (chain 0), from Br[0] to Ar[0], and
+      // V_k the seam's other side (chain 2 reversed), from Br's end to Ar's end. The tube is
+      // cut into k sectors by k - 1 more lines V_j from Br[b_j] to Ar[a_j], each sector a
+      // quad4-u with one U (s_U = 1) where possible, so that the difference spreads around.
+      const int Ns = N;
+      std::vector<MVertex *> Ar, Br;
+      std::vector<Eigen::Vector2d> ArUV(uv[1]), BrUV(uv[3].rbegin(), uv[3].rend());
+      for(const auto &x : nodes[1]) Ar.push_back(x.first);
+      for(auto it = nodes[3].rbegin(); it != nodes[3].rend(); ++it) Br.push_back(it->first);
+      const int La = M, Lb = M3, shortSide = std::min(La, Lb), d = std::abs(La - Lb);
+      const int k = std::max(1, std::min(d / 2, shortSide / 3));
+      std::vector<int> ai(k + 1), bi(k + 1);
+      for(int j = 0; j <= k; j++) {
+        const int cs = (int)std::lround((double)shortSide * j / k);
+        const int cu = (int)std::lround((double)(d / 2) * j / k);
+        (La > Lb ? ai : bi)[j] = cs + 2 * cu;
+        (La > Lb ? bi : ai)[j] = cs;
+      }
+      // the lines V_j: nodes and parameters, from Br[b_j] to Ar[a_j]
+      std::vector<std::vector<MVertex *>> V(k + 1);
+      std::vector<std::vector<Eigen::Vector2d>> VUV(k + 1);
+      for(const auto &x : nodes[0]) V[0].push_back(x.first);
+      VUV[0] = uv[0];
+      for(auto it = nodes[2].rbegin(); it != nodes[2].rend(); ++it) V[k].push_back(it->first);
+      VUV[k].assign(uv[2].rbegin(), uv[2].rend());
+      gf->deleteMesh();
+      for(int j = 1; j < k; j++) {
+        const Eigen::Vector2d p0 = BrUV[bi[j]], p1 = ArUV[ai[j]];
+        V[j].push_back(Br[bi[j]]);
+        VUV[j].push_back(p0);
+        for(int m = 1; m < Ns; m++) {
+          const Eigen::Vector2d p = p0 + (p1 - p0) * (double(m) / Ns);
+          const GPoint g = gf->point(p.x(), p.y());
+          if(!g.succeeded()) {
+            gf->deleteMesh();
+            return skip("a node off the surface's parametrization");
+          }
+          MFaceVertex *v = new MFaceVertex(g.x(), g.y(), g.z(), gf, p.x(), p.y());
+          gf->mesh_vertices.push_back(v);
+          V[j].push_back(v);
+          VUV[j].push_back(p);
         }
-      int start = 0;
-      for(int i = 0; i < rotation; i++) start += sides[i];
-      const QuadflowPatternAttempt made = placePattern(gf, *u, sol.s, loop, loopUV, start);
-      if(!made.meshed) return made;
-      a = made;
-      a.pattern = "quad4-u on a tube";
+        V[j].push_back(Ar[ai[j]]);
+        VUV[j].push_back(p1);
+      }
+      for(int i = 0; i < k; i++) {
+        std::vector<MVertex *> loop;
+        std::vector<Eigen::Vector2d> loopUV;
+        auto add = [&](MVertex *v, const Eigen::Vector2d &p) {
+          loop.push_back(v);
+          loopUV.push_back(p);
+        };
+        for(int t = bi[i]; t < bi[i + 1]; t++) add(Br[t], BrUV[t]);
+        for(int m = 0; m < Ns; m++) add(V[i + 1][m], VUV[i + 1][m]);
+        for(int t = ai[i + 1]; t > ai[i]; t--) add(Ar[t], ArUV[t]);
+        for(int m = Ns; m > 0; m--) add(V[i][m], VUV[i][m]);
+        const std::vector<int> sides = {bi[i + 1] - bi[i], Ns, ai[i + 1] - ai[i], Ns};
+        const int rotation = sides[0] > sides[2] ? 0 : 2; // the U on the longer arc
+        std::vector<int> rotated(4);
+        for(int q = 0; q < 4; q++) rotated[q] = sides[(q + rotation) % 4];
+        const quadflow::ChordSolution sol =
+          quadflow::quantize_chords(u->w, rotated, quadflow::chord_targets(*u, rotated));
+        if(sol.status != quadflow::ChordStatus::Solved) {
+          gf->deleteMesh();
+          return skip("circles too different for quad4-u (" + std::to_string(La) + " and " +
+                      std::to_string(Lb) + " segments)");
+        }
+        const int start = rotation == 0 ? 0 : sides[0] + sides[1];
+        const QuadflowPatternAttempt made =
+          placePattern(gf, *u, sol.s, loop, loopUV, start, false, true);
+        if(!made.meshed) {
+          gf->deleteMesh();
+          return made;
+        }
+      }
+      gf->meshStatistics.status = GFace::DONE;
+      a.meshed = true;
+      a.pattern = k == 1 ? std::string("quad4-u on a tube") :
+                           "quad4-u x" + std::to_string(k) + " on a tube";
       return a;
     }
 

@@ -66,14 +66,15 @@ SHAPES = {
     # sides 1 and 2 longer than 3 and 4 by one segment each
     "skewed quad": (lambda occ: polygon(occ, [(0, 0), (1.05, 0), (1.05, 1.05), (0, 1)]), 0.1,
                     {"quad4-t", "quad4-t~"}),
-    # a tube between two disks, a torus, a frustum (its circles differ: a U transition
-    # around the tube; one U only, so a steep frustum (radii 1 and 0.6) drops to min SICN
-    # 0.31, kept because PoP does worse)
+    # a tube between two disks, a torus, frustums (their circles differ: sectors of quad4-u
+    # around the tube, one U each)
     "cylinder": (lambda occ: occ.addCylinder(0, 0, 0, 0, 0, 2, 0.5), 0.1,
                  {"periodic grid (tube)", "disk0"}),
     "torus": (lambda occ: occ.addTorus(0, 0, 0, 1, 0.3), 0.1, {"periodic grid (torus)"}),
     "frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.85), 0.1,
                 {"quad4-u on a tube", "disk0"}),
+    "steep frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.6), 0.1,
+                      {"quad4-u on a tube", "disk0"}),
     # every edge rounded: quarter-cylinders, and spherical triangles whose corner is a pole
     # of the sphere (a degenerate curve in the loop): any pattern, on every face
     "rounded box": (lambda occ: occ.fillet([occ.addBox(0, 0, 0, 2, 1, 1)], list(range(1, 13)),
@@ -129,12 +130,23 @@ def mesh_and_check(label, size, expected):
     qftest.check_stats(stats, len(gmsh.model.getEntities(2)), label)
     counts = face_patterns(log)
     patterns = {m[len("pattern "):]: n for m, n in counts.items() if m.startswith("pattern ")}
+    # k sectors of quad4-u around a tube: "quad4-u xk on a tube", k times its irregular
+    # vertices
+    sectors = {}
+    for name in list(patterns):
+        m = re.match(r"quad4-u x(\d+) on a tube$", name)
+        if m:
+            sectors["quad4-u on a tube"] = sectors.get("quad4-u on a tube", 0) + \
+                int(m.group(1)) * patterns.pop(name)
+    for name, k in sectors.items():
+        patterns[name] = patterns.get(name, 0) + k
     line = re.findall(r"Quadflow: patterns: (\d+) of (\d+) disk surfaces.*?SICN min "
                       r"([\d.e+-]+) mean ([\d.e+-]+), (\d+) below", log)
     check(bool(line), "%s: the log has the patterns line" % label)
     print("  %s: %s; %s" % (label, counts, line[-1] if line else ""))
     if expected is not None:
-        check(set(patterns) <= expected and sum(patterns.values()) == len(stats),
+        faces = sum(n for m, n in counts.items() if m.startswith("pattern "))
+        check(set(patterns) <= expected and faces == len(stats),
               "%s: every face meshed by %s (got %s)" % (label, sorted(expected), counts))
     elif line:
         kept, candidates, pattern_min = int(line[-1][0]), int(line[-1][1]), float(line[-1][2])
