@@ -178,6 +178,20 @@ namespace {
 
 namespace {
 
+  void refineSectors(std::vector<int> &bi, std::vector<int> &ai);
+  QuadflowPatternAttempt meshSectors(GFace *gf, const std::vector<MVertex *> &Br,
+                                     const std::vector<Eigen::Vector2d> &BrUV,
+                                     const std::vector<MVertex *> &Ar,
+                                     const std::vector<Eigen::Vector2d> &ArUV,
+                                     const std::vector<int> &bi, const std::vector<int> &ai,
+                                     std::vector<std::vector<MVertex *>> V,
+                                     std::vector<std::vector<Eigen::Vector2d>> VUV, int Ns,
+                                     bool closed);
+
+} // namespace
+
+namespace {
+
   // The nodes of an oriented curve of the loop with their parameters on the curve, from its
   // start to its end (both included), in the loop's direction.
   bool orientedCurveNodes(GEdge *ge, int sign, std::vector<std::pair<MVertex *, double>> &out)
@@ -294,91 +308,29 @@ namespace {
         return skip("opposite sides with different segment counts (" + std::to_string(N) +
                     " and " + std::to_string(N2) + ", " + std::to_string(M) + " and " +
                     std::to_string(M3) + ")");
-      const quadflow::Pattern *u = nullptr;
-      for(const quadflow::Pattern &p : catalogue().catalogue.patterns)
-        if(p.name == "quad4-u") u = &p;
-      if(!u) return skip("no quad4-u pattern in the catalogue");
       // Around the tube: Ar the first circle (chain 1), Br the second reversed (chain 3),
       // both from the seam's start side; V_0 the seam (chain 0), from Br[0] to Ar[0], and
-      // V_k the seam's other side (chain 2 reversed), from Br's end to Ar's end. The tube is
-      // cut into k sectors by k - 1 more lines V_j from Br[b_j] to Ar[a_j], each sector a
-      // quad4-u with one U (s_U = 1) where possible, so that the difference spreads around.
-      const int Ns = N;
+      // V_k the seam's other side (chain 2 reversed), from Br's end to Ar's end; sectors of
+      // one U each in between (refineSectors, meshSectors)
       std::vector<MVertex *> Ar, Br;
       std::vector<Eigen::Vector2d> ArUV(uv[1]), BrUV(uv[3].rbegin(), uv[3].rend());
       for(const auto &x : nodes[1]) Ar.push_back(x.first);
       for(auto it = nodes[3].rbegin(); it != nodes[3].rend(); ++it) Br.push_back(it->first);
-      const int La = M, Lb = M3, shortSide = std::min(La, Lb), d = std::abs(La - Lb);
-      const int k = std::max(1, std::min(d / 2, shortSide / 3));
-      std::vector<int> ai(k + 1), bi(k + 1);
-      for(int j = 0; j <= k; j++) {
-        const int cs = (int)std::lround((double)shortSide * j / k);
-        const int cu = (int)std::lround((double)(d / 2) * j / k);
-        (La > Lb ? ai : bi)[j] = cs + 2 * cu;
-        (La > Lb ? bi : ai)[j] = cs;
-      }
-      // the lines V_j: nodes and parameters, from Br[b_j] to Ar[a_j]
+      std::vector<int> bi = {0, M3}, ai = {0, M};
+      refineSectors(bi, ai);
+      const int k = (int)bi.size() - 1;
       std::vector<std::vector<MVertex *>> V(k + 1);
       std::vector<std::vector<Eigen::Vector2d>> VUV(k + 1);
       for(const auto &x : nodes[0]) V[0].push_back(x.first);
       VUV[0] = uv[0];
       for(auto it = nodes[2].rbegin(); it != nodes[2].rend(); ++it) V[k].push_back(it->first);
       VUV[k].assign(uv[2].rbegin(), uv[2].rend());
-      gf->deleteMesh();
-      for(int j = 1; j < k; j++) {
-        const Eigen::Vector2d p0 = BrUV[bi[j]], p1 = ArUV[ai[j]];
-        V[j].push_back(Br[bi[j]]);
-        VUV[j].push_back(p0);
-        for(int m = 1; m < Ns; m++) {
-          const Eigen::Vector2d p = p0 + (p1 - p0) * (double(m) / Ns);
-          const GPoint g = gf->point(p.x(), p.y());
-          if(!g.succeeded()) {
-            gf->deleteMesh();
-            return skip("a node off the surface's parametrization");
-          }
-          MFaceVertex *v = new MFaceVertex(g.x(), g.y(), g.z(), gf, p.x(), p.y());
-          gf->mesh_vertices.push_back(v);
-          V[j].push_back(v);
-          VUV[j].push_back(p);
-        }
-        V[j].push_back(Ar[ai[j]]);
-        VUV[j].push_back(p1);
-      }
-      for(int i = 0; i < k; i++) {
-        std::vector<MVertex *> loop;
-        std::vector<Eigen::Vector2d> loopUV;
-        auto add = [&](MVertex *v, const Eigen::Vector2d &p) {
-          loop.push_back(v);
-          loopUV.push_back(p);
-        };
-        for(int t = bi[i]; t < bi[i + 1]; t++) add(Br[t], BrUV[t]);
-        for(int m = 0; m < Ns; m++) add(V[i + 1][m], VUV[i + 1][m]);
-        for(int t = ai[i + 1]; t > ai[i]; t--) add(Ar[t], ArUV[t]);
-        for(int m = Ns; m > 0; m--) add(V[i][m], VUV[i][m]);
-        const std::vector<int> sides = {bi[i + 1] - bi[i], Ns, ai[i + 1] - ai[i], Ns};
-        const int rotation = sides[0] > sides[2] ? 0 : 2; // the U on the longer arc
-        std::vector<int> rotated(4);
-        for(int q = 0; q < 4; q++) rotated[q] = sides[(q + rotation) % 4];
-        const quadflow::ChordSolution sol =
-          quadflow::quantize_chords(u->w, rotated, quadflow::chord_targets(*u, rotated));
-        if(sol.status != quadflow::ChordStatus::Solved) {
-          gf->deleteMesh();
-          return skip("circles too different for quad4-u (" + std::to_string(La) + " and " +
-                      std::to_string(Lb) + " segments)");
-        }
-        const int start = rotation == 0 ? 0 : sides[0] + sides[1];
-        const QuadflowPatternAttempt made =
-          placePattern(gf, *u, sol.s, loop, loopUV, start, false, true);
-        if(!made.meshed) {
-          gf->deleteMesh();
-          return made;
-        }
-      }
-      gf->meshStatistics.status = GFace::DONE;
-      a.meshed = true;
-      a.pattern = k == 1 ? std::string("quad4-u on a tube") :
-                           "quad4-u x" + std::to_string(k) + " on a tube";
-      return a;
+      QuadflowPatternAttempt made =
+        meshSectors(gf, Br, BrUV, Ar, ArUV, bi, ai, V, VUV, N, false);
+      if(!made.meshed) return made;
+      made.pattern = k == 1 ? std::string("quad4-u on a tube") :
+                              "quad4-u x" + std::to_string(k) + " on a tube";
+      return made;
     }
 
     // the grid: bottom chain 0, right chain 1, top chain 2 reversed, left chain 3 reversed
@@ -427,99 +379,372 @@ namespace {
 
 } // namespace
 
+namespace {
+
+  // One boundary loop of a face: its nodes counter-clockwise in the parameter plane (in the
+  // loop's own sense: a hole's loop too), their parameters, and its corners.
+  struct LoopShape {
+    std::vector<MVertex *> nodes;
+    std::vector<Eigen::Vector2d> uv;
+    std::vector<int> convex, reflex; // positions in nodes, ascending
+    int poles = 0; // degenerate curves (points of the loop)
+    double area = 0.; // |signed area| in the parameter plane
+  };
+
+  // Reads a loop; false with a reason when it has a seam (seam set), a curve without mesh,
+  // does not close, or a corner where the surface or a curve has no tangent.
+  bool readLoop(GFace *gf, const GEdgeLoop &edgeLoop, LoopShape &shape, std::string &why,
+                bool &seam)
+  {
+    seam = false;
+    std::vector<LoopCurve> curves;
+    std::set<GEdge *> seen;
+    for(const GEdgeSigned &es : edgeLoop) {
+      GEdge *ge = es.getEdge();
+      if(!seen.insert(ge).second) {
+        seam = true;
+        why = "a seam (a curve twice in the loop)";
+        return false;
+      }
+      if(ge->degenerate(0)) {
+        // a pole: a point of the loop, where the curves before and after it meet
+        shape.poles++;
+        continue;
+      }
+      LoopCurve c{ge, es.getSign(), {}};
+      if(!curveNodes(ge, c.nodes)) {
+        why = "a curve without a 1D mesh";
+        return false;
+      }
+      if(c.sign < 0) std::reverse(c.nodes.begin(), c.nodes.end());
+      c.nodes.pop_back();
+      curves.push_back(c);
+    }
+    if(curves.empty()) {
+      why = "an empty boundary loop";
+      return false;
+    }
+    for(std::size_t k = 0; k < curves.size(); k++) {
+      const LoopCurve &c = curves[k], &d = curves[(k + 1) % curves.size()];
+      GVertex *end = c.sign > 0 ? c.ge->getEndVertex() : c.ge->getBeginVertex();
+      GVertex *start = d.sign > 0 ? d.ge->getBeginVertex() : d.ge->getEndVertex();
+      if(end != start) {
+        why = "a boundary loop that does not close";
+        return false;
+      }
+    }
+    std::vector<MVertex *> &loop = shape.nodes;
+    std::vector<int> junction; // position in loop of each curve's first node
+    for(const LoopCurve &c : curves) {
+      junction.push_back((int)loop.size());
+      loop.insert(loop.end(), c.nodes.begin(), c.nodes.end());
+    }
+    const int total = (int)loop.size();
+    if(total < 3) {
+      why = "fewer than 3 segments in a loop";
+      return false;
+    }
+    std::vector<SPoint2> uv(total);
+    for(int k = 0; k < total; k++)
+      if(!reparamMeshVertexOnFace(loop[k], gf, uv[k])) {
+        why = "a boundary node with no parameters on the surface";
+        return false;
+      }
+    // +1: the loop runs counter-clockwise in (u, v), i.e. about n = Su x Sv, and turns left
+    // (about n) at a convex corner; -1: the other way round
+    const double signed_ = signedArea(uv);
+    const double orientation = signed_ > 0. ? 1. : -1.;
+    shape.area = std::abs(signed_);
+    const double limit = kQuadflowCornerTurn * M_PI / 180.;
+    for(std::size_t k = 0; k < curves.size(); k++) {
+      const int at = junction[k];
+      const LoopCurve &in = curves[(k + curves.size() - 1) % curves.size()];
+      SVector3 tin = tangent(in, true), tout = tangent(curves[k], false);
+      if(norm(tin) == 0.) tin = segment(loop[(at + total - 1) % total], loop[at]);
+      if(norm(tout) == 0.) tout = segment(loop[at], loop[(at + 1) % total]);
+      SVector3 n = surfaceNormal(gf, uv[at]);
+      // at a pole Su x Sv vanishes: the normals at the neighbouring nodes instead
+      if(norm(n) < 1e-14)
+        n = unit(surfaceNormal(gf, uv[(at + total - 1) % total])) +
+            unit(surfaceNormal(gf, uv[(at + 1) % total]));
+      if(norm(n) < 1e-14 || norm(tin) == 0. || norm(tout) == 0.) {
+        why = "a corner where the surface or a curve has no tangent";
+        return false;
+      }
+      n = unit(n);
+      tin = unit(tin - n * dot(tin, n));
+      tout = unit(tout - n * dot(tout, n));
+      const double turn =
+        orientation * std::atan2(dot(n, crossprod(tin, tout)), dot(tin, tout));
+      if(turn > limit) shape.convex.push_back(at);
+      else if(turn < -limit)
+        shape.reflex.push_back(at);
+    }
+    // counter-clockwise in (u, v) from here on, the first node kept first
+    if(orientation < 0.) {
+      std::reverse(loop.begin() + 1, loop.end());
+      std::reverse(uv.begin() + 1, uv.end());
+      for(auto *list : {&shape.convex, &shape.reflex})
+        for(int &c : *list) c = (total - c) % total;
+    }
+    for(auto *list : {&shape.convex, &shape.reflex}) std::sort(list->begin(), list->end());
+    for(const SPoint2 &p : uv) shape.uv.emplace_back(p.x(), p.y());
+    return true;
+  }
+
+  const quadflow::Pattern *namedPattern(const std::string &name)
+  {
+    for(const quadflow::Pattern &p : catalogue().catalogue.patterns)
+      if(p.name == name) return &p;
+    return nullptr;
+  }
+
+  // Splits each sector [bi[j], bi[j+1]] x [ai[j], ai[j+1]] whose arcs differ by d (even)
+  // into min(d / 2, shorter arc / 3) sectors, the difference spread so that each takes a
+  // single U (s_U = 1) where the arcs are long enough.
+  void refineSectors(std::vector<int> &bi, std::vector<int> &ai)
+  {
+    std::vector<int> b = {bi[0]}, c = {ai[0]};
+    for(std::size_t j = 0; j + 1 < bi.size(); j++) {
+      const int Lb = bi[j + 1] - bi[j], La = ai[j + 1] - ai[j];
+      const int shortSide = std::min(La, Lb), d = std::abs(La - Lb);
+      const int k = std::max(1, std::min(d / 2, shortSide / 3));
+      for(int t = 1; t <= k; t++) {
+        const int cs = (int)std::lround((double)shortSide * t / k);
+        const int cu = (int)std::lround((double)(d / 2) * t / k);
+        b.push_back(bi[j] + (Lb > La ? cs + 2 * cu : cs));
+        c.push_back(ai[j] + (La > Lb ? cs + 2 * cu : cs));
+      }
+    }
+    bi = b;
+    ai = c;
+  }
+
+  // Sectors around a ring: Br and Ar two chains of nodes (a tube's circles, or the outer
+  // and inner loops of a face with one hole, both from the cut V_0 on), the k - 1 cut lines
+  // V_j (0 < j < k) from Br[b_j] to Ar[a_j] made here with Ns segments each, V_0 and V_k
+  // given (a tube's seam), or made here too when closed (a ring: V_k = V_0); each sector
+  // meshed with quad4 when its arcs agree, quad4-u with its U on the longer arc otherwise.
+  QuadflowPatternAttempt meshSectors(GFace *gf, const std::vector<MVertex *> &Br,
+                                     const std::vector<Eigen::Vector2d> &BrUV,
+                                     const std::vector<MVertex *> &Ar,
+                                     const std::vector<Eigen::Vector2d> &ArUV,
+                                     const std::vector<int> &bi, const std::vector<int> &ai,
+                                     std::vector<std::vector<MVertex *>> V,
+                                     std::vector<std::vector<Eigen::Vector2d>> VUV, int Ns,
+                                     bool closed)
+  {
+    QuadflowPatternAttempt a;
+    const int k = (int)bi.size() - 1;
+    const quadflow::Pattern *u = namedPattern("quad4-u"), *grid = namedPattern("quad4");
+    if(!u || !grid) {
+      a.reason = "no quad4 or quad4-u in the catalogue";
+      return a;
+    }
+    V.resize(k + 1);
+    VUV.resize(k + 1);
+    gf->deleteMesh();
+    for(int j = (closed ? 0 : 1); j < (closed ? k : k); j++) {
+      const Eigen::Vector2d p0 = BrUV[bi[j]], p1 = ArUV[ai[j]];
+      V[j].assign(1, Br[bi[j]]);
+      VUV[j].assign(1, p0);
+      for(int m = 1; m < Ns; m++) {
+        const Eigen::Vector2d p = p0 + (p1 - p0) * (double(m) / Ns);
+        const GPoint g = gf->point(p.x(), p.y());
+        if(!g.succeeded()) {
+          gf->deleteMesh();
+          a.reason = "a node off the surface's parametrization";
+          return a;
+        }
+        MFaceVertex *v = new MFaceVertex(g.x(), g.y(), g.z(), gf, p.x(), p.y());
+        gf->mesh_vertices.push_back(v);
+        V[j].push_back(v);
+        VUV[j].push_back(p);
+      }
+      V[j].push_back(Ar[ai[j]]);
+      VUV[j].push_back(p1);
+    }
+    if(closed) {
+      V[k] = V[0];
+      VUV[k] = VUV[0];
+    }
+    for(int i = 0; i < k; i++) {
+      std::vector<MVertex *> loop;
+      std::vector<Eigen::Vector2d> loopUV;
+      auto add = [&](MVertex *v, const Eigen::Vector2d &p) {
+        loop.push_back(v);
+        loopUV.push_back(p);
+      };
+      for(int t = bi[i]; t < bi[i + 1]; t++) add(Br[t % Br.size()], BrUV[t % Br.size()]);
+      for(int m = 0; m < Ns; m++) add(V[i + 1][m], VUV[i + 1][m]);
+      for(int t = ai[i + 1]; t > ai[i]; t--) add(Ar[t % Ar.size()], ArUV[t % Ar.size()]);
+      for(int m = Ns; m > 0; m--) add(V[i][m], VUV[i][m]);
+      const std::vector<int> sides = {bi[i + 1] - bi[i], Ns, ai[i + 1] - ai[i], Ns};
+      const quadflow::Pattern *p = sides[0] == sides[2] ? grid : u;
+      const int rotation = sides[0] >= sides[2] ? 0 : 2; // a U on the longer arc
+      std::vector<int> rotated(4);
+      for(int q = 0; q < 4; q++) rotated[q] = sides[(q + rotation) % 4];
+      const quadflow::ChordSolution sol =
+        quadflow::quantize_chords(p->w, rotated, quadflow::chord_targets(*p, rotated));
+      if(sol.status != quadflow::ChordStatus::Solved) {
+        gf->deleteMesh();
+        a.reason = "a sector whose arcs (" + std::to_string(sides[0]) + " and " +
+                   std::to_string(sides[2]) + " segments) no pattern takes";
+        return a;
+      }
+      const int start = rotation == 0 ? 0 : sides[0] + sides[1];
+      const QuadflowPatternAttempt made =
+        placePattern(gf, *p, sol.s, loop, loopUV, start, false, true);
+      if(!made.meshed) {
+        gf->deleteMesh();
+        return made;
+      }
+    }
+    gf->meshStatistics.status = GFace::DONE;
+    a.meshed = true;
+    return a;
+  }
+
+  // A face with one hole: its outer loop with convex corners only, its hole smooth. Cut
+  // into four-sided sectors by lines from the outer loop's corners (or, without corners,
+  // from k points spread along it) to the hole, each meshed with quad4 or quad4-u: the
+  // classic butterfly of a plate with a hole, the O-grid of an annulus.
+  QuadflowPatternAttempt meshRing(GFace *gf)
+  {
+    QuadflowPatternAttempt a;
+    auto skip = [&](const std::string &why) {
+      a.reason = why;
+      return a;
+    };
+    LoopShape loops[2];
+    for(int l = 0; l < 2; l++) {
+      std::string why;
+      bool seam;
+      if(!readLoop(gf, gf->edgeLoops[l], loops[l], why, seam)) return skip(why);
+      if(loops[l].poles) return skip("a hole and a pole");
+    }
+    if(loops[1].area > loops[0].area) std::swap(loops[0], loops[1]);
+    LoopShape &outer = loops[0], &inner = loops[1];
+    if(!outer.reflex.empty()) return skip("a hole, and a reflex corner outside");
+    if(!inner.convex.empty() || !inner.reflex.empty()) return skip("a hole with corners");
+    const int No = (int)outer.nodes.size(), Ni = (int)inner.nodes.size();
+    if((No + Ni) % 2) return skip("an odd number of boundary segments");
+    // the hole's centre, in the parameter plane
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for(const auto &p : inner.uv) c += p;
+    c /= Ni;
+    auto angle = [&](const Eigen::Vector2d &p) { return std::atan2(p.y() - c.y(), p.x() - c.x()); };
+    // cuts on the outer loop: its corners, or k spread nodes when it has fewer than 3
+    std::vector<int> cuts = outer.convex;
+    if(cuts.size() < 3) {
+      const int k = std::max(3, std::min(8, std::min(No, Ni) / 4));
+      cuts.clear();
+      for(int j = 0; j < k; j++) cuts.push_back((int)std::lround((double)No * j / k) % No);
+    }
+    const int k = (int)cuts.size();
+    // inner ends: the hole's node nearest in angle, each sector's two arcs of one parity
+    std::vector<int> bi(k + 1), ai(k + 1);
+    for(int j = 0; j < k; j++) bi[j] = cuts[j];
+    bi[k] = cuts[0] + No;
+    int previous = -1;
+    for(int j = 0; j < k; j++) {
+      const double t = angle(outer.uv[cuts[j]]);
+      int best = 0;
+      double gap = 1e300;
+      for(int q = 0; q < Ni; q++) {
+        double d = std::abs(std::remainder(angle(inner.uv[q]) - t, 2 * M_PI));
+        if(d < gap) {
+          gap = d;
+          best = q;
+        }
+      }
+      if(j == 0) ai[0] = best;
+      else {
+        // ascending from ai[0], at least 3 segments after the previous end
+        int at = best;
+        while(at < previous) at += Ni;
+        if(at < previous + 3) at = previous + 3;
+        if(((bi[j] - bi[j - 1]) - (at - previous)) % 2) at += 1;
+        ai[j] = at;
+      }
+      previous = ai[j];
+    }
+    ai[k] = ai[0] + Ni;
+    if(ai[k] - ai[k - 1] < 1) return skip("a hole too small for the sectors");
+    for(int j = 0; j < k; j++)
+      if(((bi[j + 1] - bi[j]) - (ai[j + 1] - ai[j])) % 2)
+        return skip("sectors of odd differences (a bug)");
+    // the hole runs counter-clockwise like the outer loop: Ar walks it, from ai[0] on
+    std::vector<MVertex *> Ar(Ni);
+    std::vector<Eigen::Vector2d> ArUV(Ni);
+    for(int q = 0; q < Ni; q++) {
+      Ar[q] = inner.nodes[q];
+      ArUV[q] = inner.uv[q];
+    }
+    // cut lines: segments as the mean distance over the mean boundary segment
+    double h = 0., dist = 0.;
+    for(int q = 0; q < No; q++) h += outer.nodes[q]->distance(outer.nodes[(q + 1) % No]);
+    for(int q = 0; q < Ni; q++) h += inner.nodes[q]->distance(inner.nodes[(q + 1) % Ni]);
+    h /= No + Ni;
+    for(int j = 0; j < k; j++) dist += outer.nodes[bi[j] % No]->distance(Ar[ai[j] % Ni]);
+    const int Ns = std::max(2, (int)std::lround(dist / k / h));
+    // Ar's indices run on a doubled range: wrap them
+    std::vector<MVertex *> ArLong;
+    std::vector<Eigen::Vector2d> ArLongUV;
+    for(int rep = 0; rep < 3; rep++)
+      for(int q = 0; q < Ni; q++) {
+        ArLong.push_back(Ar[q]);
+        ArLongUV.push_back(ArUV[q]);
+      }
+    std::vector<MVertex *> BrLong;
+    std::vector<Eigen::Vector2d> BrLongUV;
+    for(int rep = 0; rep < 2; rep++)
+      for(int q = 0; q < No; q++) {
+        BrLong.push_back(outer.nodes[q]);
+        BrLongUV.push_back(outer.uv[q]);
+      }
+    if(ai[k] >= (int)ArLong.size() || bi[k] >= (int)BrLong.size())
+      return skip("sectors around the hole out of range (a bug)");
+    // sectors from corners may hold large differences: spread them (without corners the
+    // cuts are spread already; refining there made an annulus worse, 0.80 -> 0.67)
+    if(outer.convex.size() >= 3) refineSectors(bi, ai);
+    QuadflowPatternAttempt made = meshSectors(gf, BrLong, BrLongUV, ArLong, ArLongUV, bi, ai,
+                                              {}, {}, Ns, true);
+    if(!made.meshed) return made;
+    made.pattern = "ring of " + std::to_string(bi.size() - 1) + " sectors";
+    return made;
+  }
+
+} // namespace
+
 QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
 {
   QuadflowPatternAttempt a;
-  auto skip = [&](const char *why) {
+  auto skip = [&](const std::string &why) {
     a.reason = why;
     return a;
   };
   if(gf->getMeshMaster() != gf) return skip("a periodic copy");
-  if(gf->edgeLoops.size() != 1) return skip("not one boundary loop");
   if(!gf->embeddedEdges().empty() || !gf->embeddedVertices().empty())
     return skip("embedded curves or points");
+  if(gf->edgeLoops.size() == 2) return meshRing(gf);
+  if(gf->edgeLoops.size() != 1) return skip("not one boundary loop");
 
-  // the loop's curves and nodes
-  std::vector<LoopCurve> curves;
-  int poles = 0;
-  std::set<GEdge *> seen;
-  for(const GEdgeSigned &es : gf->edgeLoops[0]) {
-    GEdge *ge = es.getEdge();
+  LoopShape shape;
+  std::string why;
+  bool seam = false;
+  if(!readLoop(gf, gf->edgeLoops[0], shape, why, seam))
     // a seam: the lateral face of a cylinder or a torus gets a structured grid, if any
-    if(!seen.insert(ge).second) return meshPeriodicGrid(gf);
-    if(ge->degenerate(0)) {
-      // a pole: a point of the loop, where the curves before and after it meet
-      poles++;
-      continue;
-    }
-    LoopCurve c{ge, es.getSign(), {}};
-    if(!curveNodes(ge, c.nodes)) return skip("a curve without a 1D mesh");
-    if(c.sign < 0) std::reverse(c.nodes.begin(), c.nodes.end());
-    c.nodes.pop_back();
-    curves.push_back(c);
-  }
-  if(curves.empty()) return skip("an empty boundary loop");
-  for(std::size_t k = 0; k < curves.size(); k++) {
-    const LoopCurve &c = curves[k], &d = curves[(k + 1) % curves.size()];
-    GVertex *end = c.sign > 0 ? c.ge->getEndVertex() : c.ge->getBeginVertex();
-    GVertex *start = d.sign > 0 ? d.ge->getBeginVertex() : d.ge->getEndVertex();
-    if(end != start) return skip("a boundary loop that does not close");
-  }
-  std::vector<MVertex *> loop;
-  std::vector<int> junction; // position in loop of each curve's first node
-  for(const LoopCurve &c : curves) {
-    junction.push_back((int)loop.size());
-    loop.insert(loop.end(), c.nodes.begin(), c.nodes.end());
-  }
-  const int total = (int)loop.size();
+    return seam ? meshPeriodicGrid(gf) : skip(why);
+  const int total = (int)shape.nodes.size();
   if(total < 4) return skip("fewer than 4 boundary segments");
   if(total % 2) return skip("an odd number of boundary segments");
   {
-    std::set<MVertex *> distinct(loop.begin(), loop.end());
+    std::set<MVertex *> distinct(shape.nodes.begin(), shape.nodes.end());
     if((int)distinct.size() != total) return skip("a boundary node twice in the loop");
   }
-
-  std::vector<SPoint2> uv(total);
-  for(int k = 0; k < total; k++)
-    if(!reparamMeshVertexOnFace(loop[k], gf, uv[k]))
-      return skip("a boundary node with no parameters on the surface");
-  // +1: the loop runs counter-clockwise in (u, v), i.e. about n = Su x Sv, and turns left
-  // (about n) at a convex corner; -1: the other way round
-  const double orientation = signedArea(uv) > 0. ? 1. : -1.;
-
-  // convex corners at the junctions, measured in the tangent plane
-  std::vector<int> corners; // positions in loop
-  const double limit = kQuadflowCornerTurn * M_PI / 180.;
-  for(std::size_t k = 0; k < curves.size(); k++) {
-    const int at = junction[k];
-    const LoopCurve &in = curves[(k + curves.size() - 1) % curves.size()];
-    SVector3 tin = tangent(in, true), tout = tangent(curves[k], false);
-    if(norm(tin) == 0.) tin = segment(loop[(at + total - 1) % total], loop[at]);
-    if(norm(tout) == 0.) tout = segment(loop[at], loop[(at + 1) % total]);
-    SVector3 n = surfaceNormal(gf, uv[at]);
-    // at a pole Su x Sv vanishes: the normals at the neighbouring nodes instead
-    if(norm(n) < 1e-14)
-      n = unit(surfaceNormal(gf, uv[(at + total - 1) % total])) +
-          unit(surfaceNormal(gf, uv[(at + 1) % total]));
-    if(norm(n) < 1e-14 || norm(tin) == 0. || norm(tout) == 0.)
-      return skip("a corner where the surface or a curve has no tangent");
-    n = unit(n);
-    tin = unit(tin - n * dot(tin, n));
-    tout = unit(tout - n * dot(tout, n));
-    const double turn =
-      orientation * std::atan2(dot(n, crossprod(tin, tout)), dot(tin, tout));
-    if(turn > limit)
-      corners.push_back(at);
-    else if(turn < -limit)
-      return skip("a reflex corner");
-  }
-  // from here on, the loop runs counter-clockwise in (u, v)
-  if(orientation < 0.) {
-    std::reverse(loop.begin() + 1, loop.end());
-    std::reverse(uv.begin() + 1, uv.end());
-    for(int &c : corners) c = (total - c) % total;
-  }
-  std::sort(corners.begin(), corners.end());
+  if(!shape.reflex.empty()) return skip("a reflex corner");
+  const std::vector<int> &corners = shape.convex;
   a.corners = (int)corners.size();
   if(corners.size() > 5) return skip("more than 5 convex corners");
   a.candidate = true;
@@ -528,7 +753,8 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
   const int m = (int)corners.size();
   if(m <= 1) a.sides = {total};
   else
-    for(int i = 0; i < m; i++) a.sides.push_back((corners[(i + 1) % m] - corners[i] + total) % total);
+    for(int i = 0; i < m; i++)
+      a.sides.push_back((corners[(i + 1) % m] - corners[i] + total) % total);
   for(int n : a.sides)
     if(n <= 0) return skip("two corners at one node");
   const int first = m ? corners[0] : 0;
@@ -540,10 +766,9 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
   // pattern side 0 starts at the face's corner `rotation`
   int start = first;
   for(int i = 0; i < match.rotation; i++) start += a.sides[i];
-  std::vector<Eigen::Vector2d> loopUV(total);
-  for(int k = 0; k < total; k++) loopUV[k] = Eigen::Vector2d(uv[k].x(), uv[k].y());
-  const QuadflowPatternAttempt made = placePattern(gf, p, match.s, loop, loopUV, start, poles);
-  if(!made.meshed) return skip(made.reason.c_str());
+  const QuadflowPatternAttempt made =
+    placePattern(gf, p, match.s, shape.nodes, shape.uv, start, shape.poles);
+  if(!made.meshed) return skip(made.reason);
   a.meshed = true;
   a.pattern = p.name;
   return a;
