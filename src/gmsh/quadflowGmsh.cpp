@@ -332,6 +332,16 @@ QuadflowGuidingFieldScope::QuadflowGuidingFieldScope(bool active)
     _recombineAll(CTX::instance()->mesh.recombineAll), _start(TimeOfDay())
 {
   if(!_active) return;
+  // Every surface will most likely take a pattern: no guiding field (half of the time on
+  // such models). BuildBackgroundMeshAndGuidingField returns at once for algorithm 13; a
+  // surface whose pattern fails then falls back to Frontal-Delaunay + Blossom, without PoP.
+  int surfaces = 0;
+  if(_algo2d == ALGO_2D_QUADFLOW && quadflowSettings().patterns &&
+     quadflowPatternsForEverySurface(GModel::current(), surfaces)) {
+    Msg::Info("Quadflow: all %d surfaces look fit for patterns: no guiding field for "
+              "Packing of Parallelograms", surfaces);
+    return;
+  }
   // BuildBackgroundMeshAndGuidingField works for PoP and QQS only, and doubles its target
   // sizes when RecombineAll announces a midpoint subdivision, which quadflow does not do
   if(_algo2d != ALGO_2D_PACK_PRLGRMS && _algo2d != ALGO_2D_QUAD_QUASI_STRUCT) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 class GFace;
+class GModel;
 
 // What quadflowMeshWithPattern found and did.
 struct QuadflowPatternAttempt {
@@ -31,6 +32,11 @@ const double kQuadflowCornerTurn = 45.;
 // pattern solves. The boundary nodes are the curves' own; interior nodes are placed by a
 // discrete harmonic map in the surface's parameter plane, on the surface.
 QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf);
+
+// Whether every quadflow surface of the model will most likely be meshed by a pattern, a
+// structured grid or sectors (from the CAD alone, before any mesh): then quadflow needs no
+// guiding field for Packing of Parallelograms. surfaces: how many quadflow surfaces.
+bool quadflowPatternsForEverySurface(GModel *m, int &surfaces);
 
 // Error messages of the built-in catalogue (empty when every pattern file is valid), and the
 // number of patterns it holds, mirror images included.
