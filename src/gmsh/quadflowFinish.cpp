@@ -1,5 +1,5 @@
-// quadflow - the all-quad finish and the smoother, applied to a surface Gmsh has meshed
-// SPDX-License-Identifier: GPL-2.0-or-later
+// quadflow - the all-quad finish and the smoother, applied to a surface Gmsh
+// has meshed SPDX-License-Identifier: GPL-2.0-or-later
 
 #include "quadflowFinish.h"
 
@@ -20,11 +20,12 @@
 
 namespace {
 
-  // the point of gf closest to p, by Gauss-Newton from the guess (fast, and it stays on the
-  // guess's side of a seam), else by Gmsh's own global projection brought back to the
-  // guess's period
-  bool project(GFace *gf, const Eigen::Vector3d &p, const Eigen::Vector2d &guess,
-               Eigen::Vector3d &closest, Eigen::Vector2d &uv)
+  // the point of gf closest to p, by Gauss-Newton from the guess (fast, and it
+  // stays on the guess's side of a seam), else by Gmsh's own global projection
+  // brought back to the guess's period
+  bool project(GFace *gf, const Eigen::Vector3d &p,
+               const Eigen::Vector2d &guess, Eigen::Vector3d &closest,
+               Eigen::Vector2d &uv)
   {
     const Range<double> ub = gf->parBounds(0), vb = gf->parBounds(1);
     const double scale = std::max(ub.high() - ub.low(), vb.high() - vb.low());
@@ -33,15 +34,20 @@ namespace {
       const GPoint s = gf->point(uv.x(), uv.y());
       const Pair<SVector3, SVector3> d = gf->firstDer(SPoint2(uv.x(), uv.y()));
       const SVector3 r(s.x() - p.x(), s.y() - p.y(), s.z() - p.z());
-      const double a = dot(d.first(), d.first()), b = dot(d.first(), d.second()),
+      const double a = dot(d.first(), d.first()),
+                   b = dot(d.first(), d.second()),
                    c = dot(d.second(), d.second());
       const double det = a * c - b * b;
-      if(!(det > 1e-24 * (a + c) * (a + c))) break; // singular: a pole, a degenerate edge
+      if(!(det > 1e-24 * (a + c) * (a + c)))
+        break; // singular: a pole, a degenerate edge
       const double gu = dot(d.first(), r), gv = dot(d.second(), r);
-      const Eigen::Vector2d step((c * gu - b * gv) / det, (a * gv - b * gu) / det);
+      const Eigen::Vector2d step((c * gu - b * gv) / det,
+                                 (a * gv - b * gu) / det);
       uv -= step;
-      if(!gf->periodic(0)) uv.x() = std::max(ub.low(), std::min(ub.high(), uv.x()));
-      if(!gf->periodic(1)) uv.y() = std::max(vb.low(), std::min(vb.high(), uv.y()));
+      if(!gf->periodic(0))
+        uv.x() = std::max(ub.low(), std::min(ub.high(), uv.x()));
+      if(!gf->periodic(1))
+        uv.y() = std::max(vb.low(), std::min(vb.high(), uv.y()));
       if(step.norm() < 1e-12 * scale) {
         const GPoint q = gf->point(uv.x(), uv.y());
         closest = Eigen::Vector3d(q.x(), q.y(), q.z());
@@ -55,7 +61,8 @@ namespace {
     for(int dim = 0; dim < 2; dim++) {
       if(!gf->periodic(dim)) continue;
       const double period = gf->period(dim);
-      if(period > 0.) uv[dim] += period * std::round((guess[dim] - uv[dim]) / period);
+      if(period > 0.)
+        uv[dim] += period * std::round((guess[dim] - uv[dim]) / period);
     }
     closest = Eigen::Vector3d(q.x(), q.y(), q.z());
     return true;
@@ -65,7 +72,8 @@ namespace {
 
 namespace {
 
-  // replaces gf's elements by those of the node lists (nullptr in the last slot: triangle)
+  // replaces gf's elements by those of the node lists (nullptr in the last
+  // slot: triangle)
   template <class Elements>
   void setElements(GFace *gf, const Elements &elements)
   {
@@ -105,7 +113,8 @@ void quadflowUndoFinish(GFace *gf, QuadflowFinishUndo &undo)
   if(undo.elementsChanged) setElements(gf, undo.elements);
 }
 
-QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles, bool smooth,
+QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
+                                           bool smooth,
                                            QuadflowFinishUndo &undo)
 {
   QuadflowFinishReport report;
@@ -125,7 +134,8 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles, bool
     mesh.points.emplace_back(v->x(), v->y(), v->z());
     SPoint2 p;
     double u, w;
-    const bool inside = v->onWhat() == gf && v->getParameter(0, u) && v->getParameter(1, w);
+    const bool inside =
+      v->onWhat() == gf && v->getParameter(0, u) && v->getParameter(1, w);
     if(inside)
       p = SPoint2(u, w);
     else if(!reparamMeshVertexOnFace(v, gf, p))
@@ -149,7 +159,8 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles, bool
   }
 
   quadflow::TriangleRemovalReport removal;
-  removal.triangles_before = removal.triangles_left = quadflow::triangle_count(mesh);
+  removal.triangles_before = removal.triangles_left =
+    quadflow::triangle_count(mesh);
   if(removeTriangles && removal.triangles_before > 0) {
     removal = quadflow::remove_triangles(mesh);
     if(!removal.error.empty()) {
@@ -174,15 +185,18 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles, bool
   report.trianglesLeft = removal.triangles_left;
   int locked = 0;
   for(char l : mesh.locked) locked += l;
-  Msg::Debug("Quadflow: surface %d: finish on %zu nodes (%d on curves or points), "
-             "%d triangles: %d pairs merged, %d left, %d corners split, %zu nodes removed",
-             gf->tag(), mesh.points.size(), locked, removal.triangles_before,
-             removal.merged_pairs, removal.triangles_left, removal.corners_repaired,
-             removal.nodes_removed.size());
+  Msg::Debug(
+    "Quadflow: surface %d: finish on %zu nodes (%d on curves or points), "
+    "%d triangles: %d pairs merged, %d left, %d corners split, %zu nodes "
+    "removed",
+    gf->tag(), mesh.points.size(), locked, removal.triangles_before,
+    removal.merged_pairs, removal.triangles_left, removal.corners_repaired,
+    removal.nodes_removed.size());
 
   if(smooth) {
     quadflow::SurfaceGeometry surface;
-    surface.project = [gf](const Eigen::Vector3d &p, const Eigen::Vector2d &guess,
+    surface.project = [gf](const Eigen::Vector3d &p,
+                           const Eigen::Vector2d &guess,
                            Eigen::Vector3d &closest, Eigen::Vector2d &uv) {
       return project(gf, p, guess, closest, uv);
     };
@@ -190,14 +204,16 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles, bool
       const SVector3 n = gf->normal(SPoint2(uv.x(), uv.y()));
       return Eigen::Vector3d(n.x(), n.y(), n.z());
     };
-    const quadflow::SurfaceSmoothingReport s = quadflow::smooth_on_surface(mesh, surface);
+    const quadflow::SurfaceSmoothingReport s =
+      quadflow::smooth_on_surface(mesh, surface);
     report.patches = s.patches;
     report.patchesRejected = s.patches_rejected;
     report.minBefore = s.min_quality_before;
     report.minAfter = s.min_quality_after;
   }
 
-  // back into Gmsh: the interior nodes' positions and parameters, then the elements
+  // back into Gmsh: the interior nodes' positions and parameters, then the
+  // elements
   for(std::size_t i = 0; i < nodes.size(); i++) {
     if(mesh.locked[i]) continue;
     MVertex *v = nodes[i];
@@ -227,14 +243,15 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles, bool
      !removal.nodes_removed.empty()) {
     undo.elementsChanged = true;
     for(MTriangle *t : gf->triangles)
-      undo.elements.push_back({t->getVertex(0), t->getVertex(1), t->getVertex(2), nullptr});
+      undo.elements.push_back(
+        {t->getVertex(0), t->getVertex(1), t->getVertex(2), nullptr});
     for(MQuadrangle *q : gf->quadrangles)
       undo.elements.push_back(
         {q->getVertex(0), q->getVertex(1), q->getVertex(2), q->getVertex(3)});
     std::vector<std::array<MVertex *, 4>> elements;
     for(const auto &e : mesh.elements)
-      elements.push_back(
-        {nodes[e[0]], nodes[e[1]], nodes[e[2]], e[3] < 0 ? nullptr : nodes[e[3]]});
+      elements.push_back({nodes[e[0]], nodes[e[1]], nodes[e[2]],
+                          e[3] < 0 ? nullptr : nodes[e[3]]});
     setElements(gf, elements);
   }
   report.seconds = TimeOfDay() - start;

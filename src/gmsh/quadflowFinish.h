@@ -1,5 +1,5 @@
-// quadflow - the all-quad finish and the smoother, applied to a surface Gmsh has meshed
-// SPDX-License-Identifier: GPL-2.0-or-later
+// quadflow - the all-quad finish and the smoother, applied to a surface Gmsh
+// has meshed SPDX-License-Identifier: GPL-2.0-or-later
 
 #ifndef QUADFLOW_FINISH_H
 #define QUADFLOW_FINISH_H
@@ -16,8 +16,10 @@ struct QuadflowFinishUndo {
   std::vector<MVertex *> nodes; // interior nodes, with their former positions
   std::vector<std::array<double, 5>> positions; // x, y, z, u, v
   bool elementsChanged = false;
-  std::vector<std::array<MVertex *, 4>> elements; // former elements (nullptr: triangle)
-  std::vector<MVertex *> removed; // interior nodes the finish removed, not yet deleted
+  std::vector<std::array<MVertex *, 4>>
+    elements; // former elements (nullptr: triangle)
+  std::vector<MVertex *>
+    removed; // interior nodes the finish removed, not yet deleted
 };
 
 struct QuadflowFinishReport {
@@ -33,11 +35,13 @@ struct QuadflowFinishReport {
   std::string error; // why the finish did nothing, if it did nothing
 };
 
-// Turns the triangles of the surface's mesh into quads (pairs joined along dual paths,
-// keeping every node and the boundary), then smooths the mesh with quadflow's Winslow
-// smoother on the CAD surface. Nodes on curves and points stay. Changes gf's elements and
-// the positions and parameters of its interior nodes in place.
-QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles, bool smooth,
+// Turns the triangles of the surface's mesh into quads (pairs joined along dual
+// paths, keeping every node and the boundary), then smooths the mesh with
+// quadflow's Winslow smoother on the CAD surface. Nodes on curves and points
+// stay. Changes gf's elements and the positions and parameters of its interior
+// nodes in place.
+QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
+                                           bool smooth,
                                            QuadflowFinishUndo &undo);
 
 // Puts back the mesh quadflowFinishSurface changed.

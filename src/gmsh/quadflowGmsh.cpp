@@ -1,5 +1,5 @@
-// quadflow - the Gmsh adapter: the only part of quadflow that sees GModel, GFace and Msg
-// SPDX-License-Identifier: GPL-2.0-or-later
+// quadflow - the Gmsh adapter: the only part of quadflow that sees GModel,
+// GFace and Msg SPDX-License-Identifier: GPL-2.0-or-later
 
 #include "quadflowGmsh.h"
 
@@ -35,9 +35,9 @@
 #include "ExtrudeParams.h"
 #include "quadflow/mesh_statistics.h"
 
-// Defined by the patch in Gmsh's GmshMessage.cpp: while demoted, Msg::Error reports a
-// warning instead and counts it apart, so that a method quadflow falls back from does not
-// leave an error (and gmsh's exit code 1) behind.
+// Defined by the patch in Gmsh's GmshMessage.cpp: while demoted, Msg::Error
+// reports a warning instead and counts it apart, so that a method quadflow
+// falls back from does not leave an error (and gmsh's exit code 1) behind.
 void MsgDemoteErrors(bool demote);
 int MsgDemotedErrorCount();
 
@@ -63,8 +63,8 @@ namespace {
     }
   };
 
-  // What one quadflow run (one call of Mesh2D) has done so far. Written by the serial passes,
-  // and by quadflowMeshGFace under the lock.
+  // What one quadflow run (one call of Mesh2D) has done so far. Written by the
+  // serial passes, and by quadflowMeshGFace under the lock.
   struct Run {
     std::mutex lock;
     bool buildingGuidingField = false;
@@ -73,21 +73,26 @@ namespace {
     QuadflowParityReport parity;
     int repairs = 0;
     double surfacesStart = 0.;
-    std::map<int, quadflow::SurfaceMeshReport> reports; // by surface tag, the last meshing
-    std::map<int, int> refineRequests; // by surface tag: curve refinements granted
+    std::map<int, quadflow::SurfaceMeshReport>
+      reports; // by surface tag, the last meshing
+    std::map<int, int>
+      refineRequests; // by surface tag: curve refinements granted
     Finished finished;
-    // patterns: surfaces that could take one (disks with at most 5 convex corners), those
-    // meshed with one, kept, and why candidates got none
+    // patterns: surfaces that could take one (disks with at most 5 convex
+    // corners), those meshed with one, kept, and why candidates got none
     int patternCandidates = 0, patternMeshes = 0, patternKept = 0;
-    double patternMinSICN = 1., patternSumSICN = 0.; // over the elements of kept ones
-    int patternElements = 0, patternBelowTarget = 0; // ... and those below the option
+    double patternMinSICN = 1.,
+           patternSumSICN = 0.; // over the elements of kept ones
+    int patternElements = 0,
+        patternBelowTarget = 0; // ... and those below the option
     std::map<std::string, int> patternMisses;
   };
 
-  // parity repairs during one Mesh2D, at most (each may send surfaces to be meshed again)
+  // parity repairs during one Mesh2D, at most (each may send surfaces to be
+  // meshed again)
   const int kMaxParityRepairs = 3;
-  // requests of Gmsh's periodic mesher to split every bounding curve of a surface, granted
-  // at most (each doubles the curves' segments)
+  // requests of Gmsh's periodic mesher to split every bounding curve of a
+  // surface, granted at most (each doubles the curves' segments)
   const int kMaxRefineRequests = 2;
 
   Run &currentRun()
@@ -96,20 +101,23 @@ namespace {
     return run;
   }
 
-  // One way to mesh a surface, as a concrete Gmsh algorithm and recombination flag.
+  // One way to mesh a surface, as a concrete Gmsh algorithm and recombination
+  // flag.
   struct Method {
     const char *name;
     int algorithm;
     bool recombine;
   };
 
-  // The fallback chain, best first; quadflow's finish (triangles paired into quads, Winslow
-  // smoothing) follows each method. Until patterns exist, every surface starts with Gmsh's
-  // Packing of Parallelograms plus Blossom recombination. The last method needs nothing but
-  // a valid boundary and is kept whatever its quality. MeshAdapt is not in the chain: with
-  // the guiding field as background size it ran without end on a cone's apex face.
+  // The fallback chain, best first; quadflow's finish (triangles paired into
+  // quads, Winslow smoothing) follows each method. Until patterns exist, every
+  // surface starts with Gmsh's Packing of Parallelograms plus Blossom
+  // recombination. The last method needs nothing but a valid boundary and is
+  // kept whatever its quality. MeshAdapt is not in the chain: with the guiding
+  // field as background size it ran without end on a cone's apex face.
   const Method popBlossom = {"PoP + Blossom", ALGO_2D_PACK_PRLGRMS, true};
-  const Method frontalTriangles = {"Frontal-Delaunay triangles", ALGO_2D_FRONTAL, false};
+  const Method frontalTriangles = {"Frontal-Delaunay triangles",
+                                   ALGO_2D_FRONTAL, false};
   const Method chainTail[] = {
     {"Frontal-Delaunay + Blossom", ALGO_2D_FRONTAL, true},
     frontalTriangles,
@@ -121,12 +129,13 @@ namespace {
     double minSICN = 1., sumSICN = 0.;
   };
 
-  // Smallest sine of the four corner angles of a quad, each signed against a normal: that
-  // of its diagonals (well defined even when a corner is flat) and that of its first three
-  // nodes (the one Gmsh's SICN uses). A flat or reflex corner, or a warped quad whose corner
-  // planes are square to the first three nodes' plane, gives 0 or less: Gmsh's SICN of such
-  // a quad is rounding noise (seen: 0.518 in memory, -0.694 after writing the coordinates
-  // with 16 digits).
+  // Smallest sine of the four corner angles of a quad, each signed against a
+  // normal: that of its diagonals (well defined even when a corner is flat) and
+  // that of its first three nodes (the one Gmsh's SICN uses). A flat or reflex
+  // corner, or a warped quad whose corner planes are square to the first three
+  // nodes' plane, gives 0 or less: Gmsh's SICN of such a quad is rounding noise
+  // (seen: 0.518 in memory, -0.694 after writing the coordinates with 16
+  // digits).
   double quadCornerSine(MElement *e)
   {
     SVector3 p[4];
@@ -144,9 +153,9 @@ namespace {
     return s;
   }
 
-  // Quality of the mesh as the user gets it: oriented like the CAD surface first, as
-  // GenerateMesh does at the end, and each quad in both node orders (the SICN of a warped or
-  // folded quad depends on the order of its nodes).
+  // Quality of the mesh as the user gets it: oriented like the CAD surface
+  // first, as GenerateMesh does at the end, and each quad in both node orders
+  // (the SICN of a warped or folded quad depends on the order of its nodes).
   FaceQuality measure(GFace *gf)
   {
     orientMeshGFace orient;
@@ -157,11 +166,13 @@ namespace {
     for(std::size_t i = 0; i < gf->getNumMeshElements(); i++) {
       MElement *e = gf->getMeshElement(i);
       double s = e->minSICNShapeMeasure();
-      // a degenerate element's SICN can be NaN (0/0), which no comparison would catch
+      // a degenerate element's SICN can be NaN (0/0), which no comparison would
+      // catch
       if(!std::isfinite(s)) s = -1.;
       if(e->getNumVertices() == 4) {
-        // Gmsh measures a quad against the normal of its first three nodes, so a folded
-        // quad can pass in one node order and be inverted in the other: require both
+        // Gmsh measures a quad against the normal of its first three nodes, so
+        // a folded quad can pass in one node order and be inverted in the
+        // other: require both
         double corner = quadCornerSine(e);
         e->reverse();
         const double reversed = e->minSICNShapeMeasure();
@@ -169,7 +180,8 @@ namespace {
         corner = std::min(corner, quadCornerSine(e));
         e->reverse();
         // where that measure is unreliable, count the quad as degenerate
-        if(!(corner >= 1e-6)) s = std::min(s, std::isfinite(corner) ? corner : -1.);
+        if(!(corner >= 1e-6))
+          s = std::min(s, std::isfinite(corner) ? corner : -1.);
       }
       q.minSICN = std::min(q.minSICN, s);
       q.sumSICN += s;
@@ -177,12 +189,13 @@ namespace {
     return q;
   }
 
-  // Meshes the surface with a concrete Gmsh method through Gmsh's own per-surface mesher, and
-  // restores the surface's own attributes afterwards.
-  // The guiding field (the model's background field while quadflow runs) is PoP's: other
-  // methods mesh without it, with the sizes of the boundary and the global options. With it,
-  // Frontal-Delaunay on the periodic face of a cone refined without end (4.4 GB after 13
-  // minutes, BDS edge collapses), the size vanishing at the apex.
+  // Meshes the surface with a concrete Gmsh method through Gmsh's own
+  // per-surface mesher, and restores the surface's own attributes afterwards.
+  // The guiding field (the model's background field while quadflow runs) is
+  // PoP's: other methods mesh without it, with the sizes of the boundary and
+  // the global options. With it, Frontal-Delaunay on the periodic face of a
+  // cone refined without end (4.4 GB after 13 minutes, BDS edge collapses), the
+  // size vanishing at the apex.
   void meshWith(GFace *gf, const Method &method, bool print)
   {
     const int algorithm = gf->meshAttributes.algorithm;
@@ -191,7 +204,8 @@ namespace {
     gf->meshAttributes.recombine = method.recombine ? 1 : 0;
     FieldManager *fields = gf->model()->getFields();
     const int background = fields->getBackgroundField();
-    if(method.algorithm != ALGO_2D_PACK_PRLGRMS && backgroundMeshAndGuidingFieldExists(gf->model()))
+    if(method.algorithm != ALGO_2D_PACK_PRLGRMS &&
+       backgroundMeshAndGuidingFieldExists(gf->model()))
       fields->setBackgroundFieldId(0);
     meshGFace mesher;
     mesher(gf, print);
@@ -200,8 +214,8 @@ namespace {
     gf->meshAttributes.recombine = recombine;
   }
 
-  // a better surface mesh: valid before invalid, then fewer triangles, then a higher
-  // minimum SICN
+  // a better surface mesh: valid before invalid, then fewer triangles, then a
+  // higher minimum SICN
   bool better(const FaceQuality &a, const FaceQuality &b)
   {
     if((a.minSICN > 0.) != (b.minSICN > 0.)) return a.minSICN > 0.;
@@ -255,9 +269,11 @@ namespace {
     std::vector<MVertex *> _vertices;
   };
 
-  // The triangle-free finish and the smoother on the mesh a method made (quality q), kept
-  // only if the result is valid or the input was not; returns the quality of what is kept.
-  FaceQuality finish(GFace *gf, const FaceQuality &q, double minQuality, Finished &done)
+  // The triangle-free finish and the smoother on the mesh a method made
+  // (quality q), kept only if the result is valid or the input was not; returns
+  // the quality of what is kept.
+  FaceQuality finish(GFace *gf, const FaceQuality &q, double minQuality,
+                     Finished &done)
   {
     const QuadflowSettings &settings = quadflowSettings();
     const bool removeTriangles = settings.allQuad && q.triangles > 0;
@@ -271,24 +287,26 @@ namespace {
     done.patchesRejected += r.patchesRejected;
     done.seconds += r.seconds;
     if(!r.error.empty()) {
-      Msg::Warning("Quadflow: surface %d: no triangle-free finish (%s)", gf->tag(),
-                   r.error.c_str());
+      Msg::Warning("Quadflow: surface %d: no triangle-free finish (%s)",
+                   gf->tag(), r.error.c_str());
       return q;
     }
     const FaceQuality after = measure(gf);
-    // all-quad and valid beats mixed and valid, whatever the minimum; otherwise the
-    // smoother must not have made the mesh worse
+    // all-quad and valid beats mixed and valid, whatever the minimum; otherwise
+    // the smoother must not have made the mesh worse
     const bool valid = after.minSICN > minQuality;
-    const bool keep = valid && (after.triangles < q.triangles || after.minSICN >= q.minSICN ||
-                                q.minSICN <= minQuality);
+    const bool keep =
+      valid && (after.triangles < q.triangles || after.minSICN >= q.minSICN ||
+                q.minSICN <= minQuality);
     if(!keep) {
       // the undo restores the measured mesh exactly: its quality is q
       quadflowUndoFinish(gf, undo);
       done.undone++;
-      Msg::Debug("Quadflow: surface %d: finish undone (SICN %g -> %g, %d -> %d "
-                 "triangles, smoother's measure %g -> %g, %d patches, %d undone)",
-                 gf->tag(), q.minSICN, after.minSICN, q.triangles, after.triangles,
-                 r.minBefore, r.minAfter, r.patches, r.patchesRejected);
+      Msg::Debug(
+        "Quadflow: surface %d: finish undone (SICN %g -> %g, %d -> %d "
+        "triangles, smoother's measure %g -> %g, %d patches, %d undone)",
+        gf->tag(), q.minSICN, after.minSICN, q.triangles, after.triangles,
+        r.minBefore, r.minAfter, r.patches, r.patchesRejected);
       return q;
     }
     quadflowKeepFinish(undo);
@@ -304,14 +322,15 @@ namespace {
            gf->meshAttributes.method != MESH_NONE;
   }
 
-  // The surfaces of the parity problem: quadflow's, except those meshed by structured
-  // methods (transfinite, extruded)
+  // The surfaces of the parity problem: quadflow's, except those meshed by
+  // structured methods (transfinite, extruded)
   std::vector<GFace *> quadflowSurfaces(GModel *m)
   {
     std::vector<GFace *> faces;
     for(GFace *gf : m->getFaces())
       if(isQuadflowFace(gf) && gf->meshAttributes.method != MESH_TRANSFINITE &&
-         !(gf->meshAttributes.extrude && gf->meshAttributes.extrude->mesh.ExtrudeMesh))
+         !(gf->meshAttributes.extrude &&
+           gf->meshAttributes.extrude->mesh.ExtrudeMesh))
         faces.push_back(gf);
     return faces;
   }
@@ -332,26 +351,31 @@ QuadflowGuidingFieldScope::QuadflowGuidingFieldScope(bool active)
     _recombineAll(CTX::instance()->mesh.recombineAll), _start(TimeOfDay())
 {
   if(!_active) return;
-  // Every surface will most likely take a pattern: no guiding field (half of the time on
-  // such models). BuildBackgroundMeshAndGuidingField returns at once for algorithm 13; a
-  // surface whose pattern fails then falls back to Frontal-Delaunay + Blossom, without PoP.
+  // Every surface will most likely take a pattern: no guiding field (half of
+  // the time on such models). BuildBackgroundMeshAndGuidingField returns at
+  // once for algorithm 13; a surface whose pattern fails then falls back to
+  // Frontal-Delaunay + Blossom, without PoP.
   int surfaces = 0;
   if(_algo2d == ALGO_2D_QUADFLOW && quadflowSettings().patterns &&
      quadflowPatternsForEverySurface(GModel::current(), surfaces)) {
-    Msg::Info("Quadflow: all %d surfaces look fit for patterns: no guiding field for "
-              "Packing of Parallelograms", surfaces);
+    Msg::Info(
+      "Quadflow: all %d surfaces look fit for patterns: no guiding field for "
+      "Packing of Parallelograms",
+      surfaces);
     return;
   }
-  // BuildBackgroundMeshAndGuidingField works for PoP and QQS only, and doubles its target
-  // sizes when RecombineAll announces a midpoint subdivision, which quadflow does not do
+  // BuildBackgroundMeshAndGuidingField works for PoP and QQS only, and doubles
+  // its target sizes when RecombineAll announces a midpoint subdivision, which
+  // quadflow does not do
   if(_algo2d != ALGO_2D_PACK_PRLGRMS && _algo2d != ALGO_2D_QUAD_QUASI_STRUCT) {
     CTX::instance()->mesh.algo2d = ALGO_2D_PACK_PRLGRMS;
     CTX::instance()->mesh.recombineAll = 0;
   }
-  // Gmsh 4.13.1 keeps the view of the last guiding field it built, for whatever model, and
-  // fills it again for this one (BuildBackgroundField): after a first model in the same
-  // process, Packing of Parallelograms looked its sizes up in a stale octree ("No vector
-  // element found ... in PostView field") and ran without end. A fresh view each time.
+  // Gmsh 4.13.1 keeps the view of the last guiding field it built, for whatever
+  // model, and fills it again for this one (BuildBackgroundField): after a
+  // first model in the same process, Packing of Parallelograms looked its sizes
+  // up in a stale octree ("No vector element found ... in PostView field") and
+  // ran without end. A fresh view each time.
 #if defined(HAVE_POST)
   while(PView *stale = PView::getViewByName("guiding_field")) delete stale;
 #endif
@@ -401,12 +425,13 @@ void quadflowBeforeMesh2D(GModel *m)
   run.repairs = 0;
   run.paritySeconds = TimeOfDay() - parityStart;
   static const char *names[] = {"off", "minimum cost", "seed's elimination",
-                                 "every curve even"};
-  // the solver's optimality refers to its own costs: only the minimum-cost method's are the
-  // deviation reported here
+                                "every curve even"};
+  // the solver's optimality refers to its own costs: only the minimum-cost
+  // method's are the deviation reported here
   std::string proof;
   if(method == QUADFLOW_PARITY_MIN_COST)
-    proof = p.optimal ? ", optimal" : ", lower bound " + std::to_string(p.lowerBound);
+    proof =
+      p.optimal ? ", optimal" : ", lower bound " + std::to_string(p.lowerBound);
   Msg::Info("Quadflow: parity (%s): %d of %d surfaces odd, %d curves flipped "
             "(cost %.4g%s), %d odd after (%.3g s)",
             names[std::max(0, std::min(3, method))], p.oddBefore, p.surfaces,
@@ -428,39 +453,45 @@ void quadflowMeshGFace(GFace *gf, bool print)
     chain.push_back(popBlossom);
   else
     Msg::Debug("Quadflow: surface %d: no guiding field, skipping Packing of "
-               "Parallelograms", gf->tag());
+               "Parallelograms",
+               gf->tag());
   chain.insert(chain.end(), std::begin(chainTail), std::end(chainTail));
 
   const int boundary = quadflowBoundarySegments(gf);
   if(boundary % 2 && run.parity.method != QUADFLOW_PARITY_NONE &&
      run.repairs < kMaxParityRepairs) {
-    // boundary recovery split a curve segment since the global pass: solve again, adding
-    // nodes only, and mesh again the surfaces this touches
+    // boundary recovery split a curve segment since the global pass: solve
+    // again, adding nodes only, and mesh again the surfaces this touches
     run.repairs++;
-    const QuadflowParityReport p =
-      quadflowMakeBoundariesEven(quadflowSurfaces(gf->model()), run.parity.method, true);
-    Msg::Info("Quadflow: surface %d had an odd boundary (%d segments) after boundary "
-              "recovery: parity repaired, %d curves split, %d surfaces meshed again",
-              gf->tag(), boundary, p.flipped, p.remeshed);
+    const QuadflowParityReport p = quadflowMakeBoundariesEven(
+      quadflowSurfaces(gf->model()), run.parity.method, true);
+    Msg::Info(
+      "Quadflow: surface %d had an odd boundary (%d segments) after boundary "
+      "recovery: parity repaired, %d curves split, %d surfaces meshed again",
+      gf->tag(), boundary, p.flipped, p.remeshed);
     run.parity.flipped += p.flipped;
   }
   if(quadflowBoundarySegments(gf) % 2)
-    Msg::Warning("Quadflow: surface %d has an odd number of boundary segments (%d): it "
-                 "cannot be meshed with quads only",
-                 gf->tag(), quadflowBoundarySegments(gf));
+    Msg::Warning(
+      "Quadflow: surface %d has an odd number of boundary segments (%d): it "
+      "cannot be meshed with quads only",
+      gf->tag(), quadflowBoundarySegments(gf));
 
-  // below this an element is degenerate: its SICN sign is rounding noise, and the written
-  // mesh can read back inverted (a quad with two corners of Jacobian 1e-16 did)
+  // below this an element is degenerate: its SICN sign is rounding noise, and
+  // the written mesh can read back inverted (a quad with two corners of
+  // Jacobian 1e-16 did)
   const double kDegenerateSICN = 1e-6;
-  const double minQuality = std::max(quadflowSettings().minQuality, kDegenerateSICN);
+  const double minQuality =
+    std::max(quadflowSettings().minQuality, kDegenerateSICN);
   // an odd boundary leaves one triangle at least
   const int triangleFloor = quadflowBoundarySegments(gf) % 2;
   const double start = TimeOfDay();
   quadflow::SurfaceMeshReport report;
   report.tag = gf->tag();
   report.attempts = 0;
-  // the best valid mesh with triangles met so far, in case no method ends all-quad (or a
-  // valid pattern mesh not good enough to be kept without trying PoP)
+  // the best valid mesh with triangles met so far, in case no method ends
+  // all-quad (or a valid pattern mesh not good enough to be kept without trying
+  // PoP)
   HeldMesh best;
   Finished finished;
   std::string patternName;
@@ -481,22 +512,22 @@ void quadflowMeshGFace(GFace *gf, bool print)
         chain.clear();
       }
       else if(q.minSICN > minQuality) {
-        Msg::Debug("Quadflow: surface %d: %s has min SICN %g, trying %s too", gf->tag(),
-                   patternName.c_str(), q.minSICN, chain[0].name);
+        Msg::Debug("Quadflow: surface %d: %s has min SICN %g, trying %s too",
+                   gf->tag(), patternName.c_str(), q.minSICN, chain[0].name);
         best.take(gf, q, patternName.c_str());
       }
       else {
-        Msg::Debug("Quadflow: surface %d: %s left an element of SICN %g", gf->tag(),
-                   patternName.c_str(), q.minSICN);
+        Msg::Debug("Quadflow: surface %d: %s left an element of SICN %g",
+                   gf->tag(), patternName.c_str(), q.minSICN);
         gf->deleteMesh();
       }
     }
-    else
-    {
+    else {
       std::string sides;
       for(int n : pattern.sides) sides += " " + std::to_string(n);
-      Msg::Debug("Quadflow: surface %d: no pattern (%s; %d corners, sides%s)", gf->tag(),
-                 pattern.reason.c_str(), pattern.corners, sides.c_str());
+      Msg::Debug("Quadflow: surface %d: no pattern (%s; %d corners, sides%s)",
+                 gf->tag(), pattern.reason.c_str(), pattern.corners,
+                 sides.c_str());
     }
   }
   for(std::size_t k = 0; k < chain.size(); k++) {
@@ -508,24 +539,28 @@ void quadflowMeshGFace(GFace *gf, bool print)
     meshWith(gf, method, print);
     if(!last) MsgDemoteErrors(false);
     const bool reportedError = MsgDemotedErrorCount() > errors;
-    // Gmsh's periodic mesher asks for every bounding curve to be split and the surface meshed
-    // again when it fails: Mesh2D then doubles those curves up to Mesh.MaxRetries times (a
-    // cone's apex face failed each time, 96 -> 98304 segments). A failure of this method.
-    // The last method may have its request granted twice per surface (the surface is then
-    // meshed again with its curves split), so that a surface every method fails on still
-    // ends meshed: a cone's lateral face was left empty without it.
+    // Gmsh's periodic mesher asks for every bounding curve to be split and the
+    // surface meshed again when it fails: Mesh2D then doubles those curves up
+    // to Mesh.MaxRetries times (a cone's apex face failed each time, 96 ->
+    // 98304 segments). A failure of this method. The last method may have its
+    // request granted twice per surface (the surface is then meshed again with
+    // its curves split), so that a surface every method fails on still ends
+    // meshed: a cone's lateral face was left empty without it.
     bool refineRequest = false;
-    if(gf->meshStatistics.status == GFace::PENDING && gf->meshStatistics.refineAllEdges) {
+    if(gf->meshStatistics.status == GFace::PENDING &&
+       gf->meshStatistics.refineAllEdges) {
       int granted = 0;
       {
         std::lock_guard<std::mutex> guard(run.lock);
         granted = run.refineRequests[gf->tag()];
-        if(last && granted < kMaxRefineRequests) run.refineRequests[gf->tag()]++;
+        if(last && granted < kMaxRefineRequests)
+          run.refineRequests[gf->tag()]++;
       }
       if(last && granted < kMaxRefineRequests) {
-        Msg::Warning("Quadflow: surface %d: every method failed, its bounding curves are "
-                     "split and it is meshed again (%d of %d)",
-                     gf->tag(), granted + 1, kMaxRefineRequests);
+        Msg::Warning(
+          "Quadflow: surface %d: every method failed, its bounding curves are "
+          "split and it is meshed again (%d of %d)",
+          gf->tag(), granted + 1, kMaxRefineRequests);
         return;
       }
       gf->meshStatistics.refineAllEdges = false;
@@ -548,28 +583,30 @@ void quadflowMeshGFace(GFace *gf, bool print)
     if(reason.empty()) q = finish(gf, q, minQuality, finished);
     if(reason.empty() && q.minSICN <= minQuality) {
       char text[128];
-      snprintf(text, sizeof(text), "left an element of SICN %g (at most %g)", q.minSICN,
-               minQuality);
+      snprintf(text, sizeof(text), "left an element of SICN %g (at most %g)",
+               q.minSICN, minQuality);
       reason = text;
     }
     if(reason.empty() && q.triangles > triangleFloor && !last &&
        quadflowSettings().allQuad) {
       // valid, but not all-quad: kept aside while the next method tries
       if(!best.held || better(q, best.quality)) best.take(gf, q, method.name);
-      Msg::Debug("Quadflow: surface %d: %s left %d triangles, trying %s", gf->tag(),
-                 method.name, q.triangles, chain[k + 1].name);
+      Msg::Debug("Quadflow: surface %d: %s left %d triangles, trying %s",
+                 gf->tag(), method.name, q.triangles, chain[k + 1].name);
       continue;
     }
 
-    // a held mesh wins over this one when it is better: a mesh with triangles never beats an
-    // all-quad valid one, a pattern mesh can
-    if(best.held && (last || reason.empty()) && (!reason.empty() || better(best.quality, q))) {
+    // a held mesh wins over this one when it is better: a mesh with triangles
+    // never beats an all-quad valid one, a pattern mesh can
+    if(best.held && (last || reason.empty()) &&
+       (!reason.empty() || better(best.quality, q))) {
       best.restore(gf);
       q = best.quality;
       if(q.minSICN <= minQuality)
-        Msg::Warning("Quadflow: surface %d: every method failed, keeping the mesh of %s, "
-                     "which has an element of SICN %g",
-                     gf->tag(), best.method.c_str(), q.minSICN);
+        Msg::Warning(
+          "Quadflow: surface %d: every method failed, keeping the mesh of %s, "
+          "which has an element of SICN %g",
+          gf->tag(), best.method.c_str(), q.minSICN);
       reason.clear();
       report.method = best.method;
     }
@@ -577,9 +614,10 @@ void quadflowMeshGFace(GFace *gf, bool print)
       report.method = method.name;
     if(reason.empty() || last) {
       if(!reason.empty())
-        Msg::Warning("Quadflow: surface %d: every method failed, the last one (%s) "
-                     "%s",
-                     gf->tag(), method.name, reason.c_str());
+        Msg::Warning(
+          "Quadflow: surface %d: every method failed, the last one (%s) "
+          "%s",
+          gf->tag(), method.name, reason.c_str());
       report.quads = q.quads;
       report.triangles = q.triangles;
       report.min_sicn = q.minSICN;
@@ -588,32 +626,38 @@ void quadflowMeshGFace(GFace *gf, bool print)
     }
     Msg::Warning("Quadflow: surface %d: %s %s, falling back to %s", gf->tag(),
                  method.name, reason.c_str(), chain[k + 1].name);
-    // a complete but invalid mesh is still better than none, should every later method
-    // fail to mesh the surface at all (a cone's apex face did): held as a last resort
+    // a complete but invalid mesh is still better than none, should every later
+    // method fail to mesh the surface at all (a cone's apex face did): held as
+    // a last resort
     if(gf->meshStatistics.status == GFace::DONE && q.quads + q.triangles > 0 &&
        (!best.held || better(q, best.quality)))
       best.take(gf, q, method.name);
   }
   report.seconds = TimeOfDay() - start;
-  Msg::Debug("Quadflow: surface %d: kept %s, %d quads, %d triangles, min SICN %g",
-             gf->tag(), report.method.c_str(), report.quads, report.triangles,
-             report.min_sicn);
+  Msg::Debug(
+    "Quadflow: surface %d: kept %s, %d quads, %d triangles, min SICN %g",
+    gf->tag(), report.method.c_str(), report.quads, report.triangles,
+    report.min_sicn);
 
   std::lock_guard<std::mutex> guard(run.lock);
   run.reports[report.tag] = report;
   run.finished.add(finished);
   if(pattern.candidate) {
     run.patternCandidates++;
-    if(pattern.meshed) run.patternMeshes++;
-    else run.patternMisses[pattern.reason]++;
+    if(pattern.meshed)
+      run.patternMeshes++;
+    else
+      run.patternMisses[pattern.reason]++;
     if(pattern.meshed && report.method == patternName) {
       run.patternKept++;
       run.patternMinSICN = std::min(run.patternMinSICN, report.min_sicn);
       run.patternSumSICN += report.sum_sicn;
       run.patternElements += report.quads + report.triangles;
-      if(report.min_sicn < quadflowSettings().patternQuality) run.patternBelowTarget++;
+      if(report.min_sicn < quadflowSettings().patternQuality)
+        run.patternBelowTarget++;
     }
-    else if(pattern.meshed) run.patternMisses["the pattern mesh was worse"]++;
+    else if(pattern.meshed)
+      run.patternMisses["the pattern mesh was worse"]++;
   }
 }
 
@@ -624,9 +668,10 @@ void quadflowAfterMesh2D(GModel *m)
   const double surfacesSeconds = TimeOfDay() - run.surfacesStart;
   const double postStart = TimeOfDay();
 
-  // Every quadflow surface measured on its final mesh (a surface may have been meshed again
-  // since the dispatcher measured it), with the method that made it; surfaces meshed without
-  // the dispatcher: transfinite, extruded, periodic copies.
+  // Every quadflow surface measured on its final mesh (a surface may have been
+  // meshed again since the dispatcher measured it), with the method that made
+  // it; surfaces meshed without the dispatcher: transfinite, extruded, periodic
+  // copies.
   std::vector<quadflow::SurfaceMeshReport> reports;
   for(GFace *gf : m->getFaces()) {
     if(!isQuadflowFace(gf)) continue;
@@ -650,9 +695,10 @@ void quadflowAfterMesh2D(GModel *m)
     r.min_sicn = q.minSICN;
     r.sum_sicn = q.sumSICN;
     if(q.quads + q.triangles > 0 && q.minSICN <= 0.)
-      Msg::Warning("Quadflow: surface %d has an invalid element in its final mesh "
-                   "(min SICN %g, %s)",
-                   gf->tag(), q.minSICN, r.method.c_str());
+      Msg::Warning(
+        "Quadflow: surface %d has an invalid element in its final mesh "
+        "(min SICN %g, %s)",
+        gf->tag(), q.minSICN, r.method.c_str());
     reports.push_back(r);
   }
 
@@ -669,27 +715,33 @@ void quadflowAfterMesh2D(GModel *m)
             s.fallbacks);
   const Finished &f = run.finished;
   if(f.surfaces)
-    Msg::Info("Quadflow: finish: %d triangle pairs turned into quads (of %d triangles), "
-              "%d flat boundary corners split, %d nodes of two quads removed; smoothing: "
-              "%d patches (%d undone); %d of %d surfaces kept as they were (%.3g s)",
-              f.mergedPairs, f.trianglesBefore, f.cornersRepaired, f.nodesRemoved,
-              f.patches, f.patchesRejected, f.undone, f.surfaces, f.seconds);
+    Msg::Info(
+      "Quadflow: finish: %d triangle pairs turned into quads (of %d "
+      "triangles), "
+      "%d flat boundary corners split, %d nodes of two quads removed; "
+      "smoothing: "
+      "%d patches (%d undone); %d of %d surfaces kept as they were (%.3g s)",
+      f.mergedPairs, f.trianglesBefore, f.cornersRepaired, f.nodesRemoved,
+      f.patches, f.patchesRejected, f.undone, f.surfaces, f.seconds);
   if(quadflowSettings().patterns) {
     std::string misses;
     for(const auto &[why, n] : run.patternMisses)
-      misses += (misses.empty() ? "; not: " : ", ") + std::to_string(n) + " " + why;
-    Msg::Info("Quadflow: patterns: %d of %d disk surfaces with at most 5 convex corners "
-              "meshed by a pattern, SICN min %.4g mean %.4g, %d below %g (%d pattern "
-              "meshes made, %d patterns in the catalogue)%s",
-              run.patternKept, run.patternCandidates, run.patternMinSICN,
-              run.patternElements ? run.patternSumSICN / run.patternElements : 0.,
-              run.patternBelowTarget, quadflowSettings().patternQuality, run.patternMeshes,
-              quadflowPatternCount(), misses.c_str());
+      misses +=
+        (misses.empty() ? "; not: " : ", ") + std::to_string(n) + " " + why;
+    Msg::Info(
+      "Quadflow: patterns: %d of %d disk surfaces with at most 5 convex "
+      "corners "
+      "meshed by a pattern, SICN min %.4g mean %.4g, %d below %g (%d pattern "
+      "meshes made, %d patterns in the catalogue)%s",
+      run.patternKept, run.patternCandidates, run.patternMinSICN,
+      run.patternElements ? run.patternSumSICN / run.patternElements : 0.,
+      run.patternBelowTarget, quadflowSettings().patternQuality,
+      run.patternMeshes, quadflowPatternCount(), misses.c_str());
   }
-  Msg::Info("Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
-            "post-pass %.3g s",
-            run.guidingFieldSeconds, run.paritySeconds, surfacesSeconds,
-            postSeconds);
+  Msg::Info(
+    "Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
+    "post-pass %.3g s",
+    run.guidingFieldSeconds, run.paritySeconds, surfacesSeconds, postSeconds);
   run.guidingFieldSeconds = 0.;
 }
 
@@ -721,16 +773,18 @@ void quadflowOptimizeMesh(GModel *m)
       }
     }
     else
-      Msg::Warning("Quadflow: surface %d not smoothed (%s)", gf->tag(), r.error.c_str());
+      Msg::Warning("Quadflow: surface %d not smoothed (%s)", gf->tag(),
+                   r.error.c_str());
     minBefore = std::min(minBefore, before.minSICN);
     minAfter = std::min(minAfter, after.minSICN);
     sumBefore += before.sumSICN;
     sumAfter += after.sumSICN;
     elements += gf->getNumMeshElements();
   }
-  Msg::Info("Quadflow: Winslow smoothing: %d surfaces smoothed (%d patches), %d left as "
+  Msg::Info("Quadflow: Winslow smoothing: %d surfaces smoothed (%d patches), "
+            "%d left as "
             "they were; SICN min %.4g -> %.4g, mean %.4g -> %.4g (%.3g s)",
             smoothed, patches, kept, minBefore, minAfter,
-            elements ? sumBefore / elements : 0., elements ? sumAfter / elements : 0.,
-            TimeOfDay() - start);
+            elements ? sumBefore / elements : 0.,
+            elements ? sumAfter / elements : 0., TimeOfDay() - start);
 }

@@ -1,7 +1,8 @@
-// quadflow - the entry points Gmsh calls (see patches/gmsh-4.13.1-quadflow.patch)
-// SPDX-License-Identifier: GPL-2.0-or-later
+// quadflow - the entry points Gmsh calls (see
+// patches/gmsh-4.13.1-quadflow.patch) SPDX-License-Identifier: GPL-2.0-or-later
 //
-// Everything here runs serially except quadflowMeshGFace, which Mesh2D calls per surface.
+// Everything here runs serially except quadflowMeshGFace, which Mesh2D calls
+// per surface.
 
 #ifndef QUADFLOW_GMSH_H
 #define QUADFLOW_GMSH_H
@@ -9,21 +10,24 @@
 class GModel;
 class GFace;
 
-// True when quadflow meshes at least one surface of the model in this run: the global
-// Mesh.Algorithm is 13 (ALGO_2D_QUADFLOW) or a surface has it as its own algorithm. False while
-// the background mesh for the guiding field is being built.
+// True when quadflow meshes at least one surface of the model in this run: the
+// global Mesh.Algorithm is 13 (ALGO_2D_QUADFLOW) or a surface has it as its own
+// algorithm. False while the background mesh for the guiding field is being
+// built.
 bool quadflowIsActive(GModel *m);
 
-// Held by GenerateMesh around BuildBackgroundMeshAndGuidingField when quadflow is active: the
-// guiding field (cross field and size map) that Packing of Parallelograms needs is built as for
-// PoP itself, at quadflow's sizes (no later midpoint subdivision), and quadflow surfaces are
-// meshed with plain triangles inside that build. Restores every option it changes.
+// Held by GenerateMesh around BuildBackgroundMeshAndGuidingField when quadflow
+// is active: the guiding field (cross field and size map) that Packing of
+// Parallelograms needs is built as for PoP itself, at quadflow's sizes (no
+// later midpoint subdivision), and quadflow surfaces are meshed with plain
+// triangles inside that build. Restores every option it changes.
 class QuadflowGuidingFieldScope {
 public:
   explicit QuadflowGuidingFieldScope(bool active);
   ~QuadflowGuidingFieldScope();
   QuadflowGuidingFieldScope(const QuadflowGuidingFieldScope &) = delete;
-  QuadflowGuidingFieldScope &operator=(const QuadflowGuidingFieldScope &) = delete;
+  QuadflowGuidingFieldScope &
+  operator=(const QuadflowGuidingFieldScope &) = delete;
 
 private:
   bool _active;
@@ -31,18 +35,21 @@ private:
   double _start;
 };
 
-// Global pass at the top of Mesh2D, on the 1D mesh, before any quadflow surface is meshed.
+// Global pass at the top of Mesh2D, on the 1D mesh, before any quadflow surface
+// is meshed.
 void quadflowBeforeMesh2D(GModel *m);
 
-// The per-surface dispatcher, called by meshGFace for surfaces whose algorithm is quadflow.
+// The per-surface dispatcher, called by meshGFace for surfaces whose algorithm
+// is quadflow.
 void quadflowMeshGFace(GFace *gf, bool print);
 
 // Global post-pass at the end of Mesh2D: statistics of the quadflow surfaces.
 void quadflowAfterMesh2D(GModel *m);
 
-// OptimizeMesh(m, "QuadflowWinslow"), i.e. gmsh.model.mesh.optimize("QuadflowWinslow"): the
-// Winslow smoother on every meshed surface of the model, whatever made its mesh; a surface
-// whose minimum SICN would decrease, or that would get an invalid element, is left as it was.
+// OptimizeMesh(m, "QuadflowWinslow"), i.e.
+// gmsh.model.mesh.optimize("QuadflowWinslow"): the Winslow smoother on every
+// meshed surface of the model, whatever made its mesh; a surface whose minimum
+// SICN would decrease, or that would get an invalid element, is left as it was.
 void quadflowOptimizeMesh(GModel *m);
 
 #endif

@@ -67,7 +67,8 @@ namespace {
     int value;
   };
 
-  // The 2D names of -algo (CommandLine.cpp), the canonical one of each value first
+  // The 2D names of -algo (CommandLine.cpp), the canonical one of each value
+  // first
   const AlgorithmName algorithmNames[] = {
     {"meshadapt", ALGO_2D_MESHADAPT},
     {"iso", ALGO_2D_MESHADAPT},
@@ -131,9 +132,10 @@ std::string opt_mesh_algo2d_name(int num, int action, const std::string &val)
   if((action & GMSH_SET) && !((action & GMSH_SET_DEFAULT) && val.empty())) {
     const int value = quadflowAlgorithm2DFromName(val);
     if(value < 0)
-      Msg::Error("Unknown 2D mesh algorithm '%s' for Mesh.Algorithm: valid names "
-                 "are %s (or their numbers)",
-                 val.c_str(), canonicalNames().c_str());
+      Msg::Error(
+        "Unknown 2D mesh algorithm '%s' for Mesh.Algorithm: valid names "
+        "are %s (or their numbers)",
+        val.c_str(), canonicalNames().c_str());
     else
       opt_mesh_algo2d(num, action & ~GMSH_SET_DEFAULT, value);
   }

@@ -1,13 +1,14 @@
-// quadflow - its Gmsh options (Mesh.Quadflow...), declared for Gmsh's option table
-// SPDX-License-Identifier: GPL-2.0-or-later
+// quadflow - its Gmsh options (Mesh.Quadflow...), declared for Gmsh's option
+// table SPDX-License-Identifier: GPL-2.0-or-later
 
 #ifndef QUADFLOW_OPTIONS_H
 #define QUADFLOW_OPTIONS_H
 
 #include <string>
 
-// Values of quadflow's options, read by the adapter. Written only through the accessors below,
-// i.e. by Gmsh's option system (CLI, .geo, API, GUI), never while surfaces are being meshed.
+// Values of quadflow's options, read by the adapter. Written only through the
+// accessors below, i.e. by Gmsh's option system (CLI, .geo, API, GUI), never
+// while surfaces are being meshed.
 struct QuadflowSettings {
   double minQuality = 0.;
   double parity = 1.; // a QuadflowParityMethod
@@ -29,7 +30,8 @@ double opt_mesh_quadflow_pattern_quality(int num, int action, double val);
 // Mesh.Algorithm as a string: a 2D algorithm's name, as -algo spells it
 std::string opt_mesh_algo2d_name(int num, int action, const std::string &val);
 
-// The value of a 2D algorithm's name (case-insensitive) or number, -1 if unknown
+// The value of a 2D algorithm's name (case-insensitive) or number, -1 if
+// unknown
 int quadflowAlgorithm2DFromName(const std::string &name);
 
 #endif

@@ -30,13 +30,16 @@ namespace {
     return master ? master : ge;
   }
 
-  // Curves quadflow may not re-mesh: the user fixed them, they come from another mesher, or
-  // they have no parametrization to put new nodes on
+  // Curves quadflow may not re-mesh: the user fixed them, they come from
+  // another mesher, or they have no parametrization to put new nodes on
   bool isLocked(GEdge *ge)
   {
-    if(ge->lines.empty() || ge->degenerate(0) || ge->isMeshDegenerated()) return true;
-    if(ge->meshAttributes.method != MESH_UNSTRUCTURED) return true; // transfinite, none
-    if(ge->meshAttributes.extrude && ge->meshAttributes.extrude->mesh.ExtrudeMesh)
+    if(ge->lines.empty() || ge->degenerate(0) || ge->isMeshDegenerated())
+      return true;
+    if(ge->meshAttributes.method != MESH_UNSTRUCTURED)
+      return true; // transfinite, none
+    if(ge->meshAttributes.extrude &&
+       ge->meshAttributes.extrude->mesh.ExtrudeMesh)
       return true;
     if(ge->geomType() == GEntity::BoundaryLayerCurve ||
        ge->geomType() == GEntity::DiscreteCurve)
@@ -45,8 +48,9 @@ namespace {
     return false;
   }
 
-  // The real-valued number of segments the size field asks for on a curve, measured on its
-  // current mesh: the sum over segments of their length divided by the target size there.
+  // The real-valued number of segments the size field asks for on a curve,
+  // measured on its current mesh: the sum over segments of their length divided
+  // by the target size there.
   double targetSegments(GEdge *ge)
   {
     double n = 0.;
@@ -54,7 +58,8 @@ namespace {
       MVertex *a = l->getVertex(0), *b = l->getVertex(1);
       double ta = 0., tb = 0.;
       bool ha = a->getParameter(0, ta), hb = b->getParameter(0, tb);
-      const double t = (ha && hb) ? 0.5 * (ta + tb) : (ha ? ta : (hb ? tb : 0.));
+      const double t =
+        (ha && hb) ? 0.5 * (ta + tb) : (ha ? ta : (hb ? tb : 0.));
       const SPoint3 m((a->x() + b->x()) / 2, (a->y() + b->y()) / 2,
                       (a->z() + b->z()) / 2);
       const double lc = BGM_MeshSize(ge, t, 0., m.x(), m.y(), m.z());
@@ -62,14 +67,15 @@ namespace {
     }
     const double current = (double)ge->lines.size();
     if(!(n > 0.) || !std::isfinite(n)) return current;
-    // Gmsh's own floor on the segment count (Mesh.MinimumCurveNodes, MinimumCircleNodes)
+    // Gmsh's own floor on the segment count (Mesh.MinimumCurveNodes,
+    // MinimumCircleNodes)
     return std::max(n, (double)ge->minimumMeshSegments());
   }
 
-  // Cost of changing n segments by one, for a target of nstar: the added relative
-  // deviation from the target of the better of n + 1 and n - 1 (never below 1 segment, nor
-  // below Gmsh's minimum for the curve).
-  // Returns the new count in better.
+  // Cost of changing n segments by one, for a target of nstar: the added
+  // relative deviation from the target of the better of n + 1 and n - 1 (never
+  // below 1 segment, nor below Gmsh's minimum for the curve). Returns the new
+  // count in better.
   double flipCost(int n, double nstar, int minimum, int &better)
   {
     auto dev = [&](int k) { return std::abs(k - nstar) / nstar; };
@@ -82,7 +88,8 @@ namespace {
     return std::max(added, 1e-6);
   }
 
-  // Re-meshes a curve with exactly segments segments, nodes placed by the size field
+  // Re-meshes a curve with exactly segments segments, nodes placed by the size
+  // field
   void remeshCurve(GEdge *ge, int segments)
   {
     const auto saved = ge->meshAttributes;
@@ -94,14 +101,16 @@ namespace {
     ge->meshAttributes = saved;
   }
 
-  // Splits the longest segment of a curve at its parametric middle, keeping ge->lines and
-  // ge->mesh_vertices in order along the curve. Returns false if it has no usable segment.
+  // Splits the longest segment of a curve at its parametric middle, keeping
+  // ge->lines and ge->mesh_vertices in order along the curve. Returns false if
+  // it has no usable segment.
   bool splitLongestSegment(GEdge *ge)
   {
     int longest = -1;
     double length = -1.;
     for(std::size_t i = 0; i < ge->lines.size(); i++) {
-      const double l = ge->lines[i]->getVertex(0)->distance(ge->lines[i]->getVertex(1));
+      const double l =
+        ge->lines[i]->getVertex(0)->distance(ge->lines[i]->getVertex(1));
       if(l > length) {
         length = l;
         longest = (int)i;
@@ -111,17 +120,20 @@ namespace {
     MLine *line = ge->lines[longest];
     MVertex *a = line->getVertex(0), *b = line->getVertex(1);
     double ta, tb;
-    if(!reparamMeshVertexOnEdge(a, ge, ta) || !reparamMeshVertexOnEdge(b, ge, tb))
+    if(!reparamMeshVertexOnEdge(a, ge, ta) ||
+       !reparamMeshVertexOnEdge(b, ge, tb))
       return false;
     const double t = 0.5 * (ta + tb);
     const GPoint p = ge->point(t);
     MEdgeVertex *v = new MEdgeVertex(p.x(), p.y(), p.z(), ge, t);
-    // mesh_vertices holds the interior nodes in curve order: the new one goes after a
+    // mesh_vertices holds the interior nodes in curve order: the new one goes
+    // after a
     auto it = std::find(ge->mesh_vertices.begin(), ge->mesh_vertices.end(), a);
     if(it != ge->mesh_vertices.end())
       ge->mesh_vertices.insert(it + 1, v);
     else
-      ge->mesh_vertices.insert(ge->mesh_vertices.begin(), v); // a is the first end point
+      ge->mesh_vertices.insert(ge->mesh_vertices.begin(),
+                               v); // a is the first end point
     ge->lines[longest] = new MLine(a, v);
     ge->lines.insert(ge->lines.begin() + longest + 1, new MLine(v, b));
     delete line;
@@ -137,18 +149,21 @@ int quadflowBoundarySegments(GFace *gf)
   return n;
 }
 
-QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &faces,
-                                                int method, bool splitOnly)
+QuadflowParityReport
+quadflowMakeBoundariesEven(const std::vector<GFace *> &faces, int method,
+                           bool splitOnly)
 {
   QuadflowParityReport report;
   report.surfaces = (int)faces.size();
 
-  // The two circles of a tube (a face whose loop is A, S, B, S^-1, S a seam: the lateral face
-  // of a cylinder) with as many segments are one variable, flipped together, so that the
-  // tube keeps its structured grid (quadflowPatterns.cpp). Dropped if that leaves no solution.
+  // The two circles of a tube (a face whose loop is A, S, B, S^-1, S a seam:
+  // the lateral face of a cylinder) with as many segments are one variable,
+  // flipped together, so that the tube keeps its structured grid
+  // (quadflowPatterns.cpp). Dropped if that leaves no solution.
   std::map<GEdge *, GEdge *> tie; // a curve -> the curve it follows
   auto rootOf = [&](GEdge *ge) {
-    for(auto it = tie.find(ge); it != tie.end(); it = tie.find(ge)) ge = it->second;
+    for(auto it = tie.find(ge); it != tie.end(); it = tie.find(ge))
+      ge = it->second;
     return ge;
   };
   if(!splitOnly && method == QUADFLOW_PARITY_MIN_COST)
@@ -160,22 +175,24 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
       for(int r = 0; r < 2; r++) {
         GEdge *a = l[r], *seam = l[r + 1], *b = l[r + 2];
         if(seam != l[(r + 3) % 4] || a == b || a == seam || b == seam) continue;
-        if(a->degenerate(0) || b->degenerate(0) || masterOf(a) != a || masterOf(b) != b)
+        if(a->degenerate(0) || b->degenerate(0) || masterOf(a) != a ||
+           masterOf(b) != b)
           continue;
-        if(a->lines.size() != b->lines.size() || isLocked(a) || isLocked(b)) continue;
+        if(a->lines.size() != b->lines.size() || isLocked(a) || isLocked(b))
+          continue;
         GEdge *ra = rootOf(a), *rb = rootOf(b);
         if(ra != rb) tie[rb] = ra;
       }
     }
 
-  // one variable per curve, a periodic master standing for its copies (and a tube's first
-  // circle for its second)
+  // one variable per curve, a periodic master standing for its copies (and a
+  // tube's first circle for its second)
   std::map<GEdge *, int> column;
   std::vector<GEdge *> curves;
   quadflow::ParityProblem problem;
-  // copies of each master in the model (slaves have the master's segment count), and the
-  // curves tied to it
-  std::map<GEdge *, std::vector<GEdge *> > copies, tied;
+  // copies of each master in the model (slaves have the master's segment
+  // count), and the curves tied to it
+  std::map<GEdge *, std::vector<GEdge *>> copies, tied;
   std::vector<int> better;
   std::vector<double> deviation;
   auto build = [&]() {
@@ -207,8 +224,9 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
         c.second.assign(unique.begin(), unique.end());
       }
 
-    // the solver's cost of each curve, and the added relative deviation from the size
-    // field's target that its flip causes (the same measure for every method, for the report)
+    // the solver's cost of each curve, and the added relative deviation from
+    // the size field's target that its flip causes (the same measure for every
+    // method, for the report)
     better.assign(curves.size(), 0);
     deviation.assign(curves.size(), 0.);
     for(std::size_t j = 0; j < curves.size(); j++) {
@@ -216,16 +234,19 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
       const int n = (int)ge->lines.size();
       problem.segments.push_back(n);
       bool locked = isLocked(ge);
-      for(GEdge *s : copies[ge]) locked |= (s->meshAttributes.method != MESH_UNSTRUCTURED);
+      for(GEdge *s : copies[ge])
+        locked |= (s->meshAttributes.method != MESH_UNSTRUCTURED);
       double cost = quadflow::kLocked;
       better[j] = n;
       if(splitOnly) {
-        // one more segment, by a split that keeps every node (those of boundary recovery
-        // too); a curve along a surface meshed already costs that surface's new mesh
+        // one more segment, by a split that keeps every node (those of boundary
+        // recovery too); a curve along a surface meshed already costs that
+        // surface's new mesh
         if(!locked && copies[ge].empty() && tied[ge].empty()) {
           const double nstar = targetSegments(ge);
           better[j] = n + 1;
-          cost = std::max(std::abs(n + 1 - nstar) - std::abs(n - nstar), 1e-6) / nstar;
+          cost = std::max(std::abs(n + 1 - nstar) - std::abs(n - nstar), 1e-6) /
+                 nstar;
           deviation[j] = cost;
           for(GFace *f : ge->faces())
             if(f->meshStatistics.status == GFace::DONE) cost += 1.;
@@ -274,8 +295,8 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
     return report;
   }
 
-  // re-mesh (or split) the flipped curves; the surfaces along them are meshed again by
-  // Mesh2D (deMeshGFace sets them back to PENDING)
+  // re-mesh (or split) the flipped curves; the surfaces along them are meshed
+  // again by Mesh2D (deMeshGFace sets them back to PENDING)
   for(int j : flipped) {
     GEdge *ge = curves[j];
     std::vector<GEdge *> all = copies[ge];
@@ -313,4 +334,3 @@ QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &face
     if(quadflowBoundarySegments(gf) % 2) report.oddAfter++;
   return report;
 }
-

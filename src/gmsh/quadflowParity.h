@@ -14,7 +14,8 @@ struct QuadflowParityReport {
   int oddBefore = 0; // of which with an odd boundary before the pass
   int flipped = 0; // curves re-meshed with one segment more or less
   int oddAfter = 0; // surfaces still odd (locked curves)
-  double cost = 0.; // added relative deviation from the target sizes, summed over flips
+  double cost =
+    0.; // added relative deviation from the target sizes, summed over flips
   bool optimal = false; // cost proven minimal
   double lowerBound = 0.;
   int remeshed = 0; // surfaces meshed already that must be meshed again
@@ -29,18 +30,21 @@ enum QuadflowParityMethod {
   QUADFLOW_PARITY_ALL_EVEN = 3 // make every free curve even
 };
 
-// Makes the boundary segment count of the given surfaces even, changing as few and as long
-// curves as possible; re-meshes each flipped curve (and its periodic copies) with exactly
-// one segment more or less, keeping the size field's node distribution, and restores every
-// curve attribute afterwards. Surfaces touching a flipped curve lose their mesh (and are
-// PENDING again). With splitOnly (the repair during 2D, when boundary recovery has split a
-// segment since), a flipped curve instead gains one node in its longest segment, keeping all
-// its nodes, periodic curves do not change, and changing a curve along a surface meshed
-// already costs that surface's new mesh.
-QuadflowParityReport quadflowMakeBoundariesEven(const std::vector<GFace *> &faces,
-                                                int method, bool splitOnly = false);
+// Makes the boundary segment count of the given surfaces even, changing as few
+// and as long curves as possible; re-meshes each flipped curve (and its
+// periodic copies) with exactly one segment more or less, keeping the size
+// field's node distribution, and restores every curve attribute afterwards.
+// Surfaces touching a flipped curve lose their mesh (and are PENDING again).
+// With splitOnly (the repair during 2D, when boundary recovery has split a
+// segment since), a flipped curve instead gains one node in its longest
+// segment, keeping all its nodes, periodic curves do not change, and changing a
+// curve along a surface meshed already costs that surface's new mesh.
+QuadflowParityReport
+quadflowMakeBoundariesEven(const std::vector<GFace *> &faces, int method,
+                           bool splitOnly = false);
 
-// Number of boundary segments of a surface (a seam counts twice, embedded curves not at all)
+// Number of boundary segments of a surface (a seam counts twice, embedded
+// curves not at all)
 int quadflowBoundarySegments(GFace *gf);
 
 #endif

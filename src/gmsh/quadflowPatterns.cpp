@@ -1,5 +1,5 @@
-// quadflow - quad patterns on disk-like CAD surfaces: corners, sides, and the pattern mesh
-// SPDX-License-Identifier: GPL-2.0-or-later
+// quadflow - quad patterns on disk-like CAD surfaces: corners, sides, and the
+// pattern mesh SPDX-License-Identifier: GPL-2.0-or-later
 
 #include "quadflowPatterns.h"
 
@@ -24,14 +24,16 @@
 
 namespace {
 
-  // Built once, on first use (a function-local static: thread-safe), then only read.
+  // Built once, on first use (a function-local static: thread-safe), then only
+  // read.
   const quadflow::CatalogueReading &catalogue()
   {
     static const quadflow::CatalogueReading c = quadflow::builtin_patterns();
     return c;
   }
 
-  // One oriented curve of the loop and its nodes, from its start to its end (end excluded).
+  // One oriented curve of the loop and its nodes, from its start to its end
+  // (end excluded).
   struct LoopCurve {
     GEdge *ge;
     int sign;
@@ -41,7 +43,8 @@ namespace {
   // The nodes of a curve in the order of its parameter, end points included.
   bool curveNodes(GEdge *ge, std::vector<MVertex *> &nodes)
   {
-    if(ge->getBeginVertex() == nullptr || ge->getEndVertex() == nullptr) return false;
+    if(ge->getBeginVertex() == nullptr || ge->getEndVertex() == nullptr)
+      return false;
     if(ge->getBeginVertex()->mesh_vertices.empty() ||
        ge->getEndVertex()->mesh_vertices.empty())
       return false;
@@ -51,9 +54,10 @@ namespace {
       if(!v->getParameter(0, t)) return false;
       inner.emplace_back(t, v);
     }
-    std::sort(inner.begin(), inner.end(),
-              [](const std::pair<double, MVertex *> &a,
-                 const std::pair<double, MVertex *> &b) { return a.first < b.first; });
+    std::sort(
+      inner.begin(), inner.end(),
+      [](const std::pair<double, MVertex *> &a,
+         const std::pair<double, MVertex *> &b) { return a.first < b.first; });
     nodes.clear();
     nodes.push_back(ge->getBeginVertex()->mesh_vertices[0]);
     for(auto &p : inner) nodes.push_back(p.second);
@@ -67,13 +71,14 @@ namespace {
     return n > 0. ? v * (1. / n) : v;
   }
 
-  // The curve's unit tangent at its start (atEnd false) or end, in the loop's direction;
-  // zero where the parametrization degenerates.
+  // The curve's unit tangent at its start (atEnd false) or end, in the loop's
+  // direction; zero where the parametrization degenerates.
   SVector3 tangent(const LoopCurve &c, bool atEnd)
   {
     const Range<double> r = c.ge->parBounds(0);
     const bool high = (c.sign > 0) == atEnd;
-    const SVector3 t = c.ge->firstDer(high ? r.high() : r.low()) * (double)c.sign;
+    const SVector3 t =
+      c.ge->firstDer(high ? r.high() : r.low()) * (double)c.sign;
     return norm(t) > 1e-14 ? unit(t) : SVector3(0., 0., 0.);
   }
 
@@ -101,22 +106,29 @@ namespace {
 
 } // namespace
 
-const std::vector<std::string> &quadflowPatternErrors() { return catalogue().errors; }
+const std::vector<std::string> &quadflowPatternErrors()
+{
+  return catalogue().errors;
+}
 
-int quadflowPatternCount() { return (int)catalogue().catalogue.patterns.size(); }
+int quadflowPatternCount()
+{
+  return (int)catalogue().catalogue.patterns.size();
+}
 
 namespace {
 
-  // Lays a pattern refined by chord counts s on gf: its boundary nodes are the loop's nodes
-  // from position start on (loop runs counter-clockwise in the parameter plane, or clockwise:
-  // the harmonic map does not care), interior nodes placed by a harmonic map in the
-  // parameter plane, or in space and projected onto the surface when inSpace (next to a
-  // pole, where the parameter plane squeezes a segment into a point).
-  QuadflowPatternAttempt placePattern(GFace *gf, const quadflow::Pattern &p,
-                                      const std::vector<int> &s,
-                                      const std::vector<MVertex *> &loop,
-                                      const std::vector<Eigen::Vector2d> &loopUV, int start,
-                                      bool inSpace = false, bool append = false)
+  // Lays a pattern refined by chord counts s on gf: its boundary nodes are the
+  // loop's nodes from position start on (loop runs counter-clockwise in the
+  // parameter plane, or clockwise: the harmonic map does not care), interior
+  // nodes placed by a harmonic map in the parameter plane, or in space and
+  // projected onto the surface when inSpace (next to a pole, where the
+  // parameter plane squeezes a segment into a point).
+  QuadflowPatternAttempt
+  placePattern(GFace *gf, const quadflow::Pattern &p, const std::vector<int> &s,
+               const std::vector<MVertex *> &loop,
+               const std::vector<Eigen::Vector2d> &loopUV, int start,
+               bool inSpace = false, bool append = false)
   {
     QuadflowPatternAttempt a;
     const int total = (int)loop.size();
@@ -132,7 +144,8 @@ namespace {
       boundary[b] = loopUV[k];
       nodes[b] = loop[k];
     }
-    const std::vector<Eigen::Vector2d> x = quadflow::harmonic_positions(mesh, boundary);
+    const std::vector<Eigen::Vector2d> x =
+      quadflow::harmonic_positions(mesh, boundary);
     std::vector<Eigen::Vector2d> xy, z;
     if(inSpace) {
       std::vector<Eigen::Vector2d> bxy(total), bz(total);
@@ -162,9 +175,11 @@ namespace {
     }
     for(const auto &q : mesh.quads) {
       for(int k = 0; k < 4; k++)
-        if(nodes[q[k]] == nodes[q[(k + 1) % 4]] || nodes[q[k]] == nodes[q[(k + 2) % 4]]) {
+        if(nodes[q[k]] == nodes[q[(k + 1) % 4]] ||
+           nodes[q[k]] == nodes[q[(k + 2) % 4]]) {
           gf->deleteMesh();
-          a.reason = "a quad on a node twice (a side of one segment around a seam)";
+          a.reason =
+            "a quad on a node twice (a side of one segment around a seam)";
           return a;
         }
       gf->quadrangles.push_back(
@@ -181,22 +196,21 @@ namespace {
 namespace {
 
   void refineSectors(std::vector<int> &bi, std::vector<int> &ai);
-  QuadflowPatternAttempt meshSectors(GFace *gf, const std::vector<MVertex *> &Br,
-                                     const std::vector<Eigen::Vector2d> &BrUV,
-                                     const std::vector<MVertex *> &Ar,
-                                     const std::vector<Eigen::Vector2d> &ArUV,
-                                     const std::vector<int> &bi, const std::vector<int> &ai,
-                                     std::vector<std::vector<MVertex *>> V,
-                                     std::vector<std::vector<Eigen::Vector2d>> VUV, int Ns,
-                                     bool closed);
+  QuadflowPatternAttempt meshSectors(
+    GFace *gf, const std::vector<MVertex *> &Br,
+    const std::vector<Eigen::Vector2d> &BrUV, const std::vector<MVertex *> &Ar,
+    const std::vector<Eigen::Vector2d> &ArUV, const std::vector<int> &bi,
+    const std::vector<int> &ai, std::vector<std::vector<MVertex *>> V,
+    std::vector<std::vector<Eigen::Vector2d>> VUV, int Ns, bool closed);
 
 } // namespace
 
 namespace {
 
-  // The nodes of an oriented curve of the loop with their parameters on the curve, from its
-  // start to its end (both included), in the loop's direction.
-  bool orientedCurveNodes(GEdge *ge, int sign, std::vector<std::pair<MVertex *, double>> &out)
+  // The nodes of an oriented curve of the loop with their parameters on the
+  // curve, from its start to its end (both included), in the loop's direction.
+  bool orientedCurveNodes(GEdge *ge, int sign,
+                          std::vector<std::pair<MVertex *, double>> &out)
   {
     std::vector<MVertex *> nodes;
     if(!curveNodes(ge, nodes)) return false;
@@ -211,11 +225,11 @@ namespace {
     return true;
   }
 
-  // A face whose loop is four chains of curves (a, b, a', b'), where a and a' have as many
-  // segments, and b and b': the lateral face of a cylinder (a, a' its two circles, b and b'
-  // the two sides of its seam) or of a torus (two seams). Its mesh: the structured grid, by
-  // transfinite interpolation in the parametric plane, where the seams are two sides of a
-  // rectangle.
+  // A face whose loop is four chains of curves (a, b, a', b'), where a and a'
+  // have as many segments, and b and b': the lateral face of a cylinder (a, a'
+  // its two circles, b and b' the two sides of its seam) or of a torus (two
+  // seams). Its mesh: the structured grid, by transfinite interpolation in the
+  // parametric plane, where the seams are two sides of a rectangle.
   QuadflowPatternAttempt meshPeriodicGrid(GFace *gf)
   {
     QuadflowPatternAttempt a;
@@ -226,7 +240,8 @@ namespace {
     std::vector<std::pair<GEdge *, int>> loop;
     std::map<GEdge *, int> count;
     for(const GEdgeSigned &es : gf->edgeLoops[0]) {
-      if(es.getEdge()->degenerate(0)) return skip("a seam and a degenerate curve (a cone?)");
+      if(es.getEdge()->degenerate(0))
+        return skip("a seam and a degenerate curve (a cone?)");
       loop.emplace_back(es.getEdge(), es.getSign());
       count[es.getEdge()]++;
     }
@@ -248,7 +263,8 @@ namespace {
       chains.back().push_back(e);
     }
     if(chains.size() != 4) return skip("a seam, but not a tube or a torus");
-    // the seam occurrences: each may take either of the seam's two parametric curves
+    // the seam occurrences: each may take either of the seam's two parametric
+    // curves
     std::vector<int> seamChain;
     for(int c = 0; c < 4; c++)
       if(count[chains[c][0].first] == 2) seamChain.push_back(c);
@@ -257,7 +273,8 @@ namespace {
     for(int c = 0; c < 4; c++)
       for(const auto &[ge, sign] : chains[c]) {
         std::vector<std::pair<MVertex *, double>> n;
-        if(!orientedCurveNodes(ge, sign, n)) return skip("a curve without a 1D mesh");
+        if(!orientedCurveNodes(ge, sign, n))
+          return skip("a curve without a 1D mesh");
         if(!nodes[c].empty()) {
           if(nodes[c].back().first != n.front().first)
             return skip("a chain of curves that does not join");
@@ -275,8 +292,8 @@ namespace {
       if(nodes[c].back().first != nodes[(c + 1) % 4].front().first)
         return skip("chains that do not meet at their ends");
 
-    // parameters: try both parametric curves of each seam occurrence until the corners of the
-    // rectangle agree
+    // parameters: try both parametric curves of each seam occurrence until the
+    // corners of the rectangle agree
     std::vector<std::vector<Eigen::Vector2d>> uv(4);
     bool found = false;
     for(int combo = 0; combo < (1 << seamChain.size()) && !found; combo++) {
@@ -297,27 +314,31 @@ namespace {
       for(int c = 0; c < 4 && found; c++)
         found = (uv[c].back() - uv[(c + 1) % 4].front()).norm() <= 1e-6 * size;
     }
-    if(!found) return skip("the seam's parametric curves do not close a rectangle");
+    if(!found)
+      return skip("the seam's parametric curves do not close a rectangle");
 
     const int N = (int)nodes[0].size() - 1, M = (int)nodes[1].size() - 1;
     const int N2 = (int)nodes[2].size() - 1, M3 = (int)nodes[3].size() - 1;
     if(N2 != N || M3 != M) {
-      // a tube whose circles differ (the seam's two sides always agree): cut open along
-      // the seam, it is a four-sided face with two equal opposite sides, which quad4-u
-      // takes when the difference is even (the parity pass makes it so); the seam's nodes
-      // close the mesh around
+      // a tube whose circles differ (the seam's two sides always agree): cut
+      // open along the seam, it is a four-sided face with two equal opposite
+      // sides, which quad4-u takes when the difference is even (the parity pass
+      // makes it so); the seam's nodes close the mesh around
       if(seamChain.size() != 2 || N2 != N || (M3 - M) % 2)
-        return skip("opposite sides with different segment counts (" + std::to_string(N) +
-                    " and " + std::to_string(N2) + ", " + std::to_string(M) + " and " +
-                    std::to_string(M3) + ")");
-      // Around the tube: Ar the first circle (chain 1), Br the second reversed (chain 3),
-      // both from the seam's start side; V_0 the seam (chain 0), from Br[0] to Ar[0], and
-      // V_k the seam's other side (chain 2 reversed), from Br's end to Ar's end; sectors of
-      // one U each in between (refineSectors, meshSectors)
+        return skip("opposite sides with different segment counts (" +
+                    std::to_string(N) + " and " + std::to_string(N2) + ", " +
+                    std::to_string(M) + " and " + std::to_string(M3) + ")");
+      // Around the tube: Ar the first circle (chain 1), Br the second reversed
+      // (chain 3), both from the seam's start side; V_0 the seam (chain 0),
+      // from Br[0] to Ar[0], and V_k the seam's other side (chain 2 reversed),
+      // from Br's end to Ar's end; sectors of one U each in between
+      // (refineSectors, meshSectors)
       std::vector<MVertex *> Ar, Br;
-      std::vector<Eigen::Vector2d> ArUV(uv[1]), BrUV(uv[3].rbegin(), uv[3].rend());
+      std::vector<Eigen::Vector2d> ArUV(uv[1]),
+        BrUV(uv[3].rbegin(), uv[3].rend());
       for(const auto &x : nodes[1]) Ar.push_back(x.first);
-      for(auto it = nodes[3].rbegin(); it != nodes[3].rend(); ++it) Br.push_back(it->first);
+      for(auto it = nodes[3].rbegin(); it != nodes[3].rend(); ++it)
+        Br.push_back(it->first);
       std::vector<int> bi = {0, M3}, ai = {0, M};
       refineSectors(bi, ai);
       const int k = (int)bi.size() - 1;
@@ -325,7 +346,8 @@ namespace {
       std::vector<std::vector<Eigen::Vector2d>> VUV(k + 1);
       for(const auto &x : nodes[0]) V[0].push_back(x.first);
       VUV[0] = uv[0];
-      for(auto it = nodes[2].rbegin(); it != nodes[2].rend(); ++it) V[k].push_back(it->first);
+      for(auto it = nodes[2].rbegin(); it != nodes[2].rend(); ++it)
+        V[k].push_back(it->first);
       VUV[k].assign(uv[2].rbegin(), uv[2].rend());
       QuadflowPatternAttempt made =
         meshSectors(gf, Br, BrUV, Ar, ArUV, bi, ai, V, VUV, N, false);
@@ -335,8 +357,10 @@ namespace {
       return made;
     }
 
-    // the grid: bottom chain 0, right chain 1, top chain 2 reversed, left chain 3 reversed
-    std::vector<Eigen::Vector2d> bottom = uv[0], right = uv[1], top(uv[2].rbegin(), uv[2].rend()),
+    // the grid: bottom chain 0, right chain 1, top chain 2 reversed, left chain
+    // 3 reversed
+    std::vector<Eigen::Vector2d> bottom = uv[0], right = uv[1],
+                                 top(uv[2].rbegin(), uv[2].rend()),
                                  left(uv[3].rbegin(), uv[3].rend());
     const std::vector<Eigen::Vector2d> inner =
       quadflow::transfinite_interior(bottom, top, left, right);
@@ -365,17 +389,20 @@ namespace {
       }
     for(int j = 0; j < M; j++)
       for(int i = 0; i < N; i++) {
-        MVertex *q[4] = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
-        if(q[0] == q[1] || q[1] == q[2] || q[2] == q[3] || q[3] == q[0] || q[0] == q[2] ||
-           q[1] == q[3]) {
+        MVertex *q[4] = {at(i, j), at(i + 1, j), at(i + 1, j + 1),
+                         at(i, j + 1)};
+        if(q[0] == q[1] || q[1] == q[2] || q[2] == q[3] || q[3] == q[0] ||
+           q[0] == q[2] || q[1] == q[3]) {
           gf->deleteMesh();
-          return skip("a degenerate cell (a side of one segment on a closed curve)");
+          return skip(
+            "a degenerate cell (a side of one segment on a closed curve)");
         }
         gf->quadrangles.push_back(new MQuadrangle(q[0], q[1], q[2], q[3]));
       }
     gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
-    a.pattern = seamChain.size() == 4 ? "periodic grid (torus)" : "periodic grid (tube)";
+    a.pattern =
+      seamChain.size() == 4 ? "periodic grid (torus)" : "periodic grid (tube)";
     return a;
   }
 
@@ -383,8 +410,9 @@ namespace {
 
 namespace {
 
-  // One boundary loop of a face: its nodes counter-clockwise in the parameter plane (in the
-  // loop's own sense: a hole's loop too), their parameters, and its corners.
+  // One boundary loop of a face: its nodes counter-clockwise in the parameter
+  // plane (in the loop's own sense: a hole's loop too), their parameters, and
+  // its corners.
   struct LoopShape {
     std::vector<MVertex *> nodes;
     std::vector<Eigen::Vector2d> uv;
@@ -393,10 +421,11 @@ namespace {
     double area = 0.; // |signed area| in the parameter plane
   };
 
-  // Reads a loop; false with a reason when it has a seam (seam set), a curve without mesh,
-  // does not close, or a corner where the surface or a curve has no tangent.
-  bool readLoop(GFace *gf, const GEdgeLoop &edgeLoop, LoopShape &shape, std::string &why,
-                bool &seam)
+  // Reads a loop; false with a reason when it has a seam (seam set), a curve
+  // without mesh, does not close, or a corner where the surface or a curve has
+  // no tangent.
+  bool readLoop(GFace *gf, const GEdgeLoop &edgeLoop, LoopShape &shape,
+                std::string &why, bool &seam)
   {
     seam = false;
     std::vector<LoopCurve> curves;
@@ -409,7 +438,8 @@ namespace {
         return false;
       }
       if(ge->degenerate(0)) {
-        // a pole: a point of the loop, where the curves before and after it meet
+        // a pole: a point of the loop, where the curves before and after it
+        // meet
         shape.poles++;
         continue;
       }
@@ -429,7 +459,8 @@ namespace {
     for(std::size_t k = 0; k < curves.size(); k++) {
       const LoopCurve &c = curves[k], &d = curves[(k + 1) % curves.size()];
       GVertex *end = c.sign > 0 ? c.ge->getEndVertex() : c.ge->getBeginVertex();
-      GVertex *start = d.sign > 0 ? d.ge->getBeginVertex() : d.ge->getEndVertex();
+      GVertex *start =
+        d.sign > 0 ? d.ge->getBeginVertex() : d.ge->getEndVertex();
       if(end != start) {
         why = "a boundary loop that does not close";
         return false;
@@ -452,8 +483,8 @@ namespace {
         why = "a boundary node with no parameters on the surface";
         return false;
       }
-    // +1: the loop runs counter-clockwise in (u, v), i.e. about n = Su x Sv, and turns left
-    // (about n) at a convex corner; -1: the other way round
+    // +1: the loop runs counter-clockwise in (u, v), i.e. about n = Su x Sv,
+    // and turns left (about n) at a convex corner; -1: the other way round
     const double signed_ = signedArea(uv);
     const double orientation = signed_ > 0. ? 1. : -1.;
     shape.area = std::abs(signed_);
@@ -462,10 +493,12 @@ namespace {
       const int at = junction[k];
       const LoopCurve &in = curves[(k + curves.size() - 1) % curves.size()];
       SVector3 tin = tangent(in, true), tout = tangent(curves[k], false);
-      if(norm(tin) == 0.) tin = segment(loop[(at + total - 1) % total], loop[at]);
+      if(norm(tin) == 0.)
+        tin = segment(loop[(at + total - 1) % total], loop[at]);
       if(norm(tout) == 0.) tout = segment(loop[at], loop[(at + 1) % total]);
       SVector3 n = surfaceNormal(gf, uv[at]);
-      // at a pole Su x Sv vanishes: the normals at the neighbouring nodes instead
+      // at a pole Su x Sv vanishes: the normals at the neighbouring nodes
+      // instead
       if(norm(n) < 1e-14)
         n = unit(surfaceNormal(gf, uv[(at + total - 1) % total])) +
             unit(surfaceNormal(gf, uv[(at + 1) % total]));
@@ -478,7 +511,8 @@ namespace {
       tout = unit(tout - n * dot(tout, n));
       const double turn =
         orientation * std::atan2(dot(n, crossprod(tin, tout)), dot(tin, tout));
-      if(turn > limit) shape.convex.push_back(at);
+      if(turn > limit)
+        shape.convex.push_back(at);
       else if(turn < -limit)
         shape.reflex.push_back(at);
     }
@@ -489,7 +523,8 @@ namespace {
       for(auto *list : {&shape.convex, &shape.reflex})
         for(int &c : *list) c = (total - c) % total;
     }
-    for(auto *list : {&shape.convex, &shape.reflex}) std::sort(list->begin(), list->end());
+    for(auto *list : {&shape.convex, &shape.reflex})
+      std::sort(list->begin(), list->end());
     for(const SPoint2 &p : uv) shape.uv.emplace_back(p.x(), p.y());
     return true;
   }
@@ -501,9 +536,9 @@ namespace {
     return nullptr;
   }
 
-  // Splits each sector [bi[j], bi[j+1]] x [ai[j], ai[j+1]] whose arcs differ by d (even)
-  // into min(d / 2, shorter arc / 3) sectors, the difference spread so that each takes a
-  // single U (s_U = 1) where the arcs are long enough.
+  // Splits each sector [bi[j], bi[j+1]] x [ai[j], ai[j+1]] whose arcs differ by
+  // d (even) into min(d / 2, shorter arc / 3) sectors, the difference spread so
+  // that each takes a single U (s_U = 1) where the arcs are long enough.
   void refineSectors(std::vector<int> &bi, std::vector<int> &ai)
   {
     std::vector<int> b = {bi[0]}, c = {ai[0]};
@@ -522,23 +557,23 @@ namespace {
     ai = c;
   }
 
-  // Sectors around a ring: Br and Ar two chains of nodes (a tube's circles, or the outer
-  // and inner loops of a face with one hole, both from the cut V_0 on), the k - 1 cut lines
-  // V_j (0 < j < k) from Br[b_j] to Ar[a_j] made here with Ns segments each, V_0 and V_k
-  // given (a tube's seam), or made here too when closed (a ring: V_k = V_0); each sector
-  // meshed with quad4 when its arcs agree, quad4-u with its U on the longer arc otherwise.
-  QuadflowPatternAttempt meshSectors(GFace *gf, const std::vector<MVertex *> &Br,
-                                     const std::vector<Eigen::Vector2d> &BrUV,
-                                     const std::vector<MVertex *> &Ar,
-                                     const std::vector<Eigen::Vector2d> &ArUV,
-                                     const std::vector<int> &bi, const std::vector<int> &ai,
-                                     std::vector<std::vector<MVertex *>> V,
-                                     std::vector<std::vector<Eigen::Vector2d>> VUV, int Ns,
-                                     bool closed)
+  // Sectors around a ring: Br and Ar two chains of nodes (a tube's circles, or
+  // the outer and inner loops of a face with one hole, both from the cut V_0
+  // on), the k - 1 cut lines V_j (0 < j < k) from Br[b_j] to Ar[a_j] made here
+  // with Ns segments each, V_0 and V_k given (a tube's seam), or made here too
+  // when closed (a ring: V_k = V_0); each sector meshed with quad4 when its
+  // arcs agree, quad4-u with its U on the longer arc otherwise.
+  QuadflowPatternAttempt meshSectors(
+    GFace *gf, const std::vector<MVertex *> &Br,
+    const std::vector<Eigen::Vector2d> &BrUV, const std::vector<MVertex *> &Ar,
+    const std::vector<Eigen::Vector2d> &ArUV, const std::vector<int> &bi,
+    const std::vector<int> &ai, std::vector<std::vector<MVertex *>> V,
+    std::vector<std::vector<Eigen::Vector2d>> VUV, int Ns, bool closed)
   {
     QuadflowPatternAttempt a;
     const int k = (int)bi.size() - 1;
-    const quadflow::Pattern *u = namedPattern("quad4-u"), *grid = namedPattern("quad4");
+    const quadflow::Pattern *u = namedPattern("quad4-u"),
+                            *grid = namedPattern("quad4");
     if(!u || !grid) {
       a.reason = "no quad4 or quad4-u in the catalogue";
       return a;
@@ -577,21 +612,26 @@ namespace {
         loop.push_back(v);
         loopUV.push_back(p);
       };
-      for(int t = bi[i]; t < bi[i + 1]; t++) add(Br[t % Br.size()], BrUV[t % Br.size()]);
+      for(int t = bi[i]; t < bi[i + 1]; t++)
+        add(Br[t % Br.size()], BrUV[t % Br.size()]);
       for(int m = 0; m < Ns; m++) add(V[i + 1][m], VUV[i + 1][m]);
-      for(int t = ai[i + 1]; t > ai[i]; t--) add(Ar[t % Ar.size()], ArUV[t % Ar.size()]);
+      for(int t = ai[i + 1]; t > ai[i]; t--)
+        add(Ar[t % Ar.size()], ArUV[t % Ar.size()]);
       for(int m = Ns; m > 0; m--) add(V[i][m], VUV[i][m]);
-      const std::vector<int> sides = {bi[i + 1] - bi[i], Ns, ai[i + 1] - ai[i], Ns};
+      const std::vector<int> sides = {bi[i + 1] - bi[i], Ns, ai[i + 1] - ai[i],
+                                      Ns};
       const quadflow::Pattern *p = sides[0] == sides[2] ? grid : u;
-      const int rotation = sides[0] >= sides[2] ? 0 : 2; // a U on the longer arc
+      const int rotation =
+        sides[0] >= sides[2] ? 0 : 2; // a U on the longer arc
       std::vector<int> rotated(4);
       for(int q = 0; q < 4; q++) rotated[q] = sides[(q + rotation) % 4];
-      const quadflow::ChordSolution sol =
-        quadflow::quantize_chords(p->w, rotated, quadflow::chord_targets(*p, rotated));
+      const quadflow::ChordSolution sol = quadflow::quantize_chords(
+        p->w, rotated, quadflow::chord_targets(*p, rotated));
       if(sol.status != quadflow::ChordStatus::Solved) {
         gf->deleteMesh();
-        a.reason = "a sector whose arcs (" + std::to_string(sides[0]) + " and " +
-                   std::to_string(sides[2]) + " segments) no pattern takes";
+        a.reason = "a sector whose arcs (" + std::to_string(sides[0]) +
+                   " and " + std::to_string(sides[2]) +
+                   " segments) no pattern takes";
         return a;
       }
       const int start = rotation == 0 ? 0 : sides[0] + sides[1];
@@ -607,10 +647,11 @@ namespace {
     return a;
   }
 
-  // A face with one hole: its outer loop with convex corners only, its hole smooth. Cut
-  // into four-sided sectors by lines from the outer loop's corners (or, without corners,
-  // from k points spread along it) to the hole, each meshed with quad4 or quad4-u: the
-  // classic butterfly of a plate with a hole, the O-grid of an annulus.
+  // A face with one hole: its outer loop with convex corners only, its hole
+  // smooth. Cut into four-sided sectors by lines from the outer loop's corners
+  // (or, without corners, from k points spread along it) to the hole, each
+  // meshed with quad4 or quad4-u: the classic butterfly of a plate with a hole,
+  // the O-grid of an annulus.
   QuadflowPatternAttempt meshRing(GFace *gf)
   {
     QuadflowPatternAttempt a;
@@ -627,24 +668,31 @@ namespace {
     }
     if(loops[1].area > loops[0].area) std::swap(loops[0], loops[1]);
     LoopShape &outer = loops[0], &inner = loops[1];
-    if(!outer.reflex.empty()) return skip("a hole, and a reflex corner outside");
-    if(!inner.convex.empty() || !inner.reflex.empty()) return skip("a hole with corners");
+    if(!outer.reflex.empty())
+      return skip("a hole, and a reflex corner outside");
+    if(!inner.convex.empty() || !inner.reflex.empty())
+      return skip("a hole with corners");
     const int No = (int)outer.nodes.size(), Ni = (int)inner.nodes.size();
     if((No + Ni) % 2) return skip("an odd number of boundary segments");
     // the hole's centre, in the parameter plane
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
     for(const auto &p : inner.uv) c += p;
     c /= Ni;
-    auto angle = [&](const Eigen::Vector2d &p) { return std::atan2(p.y() - c.y(), p.x() - c.x()); };
-    // cuts on the outer loop: its corners, or k spread nodes when it has fewer than 3
+    auto angle = [&](const Eigen::Vector2d &p) {
+      return std::atan2(p.y() - c.y(), p.x() - c.x());
+    };
+    // cuts on the outer loop: its corners, or k spread nodes when it has fewer
+    // than 3
     std::vector<int> cuts = outer.convex;
     if(cuts.size() < 3) {
       const int k = std::max(3, std::min(8, std::min(No, Ni) / 4));
       cuts.clear();
-      for(int j = 0; j < k; j++) cuts.push_back((int)std::lround((double)No * j / k) % No);
+      for(int j = 0; j < k; j++)
+        cuts.push_back((int)std::lround((double)No * j / k) % No);
     }
     const int k = (int)cuts.size();
-    // inner ends: the hole's node nearest in angle, each sector's two arcs of one parity
+    // inner ends: the hole's node nearest in angle, each sector's two arcs of
+    // one parity
     std::vector<int> bi(k + 1), ai(k + 1);
     for(int j = 0; j < k; j++) bi[j] = cuts[j];
     bi[k] = cuts[0] + No;
@@ -660,7 +708,8 @@ namespace {
           best = q;
         }
       }
-      if(j == 0) ai[0] = best;
+      if(j == 0)
+        ai[0] = best;
       else {
         // ascending from ai[0], at least 3 segments after the previous end
         int at = best;
@@ -676,7 +725,8 @@ namespace {
     for(int j = 0; j < k; j++)
       if(((bi[j + 1] - bi[j]) - (ai[j + 1] - ai[j])) % 2)
         return skip("sectors of odd differences (a bug)");
-    // the hole runs counter-clockwise like the outer loop: Ar walks it, from ai[0] on
+    // the hole runs counter-clockwise like the outer loop: Ar walks it, from
+    // ai[0] on
     std::vector<MVertex *> Ar(Ni);
     std::vector<Eigen::Vector2d> ArUV(Ni);
     for(int q = 0; q < Ni; q++) {
@@ -685,10 +735,13 @@ namespace {
     }
     // cut lines: segments as the mean distance over the mean boundary segment
     double h = 0., dist = 0.;
-    for(int q = 0; q < No; q++) h += outer.nodes[q]->distance(outer.nodes[(q + 1) % No]);
-    for(int q = 0; q < Ni; q++) h += inner.nodes[q]->distance(inner.nodes[(q + 1) % Ni]);
+    for(int q = 0; q < No; q++)
+      h += outer.nodes[q]->distance(outer.nodes[(q + 1) % No]);
+    for(int q = 0; q < Ni; q++)
+      h += inner.nodes[q]->distance(inner.nodes[(q + 1) % Ni]);
     h /= No + Ni;
-    for(int j = 0; j < k; j++) dist += outer.nodes[bi[j] % No]->distance(Ar[ai[j] % Ni]);
+    for(int j = 0; j < k; j++)
+      dist += outer.nodes[bi[j] % No]->distance(Ar[ai[j] % Ni]);
     const int Ns = std::max(2, (int)std::lround(dist / k / h));
     // Ar's indices run on a doubled range: wrap them
     std::vector<MVertex *> ArLong;
@@ -707,11 +760,12 @@ namespace {
       }
     if(ai[k] >= (int)ArLong.size() || bi[k] >= (int)BrLong.size())
       return skip("sectors around the hole out of range (a bug)");
-    // sectors from corners may hold large differences: spread them (without corners the
-    // cuts are spread already; refining there made an annulus worse, 0.80 -> 0.67)
+    // sectors from corners may hold large differences: spread them (without
+    // corners the cuts are spread already; refining there made an annulus
+    // worse, 0.80 -> 0.67)
     if(outer.convex.size() >= 3) refineSectors(bi, ai);
-    QuadflowPatternAttempt made = meshSectors(gf, BrLong, BrLongUV, ArLong, ArLongUV, bi, ai,
-                                              {}, {}, Ns, true);
+    QuadflowPatternAttempt made = meshSectors(
+      gf, BrLong, BrLongUV, ArLong, ArLongUV, bi, ai, {}, {}, Ns, true);
     if(!made.meshed) return made;
     made.pattern = "ring of " + std::to_string(bi.size() - 1) + " sectors";
     return made;
@@ -736,14 +790,16 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
   std::string why;
   bool seam = false;
   if(!readLoop(gf, gf->edgeLoops[0], shape, why, seam))
-    // a seam: the lateral face of a cylinder or a torus gets a structured grid, if any
+    // a seam: the lateral face of a cylinder or a torus gets a structured grid,
+    // if any
     return seam ? meshPeriodicGrid(gf) : skip(why);
   const int total = (int)shape.nodes.size();
   if(total < 4) return skip("fewer than 4 boundary segments");
   if(total % 2) return skip("an odd number of boundary segments");
   {
     std::set<MVertex *> distinct(shape.nodes.begin(), shape.nodes.end());
-    if((int)distinct.size() != total) return skip("a boundary node twice in the loop");
+    if((int)distinct.size() != total)
+      return skip("a boundary node twice in the loop");
   }
   if(!shape.reflex.empty()) return skip("a reflex corner");
   const std::vector<int> &corners = shape.convex;
@@ -753,7 +809,8 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
 
   // sides, from the first corner (or the loop's first node)
   const int m = (int)corners.size();
-  if(m <= 1) a.sides = {total};
+  if(m <= 1)
+    a.sides = {total};
   else
     for(int i = 0; i < m; i++)
       a.sides.push_back((corners[(i + 1) % m] - corners[i] + total) % total);
@@ -778,11 +835,12 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
 
 namespace {
 
-  // The corners of a loop from the CAD alone (no mesh yet): each curve sampled in the
-  // parameter plane for the loop's orientation, the turns at the junctions from the curves'
-  // tangents, as readLoop measures them on the mesh. False when the loop cannot be read so.
-  bool cadLoopCorners(GFace *gf, const GEdgeLoop &edgeLoop, int &convex, int &reflex,
-                      double &area)
+  // The corners of a loop from the CAD alone (no mesh yet): each curve sampled
+  // in the parameter plane for the loop's orientation, the turns at the
+  // junctions from the curves' tangents, as readLoop measures them on the mesh.
+  // False when the loop cannot be read so.
+  bool cadLoopCorners(GFace *gf, const GEdgeLoop &edgeLoop, int &convex,
+                      int &reflex, double &area)
   {
     struct Piece {
       GEdge *ge;
@@ -814,40 +872,53 @@ namespace {
     const double limit = kQuadflowCornerTurn * M_PI / 180.;
     convex = reflex = 0;
     for(std::size_t k = 0; k < pieces.size(); k++) {
-      const Piece &in = pieces[(k + pieces.size() - 1) % pieces.size()], &out = pieces[k];
+      const Piece &in = pieces[(k + pieces.size() - 1) % pieces.size()],
+                  &out = pieces[k];
       const Range<double> ri = in.ge->parBounds(0), ro = out.ge->parBounds(0);
-      SVector3 tin = in.ge->firstDer(in.sign > 0 ? ri.high() : ri.low()) * (double)in.sign;
-      SVector3 tout = out.ge->firstDer(out.sign > 0 ? ro.low() : ro.high()) * (double)out.sign;
+      SVector3 tin =
+        in.ge->firstDer(in.sign > 0 ? ri.high() : ri.low()) * (double)in.sign;
+      SVector3 tout = out.ge->firstDer(out.sign > 0 ? ro.low() : ro.high()) *
+                      (double)out.sign;
       const SPoint2 at = startUV[k];
       SVector3 n = surfaceNormal(gf, at);
       if(norm(n) < 1e-14) {
         // a pole: the normals a little along the two curves
-        const SPoint2 a = in.ge->reparamOnFace(gf, in.sign > 0 ? 0.9 * ri.high() + 0.1 * ri.low() :
-                                                                 0.9 * ri.low() + 0.1 * ri.high(), 1);
-        const SPoint2 b = out.ge->reparamOnFace(gf, out.sign > 0 ? 0.9 * ro.low() + 0.1 * ro.high() :
-                                                                   0.9 * ro.high() + 0.1 * ro.low(), 1);
+        const SPoint2 a =
+          in.ge->reparamOnFace(gf,
+                               in.sign > 0 ? 0.9 * ri.high() + 0.1 * ri.low() :
+                                             0.9 * ri.low() + 0.1 * ri.high(),
+                               1);
+        const SPoint2 b = out.ge->reparamOnFace(
+          gf,
+          out.sign > 0 ? 0.9 * ro.low() + 0.1 * ro.high() :
+                         0.9 * ro.high() + 0.1 * ro.low(),
+          1);
         n = unit(surfaceNormal(gf, a)) + unit(surfaceNormal(gf, b));
       }
-      if(norm(n) < 1e-14 || norm(tin) < 1e-14 || norm(tout) < 1e-14) return false;
+      if(norm(n) < 1e-14 || norm(tin) < 1e-14 || norm(tout) < 1e-14)
+        return false;
       n = unit(n);
       tin = unit(tin - n * dot(tin, n));
       tout = unit(tout - n * dot(tout, n));
       const double turn =
         orientation * std::atan2(dot(n, crossprod(tin, tout)), dot(tin, tout));
-      if(turn > limit) convex++;
+      if(turn > limit)
+        convex++;
       else if(turn < -limit)
         reflex++;
     }
     return true;
   }
 
-  // Whether a surface will most likely get a pattern, from its CAD alone: a disk with at most
-  // 5 convex corners and no reflex one, a tube or a torus, a face with one smooth hole whose
-  // outer loop has no reflex corner. The side counts are not known yet.
+  // Whether a surface will most likely get a pattern, from its CAD alone: a
+  // disk with at most 5 convex corners and no reflex one, a tube or a torus, a
+  // face with one smooth hole whose outer loop has no reflex corner. The side
+  // counts are not known yet.
   bool likelyPattern(GFace *gf)
   {
     if(gf->getMeshMaster() != gf) return true; // a copy of its master's mesh
-    if(!gf->embeddedEdges().empty() || !gf->embeddedVertices().empty()) return false;
+    if(!gf->embeddedEdges().empty() || !gf->embeddedVertices().empty())
+      return false;
     if(gf->edgeLoops.size() == 1) {
       std::map<GEdge *, int> count;
       bool degenerate = false;
@@ -858,7 +929,8 @@ namespace {
       int seams = 0;
       for(const auto &c : count) seams += c.second == 2;
       if(seams) {
-        // a tube (A, S, B, S^-1) or a torus (S1, S2, S1^-1, S2^-1), chains of one curve
+        // a tube (A, S, B, S^-1) or a torus (S1, S2, S1^-1, S2^-1), chains of
+        // one curve
         if(degenerate || gf->edgeLoops[0].count() != 4) return false;
         std::vector<GEdge *> l;
         for(const GEdgeSigned &es : gf->edgeLoops[0]) l.push_back(es.getEdge());
@@ -866,7 +938,8 @@ namespace {
       }
       int convex, reflex;
       double area;
-      if(!cadLoopCorners(gf, gf->edgeLoops[0], convex, reflex, area)) return false;
+      if(!cadLoopCorners(gf, gf->edgeLoops[0], convex, reflex, area))
+        return false;
       return reflex == 0 && convex <= 5;
     }
     if(gf->edgeLoops.size() == 2) {
@@ -875,7 +948,8 @@ namespace {
       for(int l = 0; l < 2; l++) {
         for(const GEdgeSigned &es : gf->edgeLoops[l])
           if(es.getEdge()->degenerate(0)) return false;
-        if(!cadLoopCorners(gf, gf->edgeLoops[l], convex[l], reflex[l], area[l])) return false;
+        if(!cadLoopCorners(gf, gf->edgeLoops[l], convex[l], reflex[l], area[l]))
+          return false;
       }
       const int outer = area[0] >= area[1] ? 0 : 1, inner = 1 - outer;
       return reflex[outer] == 0 && convex[inner] == 0 && reflex[inner] == 0;
@@ -889,11 +963,14 @@ bool quadflowPatternsForEverySurface(GModel *m, int &surfaces)
 {
   surfaces = 0;
   for(GFace *gf : m->getFaces()) {
-    if(gf->getMeshingAlgo() != ALGO_2D_QUADFLOW || gf->meshAttributes.method == MESH_NONE)
+    if(gf->getMeshingAlgo() != ALGO_2D_QUADFLOW ||
+       gf->meshAttributes.method == MESH_NONE)
       continue;
     surfaces++;
     if(gf->meshAttributes.method == MESH_TRANSFINITE) continue;
-    if(gf->meshAttributes.extrude && gf->meshAttributes.extrude->mesh.ExtrudeMesh) continue;
+    if(gf->meshAttributes.extrude &&
+       gf->meshAttributes.extrude->mesh.ExtrudeMesh)
+      continue;
     if(!likelyPattern(gf)) return false;
   }
   return surfaces > 0;

@@ -12,34 +12,39 @@ class GModel;
 
 // What quadflowMeshWithPattern found and did.
 struct QuadflowPatternAttempt {
-  bool meshed = false; // gf now holds the pattern's quad mesh (not yet smoothed)
+  bool meshed =
+    false; // gf now holds the pattern's quad mesh (not yet smoothed)
   std::string pattern; // the pattern's name, when meshed
   int corners = -1; // convex corners found, -1 when the surface is not a disk
-  bool candidate = false; // a disk with at most 5 corners, all convex: a pattern may fit
+  bool candidate =
+    false; // a disk with at most 5 corners, all convex: a pattern may fit
   std::vector<int> sides; // segments between successive corners
   std::string reason; // why no pattern was applied, when not meshed
 };
 
-// Corner tolerance: a junction of two curves on the boundary loop is a convex corner when
-// the loop turns by more than this many degrees there (an interior angle below 135 degrees),
-// measured between the curves' tangents in the surface's tangent plane; a turn of more than
-// this the other way is a reflex corner, and no pattern applies.
+// Corner tolerance: a junction of two curves on the boundary loop is a convex
+// corner when the loop turns by more than this many degrees there (an interior
+// angle below 135 degrees), measured between the curves' tangents in the
+// surface's tangent plane; a turn of more than this the other way is a reflex
+// corner, and no pattern applies.
 const double kQuadflowCornerTurn = 45.;
 
-// Meshes gf, whose boundary curves are meshed, with the best pattern of quadflow's catalogue,
-// if gf is a disk (one boundary loop, no seam, no degenerate curve, nothing embedded, not a
-// periodic copy) with at most five convex corners, only convex ones, and side counts some
-// pattern solves. The boundary nodes are the curves' own; interior nodes are placed by a
-// discrete harmonic map in the surface's parameter plane, on the surface.
+// Meshes gf, whose boundary curves are meshed, with the best pattern of
+// quadflow's catalogue, if gf is a disk (one boundary loop, no seam, no
+// degenerate curve, nothing embedded, not a periodic copy) with at most five
+// convex corners, only convex ones, and side counts some pattern solves. The
+// boundary nodes are the curves' own; interior nodes are placed by a discrete
+// harmonic map in the surface's parameter plane, on the surface.
 QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf);
 
-// Whether every quadflow surface of the model will most likely be meshed by a pattern, a
-// structured grid or sectors (from the CAD alone, before any mesh): then quadflow needs no
-// guiding field for Packing of Parallelograms. surfaces: how many quadflow surfaces.
+// Whether every quadflow surface of the model will most likely be meshed by a
+// pattern, a structured grid or sectors (from the CAD alone, before any mesh):
+// then quadflow needs no guiding field for Packing of Parallelograms. surfaces:
+// how many quadflow surfaces.
 bool quadflowPatternsForEverySurface(GModel *m, int &surfaces);
 
-// Error messages of the built-in catalogue (empty when every pattern file is valid), and the
-// number of patterns it holds, mirror images included.
+// Error messages of the built-in catalogue (empty when every pattern file is
+// valid), and the number of patterns it holds, mirror images included.
 const std::vector<std::string> &quadflowPatternErrors();
 int quadflowPatternCount();
 
