@@ -963,6 +963,10 @@ bool quadflowPatternsForEverySurface(GModel *m, int &surfaces)
 {
   surfaces = 0;
   for(GFace *gf : m->getFaces()) {
+    // a surface meshed by PoP or QQS itself needs the guiding field anyway
+    if(gf->getMeshingAlgo() == ALGO_2D_PACK_PRLGRMS ||
+       gf->getMeshingAlgo() == ALGO_2D_QUAD_QUASI_STRUCT)
+      return false;
     if(gf->getMeshingAlgo() != ALGO_2D_QUADFLOW ||
        gf->meshAttributes.method == MESH_NONE)
       continue;
