@@ -1,5 +1,6 @@
 // quadflow - the all-quad finish and the smoother, applied to a surface Gmsh
-// has meshed SPDX-License-Identifier: GPL-2.0-or-later
+// has meshed
+// SPDX-License-Identifier: GPL-2.0-or-later
 
 #include "quadflowFinish.h"
 

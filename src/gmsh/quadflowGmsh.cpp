@@ -1,5 +1,6 @@
 // quadflow - the Gmsh adapter: the only part of quadflow that sees GModel,
-// GFace and Msg SPDX-License-Identifier: GPL-2.0-or-later
+// GFace and Msg
+// SPDX-License-Identifier: GPL-2.0-or-later
 
 #include "quadflowGmsh.h"
 
@@ -109,12 +110,14 @@ namespace {
     bool recombine;
   };
 
-  // The fallback chain, best first; quadflow's finish (triangles paired into
-  // quads, Winslow smoothing) follows each method. Until patterns exist, every
-  // surface starts with Gmsh's Packing of Parallelograms plus Blossom
-  // recombination. The last method needs nothing but a valid boundary and is
-  // kept whatever its quality. MeshAdapt is not in the chain: with the guiding
-  // field as background size it ran without end on a cone's apex face.
+  // The fallback chain, best first, tried after a pattern
+  // (quadflowPatterns.cpp) did not fit or was not good enough; quadflow's
+  // finish (triangles paired into quads, Winslow smoothing) follows each
+  // method. It starts with Gmsh's Packing of Parallelograms plus Blossom
+  // recombination when the guiding field was built. The last method needs
+  // nothing but a valid boundary and is kept whatever its quality. MeshAdapt is
+  // not in the chain: with the guiding field as background size it ran without
+  // end on a cone's apex face.
   const Method popBlossom = {"PoP + Blossom", ALGO_2D_PACK_PRLGRMS, true};
   const Method frontalTriangles = {"Frontal-Delaunay triangles",
                                    ALGO_2D_FRONTAL, false};

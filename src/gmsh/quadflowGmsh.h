@@ -1,5 +1,6 @@
 // quadflow - the entry points Gmsh calls (see
-// patches/gmsh-4.13.1-quadflow.patch) SPDX-License-Identifier: GPL-2.0-or-later
+// patches/gmsh-4.13.1-quadflow.patch)
+// SPDX-License-Identifier: GPL-2.0-or-later
 //
 // Everything here runs serially except quadflowMeshGFace, which Mesh2D calls
 // per surface.

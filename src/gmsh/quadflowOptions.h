@@ -1,5 +1,6 @@
 // quadflow - its Gmsh options (Mesh.Quadflow...), declared for Gmsh's option
-// table SPDX-License-Identifier: GPL-2.0-or-later
+// table
+// SPDX-License-Identifier: GPL-2.0-or-later
 
 #ifndef QUADFLOW_OPTIONS_H
 #define QUADFLOW_OPTIONS_H

@@ -1,5 +1,6 @@
 // quadflow - quad patterns on disk-like CAD surfaces: corners, sides, and the
-// pattern mesh SPDX-License-Identifier: GPL-2.0-or-later
+// pattern mesh
+// SPDX-License-Identifier: GPL-2.0-or-later
 
 #include "quadflowPatterns.h"
 
@@ -104,6 +105,40 @@ namespace {
     return a / 2.;
   }
 
+  // What a loop does at a junction: +1 a convex corner, -1 a reflex one, 0
+  // flat. n: the surface normal there (not zero), tin and tout: the tangents of
+  // the curves before and after it (not zero), orientation: +1 when the loop
+  // runs counter-clockwise about n. The tangents are projected onto the tangent
+  // plane; a turn of more than kQuadflowCornerTurn degrees either way counts.
+  int cornerKind(SVector3 n, SVector3 tin, SVector3 tout, double orientation)
+  {
+    n = unit(n);
+    tin = unit(tin - n * dot(tin, n));
+    tout = unit(tout - n * dot(tout, n));
+    const double turn =
+      orientation * std::atan2(dot(n, crossprod(tin, tout)), dot(tin, tout));
+    const double limit = kQuadflowCornerTurn * M_PI / 180.;
+    return turn > limit ? 1 : (turn < -limit ? -1 : 0);
+  }
+
+  // A new interior node of gf at g, or nullptr when g failed.
+  MVertex *addFaceNode(GFace *gf, const GPoint &g)
+  {
+    if(!g.succeeded()) return nullptr;
+    MFaceVertex *v = new MFaceVertex(g.x(), g.y(), g.z(), gf, g.u(), g.v());
+    gf->mesh_vertices.push_back(v);
+    return v;
+  }
+
+  // Adds the quad a b c d to gf, unless two of its corners are one node (a side
+  // of one segment on a closed curve folds a cell onto itself).
+  bool addQuad(GFace *gf, MVertex *a, MVertex *b, MVertex *c, MVertex *d)
+  {
+    if(a == b || b == c || c == d || d == a || a == c || b == d) return false;
+    gf->quadrangles.push_back(new MQuadrangle(a, b, c, d));
+    return true;
+  }
+
 } // namespace
 
 const std::vector<std::string> &quadflowPatternErrors()
@@ -164,27 +199,19 @@ namespace {
         const double guess[2] = {x[v].x(), x[v].y()};
         g = gf->closestPoint(SPoint3(xy[v].x(), xy[v].y(), z[v].x()), guess);
       }
-      if(!g.succeeded()) {
+      if(!(nodes[v] = addFaceNode(gf, g))) {
         gf->deleteMesh();
         a.reason = "a node off the surface's parametrization";
         return a;
       }
-      MFaceVertex *fv = new MFaceVertex(g.x(), g.y(), g.z(), gf, g.u(), g.v());
-      gf->mesh_vertices.push_back(fv);
-      nodes[v] = fv;
     }
-    for(const auto &q : mesh.quads) {
-      for(int k = 0; k < 4; k++)
-        if(nodes[q[k]] == nodes[q[(k + 1) % 4]] ||
-           nodes[q[k]] == nodes[q[(k + 2) % 4]]) {
-          gf->deleteMesh();
-          a.reason =
-            "a quad on a node twice (a side of one segment around a seam)";
-          return a;
-        }
-      gf->quadrangles.push_back(
-        new MQuadrangle(nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]));
-    }
+    for(const auto &q : mesh.quads)
+      if(!addQuad(gf, nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]])) {
+        gf->deleteMesh();
+        a.reason =
+          "a quad on a node twice (a side of one segment around a seam)";
+        return a;
+      }
     gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
     a.pattern = p.name;
@@ -378,27 +405,19 @@ namespace {
     for(int j = 1; j < M; j++)
       for(int i = 1; i < N; i++) {
         const Eigen::Vector2d &p = inner[(j - 1) * (N - 1) + i - 1];
-        const GPoint g = gf->point(p.x(), p.y());
-        if(!g.succeeded()) {
+        if(!(at(i, j) = addFaceNode(gf, gf->point(p.x(), p.y())))) {
           gf->deleteMesh();
           return skip("a node off the surface's parametrization");
         }
-        MFaceVertex *v = new MFaceVertex(g.x(), g.y(), g.z(), gf, p.x(), p.y());
-        gf->mesh_vertices.push_back(v);
-        at(i, j) = v;
       }
     for(int j = 0; j < M; j++)
-      for(int i = 0; i < N; i++) {
-        MVertex *q[4] = {at(i, j), at(i + 1, j), at(i + 1, j + 1),
-                         at(i, j + 1)};
-        if(q[0] == q[1] || q[1] == q[2] || q[2] == q[3] || q[3] == q[0] ||
-           q[0] == q[2] || q[1] == q[3]) {
+      for(int i = 0; i < N; i++)
+        if(!addQuad(gf, at(i, j), at(i + 1, j), at(i + 1, j + 1),
+                    at(i, j + 1))) {
           gf->deleteMesh();
           return skip(
             "a degenerate cell (a side of one segment on a closed curve)");
         }
-        gf->quadrangles.push_back(new MQuadrangle(q[0], q[1], q[2], q[3]));
-      }
     gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
     a.pattern =
@@ -488,7 +507,6 @@ namespace {
     const double signed_ = signedArea(uv);
     const double orientation = signed_ > 0. ? 1. : -1.;
     shape.area = std::abs(signed_);
-    const double limit = kQuadflowCornerTurn * M_PI / 180.;
     for(std::size_t k = 0; k < curves.size(); k++) {
       const int at = junction[k];
       const LoopCurve &in = curves[(k + curves.size() - 1) % curves.size()];
@@ -506,14 +524,10 @@ namespace {
         why = "a corner where the surface or a curve has no tangent";
         return false;
       }
-      n = unit(n);
-      tin = unit(tin - n * dot(tin, n));
-      tout = unit(tout - n * dot(tout, n));
-      const double turn =
-        orientation * std::atan2(dot(n, crossprod(tin, tout)), dot(tin, tout));
-      if(turn > limit)
+      const int kind = cornerKind(n, tin, tout, orientation);
+      if(kind > 0)
         shape.convex.push_back(at);
-      else if(turn < -limit)
+      else if(kind < 0)
         shape.reflex.push_back(at);
     }
     // counter-clockwise in (u, v) from here on, the first node kept first
@@ -581,20 +595,19 @@ namespace {
     V.resize(k + 1);
     VUV.resize(k + 1);
     gf->deleteMesh();
-    for(int j = (closed ? 0 : 1); j < (closed ? k : k); j++) {
+    // the lines between sectors; a ring makes its first one too (V_k = V_0)
+    for(int j = closed ? 0 : 1; j < k; j++) {
       const Eigen::Vector2d p0 = BrUV[bi[j]], p1 = ArUV[ai[j]];
       V[j].assign(1, Br[bi[j]]);
       VUV[j].assign(1, p0);
       for(int m = 1; m < Ns; m++) {
         const Eigen::Vector2d p = p0 + (p1 - p0) * (double(m) / Ns);
-        const GPoint g = gf->point(p.x(), p.y());
-        if(!g.succeeded()) {
+        MVertex *v = addFaceNode(gf, gf->point(p.x(), p.y()));
+        if(!v) {
           gf->deleteMesh();
           a.reason = "a node off the surface's parametrization";
           return a;
         }
-        MFaceVertex *v = new MFaceVertex(g.x(), g.y(), g.z(), gf, p.x(), p.y());
-        gf->mesh_vertices.push_back(v);
         V[j].push_back(v);
         VUV[j].push_back(p);
       }
@@ -842,11 +855,7 @@ namespace {
   bool cadLoopCorners(GFace *gf, const GEdgeLoop &edgeLoop, int &convex,
                       int &reflex, double &area)
   {
-    struct Piece {
-      GEdge *ge;
-      int sign;
-    };
-    std::vector<Piece> pieces;
+    std::vector<LoopCurve> pieces; // without nodes: there is no mesh yet
     std::vector<SPoint2> polygon;
     std::vector<SPoint2> startUV; // of each piece, in the parameter plane
     for(const GEdgeSigned &es : edgeLoop) {
@@ -863,22 +872,18 @@ namespace {
       if(es.getSign() < 0) std::reverse(p.begin(), p.end());
       startUV.push_back(p.front());
       polygon.insert(polygon.end(), p.begin(), p.end() - 1);
-      pieces.push_back({ge, es.getSign()});
+      pieces.push_back({ge, es.getSign(), {}});
     }
     if(pieces.empty() || polygon.size() < 3) return false;
     const double signed_ = signedArea(polygon);
     area = std::abs(signed_);
     const double orientation = signed_ > 0. ? 1. : -1.;
-    const double limit = kQuadflowCornerTurn * M_PI / 180.;
     convex = reflex = 0;
     for(std::size_t k = 0; k < pieces.size(); k++) {
-      const Piece &in = pieces[(k + pieces.size() - 1) % pieces.size()],
-                  &out = pieces[k];
+      const LoopCurve &in = pieces[(k + pieces.size() - 1) % pieces.size()],
+                      &out = pieces[k];
       const Range<double> ri = in.ge->parBounds(0), ro = out.ge->parBounds(0);
-      SVector3 tin =
-        in.ge->firstDer(in.sign > 0 ? ri.high() : ri.low()) * (double)in.sign;
-      SVector3 tout = out.ge->firstDer(out.sign > 0 ? ro.low() : ro.high()) *
-                      (double)out.sign;
+      const SVector3 tin = tangent(in, true), tout = tangent(out, false);
       const SPoint2 at = startUV[k];
       SVector3 n = surfaceNormal(gf, at);
       if(norm(n) < 1e-14) {
@@ -897,15 +902,9 @@ namespace {
       }
       if(norm(n) < 1e-14 || norm(tin) < 1e-14 || norm(tout) < 1e-14)
         return false;
-      n = unit(n);
-      tin = unit(tin - n * dot(tin, n));
-      tout = unit(tout - n * dot(tout, n));
-      const double turn =
-        orientation * std::atan2(dot(n, crossprod(tin, tout)), dot(tin, tout));
-      if(turn > limit)
-        convex++;
-      else if(turn < -limit)
-        reflex++;
+      const int kind = cornerKind(n, tin, tout, orientation);
+      convex += kind > 0;
+      reflex += kind < 0;
     }
     return true;
   }
