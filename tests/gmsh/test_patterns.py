@@ -144,9 +144,13 @@ def mesh_and_check(label, size, expected):
                 int(m.group(1)) * patterns.pop(name)
     for name, k in sectors.items():
         patterns[name] = patterns.get(name, 0) + k
-    # a ring's sectors are quad4 or quad4-u: its irregular vertices are not in its name
-    rings = sum(patterns.pop(name) for name in list(patterns)
-                if re.match(r"ring of \d+ sectors$", name))
+    # a ring of k sectors: each sector quad4 (no irregular vertex) or quad4-u (four);
+    # "ring of sectors" counts the sectors
+    rings = 0
+    for name in list(patterns):
+        m = re.match(r"ring of (\d+) sectors$", name)
+        if m:
+            rings += int(m.group(1)) * patterns.pop(name)
     if rings:
         patterns["ring of sectors"] = rings
     line = re.findall(r"Quadflow: patterns: (\d+) of (\d+) disk surfaces.*?SICN min "
@@ -174,11 +178,15 @@ def mesh_and_check(label, size, expected):
         check(all(s["triangles"] == 0 for s in stats), "%s: all-quad" % label)
         irregular = sum(interior_irregular(s["tag"]) for s in stats)
         want = sum(IRREGULAR[p] * n for p, n in patterns.items() if p in IRREGULAR)
-        if "ring of sectors" in patterns:
-            # four per quad4-u sector at most, valence 3 and 5 only
-            want = irregular if irregular % 4 == 0 else -1
-        check(irregular == want, "%s: %d interior irregular vertices, the patterns "
-              "prescribe %d" % (label, irregular, want))
+        sectors = patterns.get("ring of sectors", 0)
+        if sectors:
+            ring = irregular - want
+            check(0 <= ring <= 4 * sectors and ring % 4 == 0,
+                  "%s: %d interior irregular vertices in %d ring sectors (four per "
+                  "quad4-u sector, none per quad4)" % (label, ring, sectors))
+        else:
+            check(irregular == want, "%s: %d interior irregular vertices, the "
+                  "patterns prescribe %d" % (label, irregular, want))
     far = max(off_surface(s["tag"]) for s in stats)
     check(far < 1e-6 * 10, "%s: interior nodes on the CAD surface (%.2e)" % (label, far))
     return patterns
