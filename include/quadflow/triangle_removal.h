@@ -14,6 +14,9 @@ struct TriangleRemovalReport {
   int triangles_before = 0;  ///< triangles in the input
   int merged_pairs = 0;      ///< pairs of triangles turned into one quad each
   int moves = 0;             ///< quads a triangle was moved across (each a local re-split)
+  int chords = 0;            ///< pairs the walks could not merge, joined by a chord of new
+                             ///< nodes instead (or split into five quads)
+  int nodes_added = 0;       ///< new free nodes of the chords, appended to mesh.points
   int triangles_left = 0;    ///< triangles no other triangle could be paired with
   int corners_repaired = 0;  ///< elements re-split because a corner on three locked nodes
                              ///< was nearly flat or reflex
@@ -29,8 +32,16 @@ struct TriangleRemovalReport {
 /// next quad into a quad and a triangle on the far side, until it meets the second one and
 /// the two merge. Of the two ways to split a pentagon, the one whose elements have the
 /// better shape (scaled Jacobian against the pentagon's normal) is taken; the smoother is
-/// expected to run afterwards. No node is added or moved, and the edges of the
-/// boundary stay. A connected component whose boundary has an odd number of edges keeps one
+/// expected to run afterwards. The walks add and move no node, and the edges of the
+/// boundary stay. A triangle no walk could pair (every path blocked, typically in a strip one
+/// element wide or by a corner too flat to keep) is then joined to the nearest other triangle
+/// by a chord of new free nodes along a path of quads: a node on each edge crossed, each
+/// quad crossed split into two quads (straight through) or three around a new node at its
+/// centre (a turn), each of the two triangles a quad with the chord's node as fourth corner.
+/// Two touching triangles with no such path become five quads (a quad inside their
+/// quadrilateral, four around it). New nodes are appended to points (params, normals and
+/// locked too, when given) at the middle of what they split: the caller projects them on the
+/// surface and smooths. A connected component whose boundary has an odd number of edges keeps one
 /// triangle. A walk never creates a corner whose three nodes are locked and whose sine is
 /// at most 0.1; before the walks, each element with such a corner of sine at most 0.3 (an
 /// angle above about 163 degrees, or reflex: no smoother can move it) is merged with a

@@ -219,6 +219,7 @@ namespace {
             avoid.turns.insert({path[stop - 1], path[stop], path[stop + 1]});
         }
       }
+      report.chords = insert_chords(report.nodes_added);
       report.nodes_removed = collapse_valence_two();
       compact();
       report.triangles_left = triangle_count(mesh_);
@@ -227,6 +228,198 @@ namespace {
 
   private:
     bool removed(std::size_t i) const { return elements_[i][0] < 0; }
+
+    // A step of a dual path: the element entered and the edge crossed to enter it, directed
+    // as in the element left (u -> v there, v -> u in the element entered).
+    struct Crossing {
+      int element, u, v;
+    };
+
+    // The triangles no walk could pair: each is joined to the nearest other triangle by a
+    // chord of new nodes, laid along a path of quads (lay_chord), or when the two touch
+    // and no such path exists, their quadrilateral is split into five quads. Returns the
+    // number of pairs; nodes_added counts the new nodes.
+    int insert_chords(int &nodes_added)
+    {
+      int chords = 0;
+      const std::size_t before = mesh_.points.size();
+      for(std::size_t t = 0; t < elements_.size(); t++) {
+        if(removed(t) || corner_count(elements_[t]) != 3) continue;
+        const std::vector<Crossing> path = chord_path((int)t);
+        if(!path.empty()) {
+          lay_chord((int)t, path);
+          chords++;
+          continue;
+        }
+        const Element e = elements_[t];
+        for(int k = 0; k < 3; k++) {
+          const int other = edges_.across(e[k], e[(k + 1) % 3]);
+          if(other < 0 || corner_count(elements_[other]) != 3) continue;
+          if(split_in_five((int)t, other, e[k], e[(k + 1) % 3])) {
+            chords++;
+            break;
+          }
+        }
+      }
+      nodes_added = (int)(mesh_.points.size() - before);
+      return chords;
+    }
+
+    // Breadth-first search from triangle t through quads (each element once) to the
+    // nearest other triangle, not one next to t; the steps after t, that triangle last;
+    // empty if there is none.
+    std::vector<Crossing> chord_path(int t) const
+    {
+      std::unordered_map<int, Crossing> parent;  // element -> (element left, edge)
+      std::deque<int> queue{t};
+      parent[t] = {-1, -1, -1};
+      while(!queue.empty()) {
+        const int at = queue.front();
+        queue.pop_front();
+        const Element e = elements_[at];
+        const int n = corner_count(e);
+        for(int k = 0; k < n; k++) {
+          const int u = e[k], v = e[(k + 1) % n];
+          const int next = edges_.across(u, v);
+          if(next < 0 || parent.count(next)) continue;
+          const bool triangle = corner_count(elements_[next]) == 3;
+          if(triangle && at == t) continue;
+          parent[next] = {at, u, v};
+          if(!triangle) {
+            queue.push_back(next);
+            continue;
+          }
+          std::vector<Crossing> path;
+          for(int x = next; x != t; x = parent[x].element)
+            path.push_back({x, parent[x].u, parent[x].v});
+          std::reverse(path.begin(), path.end());
+          return path;
+        }
+      }
+      return {};
+    }
+
+    // A new free node at the weighted mean of nodes; its parameters are those of the free
+    // nodes among them (a locked node on a seam may carry the other period's), else of all.
+    int add_node(const std::vector<int> &from, const std::vector<double> &weight)
+    {
+      const int id = (int)mesh_.points.size();
+      Eigen::Vector3d p = Eigen::Vector3d::Zero();
+      for(std::size_t k = 0; k < from.size(); k++) p += weight[k] * mesh_.points[from[k]];
+      const bool locks = mesh_.locked.size() == mesh_.points.size();
+      if(mesh_.params.size() == mesh_.points.size()) {
+        Eigen::Vector2d uv = Eigen::Vector2d::Zero();
+        double sum = 0.;
+        for(int pass = 0; pass < 2 && sum == 0.; pass++)
+          for(std::size_t k = 0; k < from.size(); k++)
+            if(pass == 1 || !locks || !mesh_.locked[from[k]]) {
+              uv += weight[k] * mesh_.params[from[k]];
+              sum += weight[k];
+            }
+        mesh_.params.push_back(uv / sum);
+      }
+      auto mean_normal = [&](const std::vector<Eigen::Vector3d> &normals) {
+        Eigen::Vector3d n = Eigen::Vector3d::Zero();
+        for(int v : from) n += normals[v];
+        const double len = n.norm();
+        return len > 0. ? Eigen::Vector3d(n / len) : normals[from[0]];
+      };
+      if(mesh_.normals.size() == mesh_.points.size())
+        mesh_.normals.push_back(mean_normal(mesh_.normals));
+      if(!normals_.empty()) normals_.push_back(mean_normal(normals_));
+      if(locks) mesh_.locked.push_back(0);
+      mesh_.points.push_back(p);
+      return id;
+    }
+
+    // Lays a chord from triangle t along path: a new node on every edge crossed. Each
+    // triangle takes the node of its crossed edge as a fourth corner; a quad crossed
+    // straight through becomes two quads, a quad entered and left by two edges of one
+    // corner becomes three around a new node at its centre. No edge of the boundary is
+    // touched and no existing corner changes its angle, except that a turn shares one.
+    void lay_chord(int t, const std::vector<Crossing> &path)
+    {
+      std::vector<int> mid;
+      for(const Crossing &c : path) mid.push_back(add_node({c.u, c.v}, {0.5, 0.5}));
+      std::vector<std::pair<int, std::vector<Element>>> replaced;
+      // the triangle t: the new node after u on its edge u -> v
+      auto insert_after = [](const Element &e, int a, int m) {
+        Element q{};
+        int j = 0;
+        for(int k = 0; k < 3; k++) {
+          q[j++] = e[k];
+          if(e[k] == a) q[j++] = m;
+        }
+        return q;
+      };
+      replaced.push_back({t, {insert_after(elements_[t], path[0].u, mid[0])}});
+      for(std::size_t s = 0; s < path.size(); s++) {
+        const int id = path[s].element;
+        const Element &e = elements_[id];
+        if(s + 1 == path.size()) {  // the other triangle, entered by v -> u
+          replaced.push_back({id, {insert_after(e, path[s].v, mid[s])}});
+          break;
+        }
+        // w0 -> w1 is the edge entered by (v -> u here), a its node, b the exit's
+        int r = 0;
+        while(e[r] != path[s].v) r++;
+        const int w0 = e[r], w1 = e[(r + 1) % 4], w2 = e[(r + 2) % 4], w3 = e[(r + 3) % 4];
+        const int a = mid[s], b = mid[s + 1];
+        const int x = path[s + 1].u;
+        if(x == w2) {  // straight through, out by w2 -> w3
+          replaced.push_back({id, {{w0, a, b, w3}, {a, w1, w2, b}}});
+        }
+        else if(x == w1) {  // out by w1 -> w2: a turn round w1
+          const int c = add_node({w0, w1, w2, w3}, {0.25, 0.25, 0.25, 0.25});
+          replaced.push_back({id, {{a, w1, b, c}, {w0, a, c, w3}, {c, b, w2, w3}}});
+        }
+        else {  // out by w3 -> w0: a turn round w0
+          const int c = add_node({w0, w1, w2, w3}, {0.25, 0.25, 0.25, 0.25});
+          replaced.push_back({id, {{w0, a, c, b}, {a, w1, w2, c}, {c, w2, w3, b}}});
+        }
+      }
+      replace(replaced);
+    }
+
+    // Two triangles t and o sharing t's edge u -> v whose quadrilateral no walk could use
+    // (a corner too flat, or reflex): the quadrilateral becomes a smaller quad inside it
+    // and four quads around, with four new nodes halfway to its centre. Each of its corners
+    // is shared by two quads, which the smoother can then make valid.
+    bool split_in_five(int t, int o, int u, int v)
+    {
+      const std::vector<int> q = merge(elements_[t], elements_[o], u, v);
+      if(q.size() != 4 || std::unordered_set<int>(q.begin(), q.end()).size() != 4)
+        return false;
+      int inner[4];
+      for(int k = 0; k < 4; k++) {
+        std::vector<double> w(4, 0.125);
+        w[k] = 0.625;
+        inner[k] = add_node(q, w);
+      }
+      std::vector<Element> parts{{inner[0], inner[1], inner[2], inner[3]}};
+      for(int k = 0; k < 4; k++)
+        parts.push_back({q[k], q[(k + 1) % 4], inner[(k + 1) % 4], inner[k]});
+      replace({{t, {parts[0], parts[1]}}, {o, {parts[2], parts[3], parts[4]}}});
+      return true;
+    }
+
+    // Each listed element is replaced by the first of its new elements; the others are
+    // appended.
+    void replace(const std::vector<std::pair<int, std::vector<Element>>> &replaced)
+    {
+      for(const auto &[id, parts] : replaced) edges_.remove(elements_[id]);
+      for(const auto &[id, parts] : replaced)
+        for(std::size_t k = 0; k < parts.size(); k++) {
+          int at = id;
+          if(k > 0) {
+            at = (int)elements_.size();
+            elements_.push_back(parts[k]);
+          }
+          else
+            elements_[id] = parts[k];
+          edges_.add(parts[k], at);
+        }
+    }
 
     // Moves a walk may not make: entering element `next` from `at` when coming from
     // `from` (a pentagon that cannot be split that way), or merging `at` into `next`.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "GFace.h"
@@ -112,6 +113,15 @@ void quadflowUndoFinish(GFace *gf, QuadflowFinishUndo &undo)
     undo.nodes[i]->setParameter(1, p[4]);
   }
   if(undo.elementsChanged) setElements(gf, undo.elements);
+  if(!undo.added.empty()) {
+    std::unordered_set<MVertex *> added(undo.added.begin(), undo.added.end());
+    std::vector<MVertex *> kept;
+    for(MVertex *v : gf->mesh_vertices)
+      if(!added.count(v)) kept.push_back(v);
+    gf->mesh_vertices.swap(kept);
+    for(MVertex *v : undo.added) delete v;
+    undo.added.clear();
+  }
 }
 
 QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
@@ -184,14 +194,28 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
   report.trianglesBefore = removal.triangles_before;
   report.mergedPairs = removal.merged_pairs;
   report.trianglesLeft = removal.triangles_left;
+  report.chords = removal.chords;
+  report.nodesAdded = removal.nodes_added;
+  // the chords' nodes, placed at the middle of what they split: onto the
+  // surface
+  for(std::size_t i = nodes.size(); i < mesh.points.size(); i++) {
+    Eigen::Vector3d closest;
+    Eigen::Vector2d uv;
+    if(!project(gf, mesh.points[i], mesh.params[i], closest, uv)) continue;
+    mesh.points[i] = closest;
+    mesh.params[i] = uv;
+    const SVector3 n = gf->normal(SPoint2(uv.x(), uv.y()));
+    mesh.normals[i] = Eigen::Vector3d(n.x(), n.y(), n.z());
+  }
   int locked = 0;
   for(char l : mesh.locked) locked += l;
   Msg::Debug(
     "Quadflow: surface %d: finish on %zu nodes (%d on curves or points), "
-    "%d triangles: %d pairs merged, %d left, %d corners split, %zu nodes "
-    "removed",
+    "%d triangles: %d pairs merged, %d chords (%d nodes added), %d left, %d "
+    "corners split, %zu nodes removed",
     gf->tag(), mesh.points.size(), locked, removal.triangles_before,
-    removal.merged_pairs, removal.triangles_left, removal.corners_repaired,
+    removal.merged_pairs, removal.chords, removal.nodes_added,
+    removal.triangles_left, removal.corners_repaired,
     removal.nodes_removed.size());
 
   if(smooth) {
@@ -211,6 +235,11 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
     report.patchesRejected = s.patches_rejected;
     report.minBefore = s.min_quality_before;
     report.minAfter = s.min_quality_after;
+    Msg::Debug("Quadflow: surface %d: smoothing: %d sweeps, %d patches (%d "
+               "undone), %d nodes moved, min %g -> %g (%.3g s)",
+               gf->tag(), s.sweeps, s.patches, s.patches_rejected,
+               s.nodes_moved, s.min_quality_before, s.min_quality_after,
+               TimeOfDay() - start);
   }
 
   // back into Gmsh: the interior nodes' positions and parameters, then the
@@ -227,12 +256,11 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
     v->setParameter(0, mesh.params[i].x());
     v->setParameter(1, mesh.params[i].y());
   }
+  std::vector<char> gone(mesh.points.size(), 0);
+  for(int i : removal.nodes_removed) gone[i] = 1;
   if(!removal.nodes_removed.empty()) {
-    std::vector<char> gone(nodes.size(), 0);
-    for(int i : removal.nodes_removed) {
-      gone[i] = 1;
-      undo.removed.push_back(nodes[i]);
-    }
+    for(int i : removal.nodes_removed)
+      if(i < (int)nodes.size()) undo.removed.push_back(nodes[i]);
     std::vector<MVertex *> kept;
     for(MVertex *v : gf->mesh_vertices) {
       auto it = index.find(v);
@@ -240,8 +268,21 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
     }
     gf->mesh_vertices.swap(kept);
   }
-  if(removal.merged_pairs > 0 || removal.corners_repaired > 0 ||
-     !removal.nodes_removed.empty()) {
+  // the chords' nodes become nodes of the surface
+  for(std::size_t i = nodes.size(); i < mesh.points.size(); i++) {
+    if(gone[i]) { // no element uses it
+      nodes.push_back(nullptr);
+      continue;
+    }
+    MVertex *v = new MFaceVertex(mesh.points[i].x(), mesh.points[i].y(),
+                                 mesh.points[i].z(), gf, mesh.params[i].x(),
+                                 mesh.params[i].y());
+    gf->mesh_vertices.push_back(v);
+    undo.added.push_back(v);
+    nodes.push_back(v);
+  }
+  if(removal.merged_pairs > 0 || removal.chords > 0 ||
+     removal.corners_repaired > 0 || !removal.nodes_removed.empty()) {
     undo.elementsChanged = true;
     for(MTriangle *t : gf->triangles)
       undo.elements.push_back(

@@ -21,11 +21,14 @@ struct QuadflowFinishUndo {
     elements; // former elements (nullptr: triangle)
   std::vector<MVertex *>
     removed; // interior nodes the finish removed, not yet deleted
+  std::vector<MVertex *> added; // nodes of the chords the finish added
 };
 
 struct QuadflowFinishReport {
   int trianglesBefore = 0; // triangles of the mesh the method left
   int mergedPairs = 0; // triangle pairs turned into quads
+  int chords = 0; // pairs joined by a chord of new nodes instead
+  int nodesAdded = 0; // the chords' nodes
   int trianglesLeft = 0; // triangles no partner was found for
   int cornersRepaired = 0; // elements re-split at a flat corner on the boundary
   int nodesRemoved = 0; // interior nodes of two quads only, removed
@@ -37,7 +40,8 @@ struct QuadflowFinishReport {
 };
 
 // Turns the triangles of the surface's mesh into quads (pairs joined along dual
-// paths, keeping every node and the boundary), then smooths the mesh with
+// paths, keeping every node and the boundary, or where no walk gets through, by
+// a chord of new nodes), then smooths the mesh with
 // quadflow's Winslow smoother on the CAD surface. Nodes on curves and points
 // stay. Changes gf's elements and the positions and parameters of its interior
 // nodes in place.

@@ -47,7 +47,7 @@ namespace {
   // What the triangle-free finish and the smoother did, summed over surfaces.
   struct Finished {
     int surfaces = 0, trianglesBefore = 0, mergedPairs = 0, undone = 0;
-    int cornersRepaired = 0, nodesRemoved = 0;
+    int cornersRepaired = 0, nodesRemoved = 0, chords = 0, nodesAdded = 0;
     int patches = 0, patchesRejected = 0;
     double seconds = 0.;
     void add(const Finished &o)
@@ -58,6 +58,8 @@ namespace {
       undone += o.undone;
       cornersRepaired += o.cornersRepaired;
       nodesRemoved += o.nodesRemoved;
+      chords += o.chords;
+      nodesAdded += o.nodesAdded;
       patches += o.patches;
       patchesRejected += o.patchesRejected;
       seconds += o.seconds;
@@ -296,11 +298,13 @@ namespace {
     }
     const FaceQuality after = measure(gf);
     // all-quad and valid beats mixed and valid, whatever the minimum; otherwise
-    // the smoother must not have made the mesh worse
+    // the smoother must not have made the mesh worse. A mesh no better than
+    // degenerate is still kept when it has fewer triangles and is no worse.
     const bool valid = after.minSICN > minQuality;
     const bool keep =
-      valid && (after.triangles < q.triangles || after.minSICN >= q.minSICN ||
-                q.minSICN <= minQuality);
+      (valid && (after.triangles < q.triangles || after.minSICN >= q.minSICN ||
+                 q.minSICN <= minQuality)) ||
+      (after.triangles <= q.triangles && after.minSICN >= q.minSICN);
     if(!keep) {
       // the undo restores the measured mesh exactly: its quality is q
       quadflowUndoFinish(gf, undo);
@@ -316,6 +320,8 @@ namespace {
     done.mergedPairs += r.mergedPairs;
     done.cornersRepaired += r.cornersRepaired;
     done.nodesRemoved += r.nodesRemoved;
+    done.chords += r.chords;
+    done.nodesAdded += r.nodesAdded;
     return after;
   }
 
@@ -720,12 +726,13 @@ void quadflowAfterMesh2D(GModel *m)
   if(f.surfaces)
     Msg::Info(
       "Quadflow: finish: %d triangle pairs turned into quads (of %d "
-      "triangles), "
+      "triangles), %d more joined by a chord (%d nodes added), "
       "%d flat boundary corners split, %d nodes of two quads removed; "
       "smoothing: "
       "%d patches (%d undone); %d of %d surfaces kept as they were (%.3g s)",
-      f.mergedPairs, f.trianglesBefore, f.cornersRepaired, f.nodesRemoved,
-      f.patches, f.patchesRejected, f.undone, f.surfaces, f.seconds);
+      f.mergedPairs, f.trianglesBefore, f.chords, f.nodesAdded,
+      f.cornersRepaired, f.nodesRemoved, f.patches, f.patchesRejected, f.undone,
+      f.surfaces, f.seconds);
   if(quadflowSettings().patterns) {
     std::string misses;
     for(const auto &[why, n] : run.patternMisses)

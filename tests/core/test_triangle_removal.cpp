@@ -1,11 +1,14 @@
 // Tests of include/quadflow/triangle_removal.h and element_quality.h
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <map>
 #include <random>
 
 #include "mesh_fixtures.h"
 #include "quadflow/element_quality.h"
 #include "quadflow/triangle_removal.h"
+#include "quadflow/winslow_smoother.h"
 
 using quadflow::MixedMesh;
 
@@ -122,4 +125,115 @@ TEST_CASE("remove_triangles: an inconsistently oriented mesh is refused untouche
   CHECK_FALSE(r.error.empty());
   CHECK(r.triangles_left == 4);
   CHECK(m.elements == before);
+}
+
+namespace {
+
+  // A mesh of the given polygons over integer points, every node locked (all on the
+  // boundary in the strips below).
+  MixedMesh polygons(const std::vector<std::vector<std::pair<int, int>>> &elements)
+  {
+    MixedMesh m;
+    std::map<std::pair<int, int>, int> id;
+    for(const auto &e : elements) {
+      std::array<int, 4> el{-1, -1, -1, -1};
+      for(std::size_t k = 0; k < e.size(); k++) {
+        auto it = id.find(e[k]);
+        if(it == id.end()) {
+          it = id.emplace(e[k], (int)m.points.size()).first;
+          m.points.emplace_back(e[k].first, e[k].second, 0.);
+          m.params.emplace_back(e[k].first, e[k].second);
+          m.normals.emplace_back(0., 0., 1.);
+          m.locked.push_back(1);
+        }
+        el[k] = it->second;
+      }
+      m.elements.push_back(el);
+    }
+    return m;
+  }
+
+  // Smooths the planar mesh with the core's smoother and returns its worst element.
+  double smoothed_min_quality(MixedMesh &m)
+  {
+    std::vector<Eigen::Vector2d> p;
+    for(const auto &x : m.points) p.emplace_back(x.x(), x.y());
+    quadflow::winslow_smooth(p, m.elements, m.locked);
+    for(std::size_t i = 0; i < p.size(); i++) m.points[i] = Eigen::Vector3d(p[i].x(), p[i].y(), 0.);
+    double worst = 1.;
+    for(const auto &e : m.elements)
+      worst = std::min(worst, quadflow::scaled_jacobian(m.points, e, Eigen::Vector3d(0, 0, 1)));
+    return worst;
+  }
+
+  // What every chord test checks: all-quad, the boundary and the old nodes as they were,
+  // the new nodes free, and a valid mesh once smoothed.
+  void check_chords(MixedMesh &m, int chords, int added)
+  {
+    const auto boundary = fixtures::boundary_edges(m);
+    const double area = fixtures::signed_area(m);
+    const auto points = m.points;
+    const auto r = quadflow::remove_triangles(m);
+    CHECK(r.error.empty());
+    CHECK(r.merged_pairs == 0);
+    CHECK(r.chords == chords);
+    CHECK(r.nodes_added == added);
+    CHECK(r.triangles_left == 0);
+    CHECK(quadflow::triangle_count(m) == 0);
+    CHECK(fixtures::consistently_oriented(m));
+    CHECK(fixtures::boundary_edges(m) == boundary);
+    CHECK(fixtures::signed_area(m) == Approx(area));
+    REQUIRE(m.points.size() == points.size() + added);
+    REQUIRE(m.params.size() == m.points.size());
+    REQUIRE(m.normals.size() == m.points.size());
+    REQUIRE(m.locked.size() == m.points.size());
+    CHECK(std::equal(points.begin(), points.end(), m.points.begin()));
+    for(std::size_t i = points.size(); i < m.points.size(); i++) CHECK_FALSE(m.locked[i]);
+    std::vector<int> uses(m.points.size(), 0);
+    for(const auto &e : m.elements)
+      for(int k = 0; k < 4; k++) uses[e[k]]++;
+    CHECK(std::count(uses.begin(), uses.end(), 0) == 0);
+    const double worst = smoothed_min_quality(m);
+    INFO("worst element after smoothing: " << worst);
+    CHECK(worst > 0.1);
+  }
+
+}  // namespace
+
+TEST_CASE("remove_triangles: a strip one element wide gets a chord where no walk gets through",
+          "[triangle_removal]")
+{
+  // a triangle at each end of a row of quads, every node on the boundary: the last merge
+  // would leave a straight corner on three locked nodes, so the walks give up
+  const int n = 7;
+  std::vector<std::vector<std::pair<int, int>>> e{{{0, 0}, {1, 0}, {1, 1}}};
+  for(int i = 1; i + 1 < n; i++) e.push_back({{i, 0}, {i + 1, 0}, {i + 1, 1}, {i, 1}});
+  e.push_back({{n - 1, 0}, {n, 0}, {n - 1, 1}});
+  MixedMesh m = polygons(e);
+  // one node on each of the n - 1 rungs crossed, none at the centre of a quad
+  check_chords(m, 1, n - 1);
+  CHECK(m.elements.size() == 2 + 2 * (n - 2));
+}
+
+TEST_CASE("remove_triangles: a chord turning a corner gets a node at the corner quad's centre",
+          "[triangle_removal]")
+{
+  // an L of unit squares, one wide, with a triangle at each end
+  MixedMesh m = polygons({{{0, 0}, {1, 0}, {1, 1}},
+                          {{1, 0}, {2, 0}, {2, 1}, {1, 1}},
+                          {{2, 0}, {3, 0}, {3, 1}, {2, 1}},
+                          {{2, 1}, {3, 1}, {3, 2}, {2, 2}},
+                          {{2, 2}, {3, 2}, {2, 3}}});
+  // four rungs crossed, one turn
+  check_chords(m, 1, 5);
+  CHECK(m.elements.size() == 2 + 2 + 3 + 2);
+}
+
+TEST_CASE("remove_triangles: two touching triangles whose quad is reflex become five quads",
+          "[triangle_removal]")
+{
+  // the sliver at a cusp of the CAD: only a reflex quad joins them, nothing else is near
+  MixedMesh m = polygons({{{0, 0}, {6, 0}, {4, 2}}, {{0, 0}, {4, 2}, {6, 6}}});
+  check_chords(m, 1, 4);
+  CHECK(m.elements.size() == 5);
 }

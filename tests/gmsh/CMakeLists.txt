@@ -42,7 +42,8 @@ endforeach()
 # all-quad on OpenCASCADE shapes (seams, poles, an apex, holes, fillets) and real models,
 # meshed one after the other in one process
 quadflow_gmsh_test("all quad" test_all_quad.py
-  brep/cylinder.brep step/cube_filet.stp statreport/Torus_1.brep step/mambo_s34.step)
+  brep/cylinder.brep step/cube_filet.stp statreport/Torus_1.brep step/mambo_s34.step
+  step/part.step brep/test_11551.brep)
 quadflow_gmsh_test("winslow smoothing" test_smoothing.py step/mambo_s34.step)
 # every CAD file of the Gmsh benchmarks, each in its own gmsh process with a time limit,
 # against the outcomes recorded in sweep_expected.csv (two files at a time)

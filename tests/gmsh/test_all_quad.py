@@ -26,11 +26,6 @@ SHAPES = {
 }
 
 
-# The cone's lateral face ends all-quad in most runs but kept 2 triangles next to the apex in
-# 1 run of about 5 (Packing of Parallelograms is not deterministic): issue #6 is open on it.
-KNOWN_TRIANGLES = {"cone"}
-
-
 def boundary_segments(tag):
     """Segments on the boundary of a surface, a curve bounding it twice (a seam) counted 0."""
     count = {}
@@ -56,13 +51,9 @@ def mesh_current(label, size):
     totals = qftest.check_stats(stats, len(gmsh.model.getEntities(2)), label)
     with_triangles = [(s["tag"], s["triangles"]) for s in stats
                       if s["triangles"] and boundary_segments(s["tag"]) % 2 == 0]
-    if label in KNOWN_TRIANGLES:
-        # printed, not required: see KNOWN_TRIANGLES
-        print("known limitation, %s: surfaces with triangles %s" % (label, with_triangles))
-    else:
-        check(not with_triangles,
-              "%s: every surface with an even boundary is all-quad (with triangles: %s)"
-              % (label, with_triangles[:10]))
+    check(not with_triangles,
+          "%s: every surface with an even boundary is all-quad (with triangles: %s)"
+          % (label, with_triangles[:10]))
     check(re.search(r"Quadflow: finish: \d+ triangle pairs turned into quads", log) is not None,
           "%s: the summary reports the triangle-free finish" % label)
     qftest.record("all-quad " + label, totals)
