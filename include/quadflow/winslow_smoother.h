@@ -11,7 +11,8 @@ namespace quadflow {
 /// Settings of winslow_smooth.
 struct WinslowOptions {
   double lambda = 1. / 128.;  ///< weight of the area term g against the shape term f
-  int max_outer = 30;         ///< epsilon updates at most
+  int max_outer = 30;         ///< epsilon updates at most (an untangling whose worst det J
+                              ///< gains less than 1e-3 over 5 updates stops earlier)
   int max_inner = 200;        ///< LBFGS iterations per epsilon, at most
   double tolerance = 1e-4;    ///< stop once valid and the energy drops by less than this
                               ///< fraction in one outer iteration

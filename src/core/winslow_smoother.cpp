@@ -13,6 +13,11 @@ namespace quadflow {
 
 namespace {
 
+  // An untangling stops when the worst det J (of a triangle against its ideal shape, 1 for
+  // a perfect one) has not risen by kStallGain over the last kStallIterations updates of eps.
+  const int kStallIterations = 5;
+  const double kStallGain = 1e-3;
+
   double chi(double d, double eps) { return 0.5 * (d + std::sqrt(eps * eps + d * d)); }
   double chi_prime(double d, double eps) { return 0.5 + 0.5 * d / std::sqrt(eps * eps + d * d); }
 
@@ -172,6 +177,9 @@ WinslowReport winslow_smooth(std::vector<Eigen::Vector2d> &points,
   // the first eps: small for a valid mesh, of the order of the worst fold otherwise
   energy.eps = std::sqrt(1e-12 + 0.04 * std::pow(std::min(min_det, 0.), 2));
   double previous = energy.energy_at(x);
+  // the worst det J after each outer iteration, to give up an untangling that stalls (a
+  // boundary no placement of the free nodes can make valid, a cusp of the CAD say)
+  std::vector<double> worst;
   for(int outer = 0; outer < options.max_outer; outer++) {
     report.outer_iterations++;
     Eigen::VectorXd trial = x;
@@ -194,6 +202,10 @@ WinslowReport winslow_smooth(std::vector<Eigen::Vector2d> &points,
     energy.eps = min_det < mu ? 2. * std::sqrt(mu * (mu - min_det)) : 1e-10;
     const double at_new_eps = energy.energy_at(x);
     if(valid && std::abs(decrease) < options.tolerance) break;
+    worst.push_back(min_det);
+    const int k = kStallIterations;
+    if(!valid && (int)worst.size() > k && min_det < worst[worst.size() - 1 - k] + kStallGain)
+      break;
     previous = at_new_eps;
   }
   energy.scatter(x);
