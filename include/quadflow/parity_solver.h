@@ -41,10 +41,11 @@ struct ParityOptions {
   /// Components whose every free curve bounds at most two surfaces are solved exactly as a
   /// minimum-weight T-join; false forces the seed's elimination baseline everywhere.
   bool use_tjoin = true;
-  /// The T-join's matching first pairs each odd surface with this many nearest odd surfaces,
-  /// widening until its optimality is proven (or, above 1500 odd surfaces in a component,
-  /// up to 40); a large value uses every pair (the full metric closure) at once.
-  int nearest_terminals = 10;
+  /// The T-join's matching first pairs each odd surface with this many nearest odd surfaces;
+  /// then the pairs whose dual constraint the matching's potentials break are added and it is
+  /// solved again, until none is left (optimal) or after 12 rounds. A large value uses every
+  /// pair (the full metric closure) at once.
+  int nearest_terminals = 5;
 };
 
 /// Minimum-cost set of curves whose change makes every surface's boundary segment count even:

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <unordered_map>
 #include <numeric>
 #include <queue>
 #include <stdexcept>
@@ -150,6 +151,30 @@ public:
     }
   }
 
+  // Settles every node within radius of source; fills settled_terminals (not the source).
+  void run_within(int source, double radius) {
+    reset();
+    settled_terminals.clear();
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    set(source, 0., -1, -1);
+    heap.push({0., source});
+    while (!heap.empty()) {
+      auto [d, u] = heap.top();
+      heap.pop();
+      if (d > dist_[u]) continue;
+      if (d > radius) return;
+      if (u != source && is_terminal_[u]) settled_terminals.push_back(u);
+      for (auto [v, j] : g_.adj[u]) {
+        const double nd = d + w_[j];
+        if (nd < dist_[v] && nd <= radius) {
+          set(v, nd, u, j);
+          heap.push({nd, v});
+        }
+      }
+    }
+  }
+
   double dist(int v) const { return dist_[v]; }
 
   void flip_path(int target, std::vector<uint8_t> &x) const {
@@ -184,43 +209,16 @@ private:
   std::vector<int> touched_;
 };
 
-// Each terminal is first paired with its options.nearest_terminals nearest terminals only. The
-// matching on these candidates is proven optimal for the whole metric closure when the
-// matching's dual (node potentials y, LEMON's max-weight form, weights -D) stays feasible for
-// every pair left out: y_a + y_c >= -D(a, c), where D(a, c) is at least the search radius of
-// a or c, or both terminals' ways out of the model. Otherwise the candidates are doubled, up
-// to the whole closure for components of at most kExactTerminals terminals, up to
-// kMaxNearestTerminals for larger ones, which then keep the unproven matching (optimal =
-// false).
-constexpr int kExactTerminals = 1500;
-constexpr int kMaxNearestTerminals = 40;  // for larger components
-constexpr double kCertificateBudget = 5e7;  // pair checks before giving up a certificate
-
-// True when the potentials y satisfy y_a + y_c >= -D_low(a, c) for every pair (a, c) that is
-// not a candidate, D_low = min(max(radius_a, radius_c), out_a + out_c) being a lower bound of
-// their distance in the closure. A quick test per terminal against the smallest potential
-// and the cheapest way out clears most of them; the rest are checked pair by pair.
-bool dual_feasible_elsewhere(const std::vector<double> &y, const std::vector<double> &radius,
-                             const std::vector<double> &out,
-                             const std::map<std::pair<int, int>, double> &candidates) {
-  const int k = int(y.size());
-  const double ymin = *std::min_element(y.begin(), y.end());
-  const double outmin = *std::min_element(out.begin(), out.end());
-  auto tol = [](double v) { return 1e-9 * (1. + std::abs(v)); };
-  double checks = 0.;
-  for (int a = 0; a < k; ++a) {
-    const double low = std::min(radius[a], out[a] + outmin);
-    if (y[a] + ymin >= -low - tol(low)) continue;
-    for (int c = 0; c < k; ++c) {
-      if (c == a || candidates.count({std::min(a, c), std::max(a, c)})) continue;
-      const double d = std::min(std::max(radius[a], radius[c]), out[a] + out[c]);
-      if (y[a] + y[c] < -d - tol(d)) return false;
-    }
-    checks += k;
-    if (checks > kCertificateBudget) return false;
-  }
-  return true;
-}
+// Each terminal is first paired with its options.nearest_terminals nearest terminals only,
+// and the matching solved on these candidates. Its dual (node potentials y, LEMON's
+// max-weight form with weights -D; blossom values are >= 0 and only help) proves it optimal
+// for the whole metric closure when y_a + y_c >= -D(a, c) for every pair left out. With
+// p = -y, a pair violates this only if D(a, c) < p_a + p_c <= 2 max(p_a, p_c): a search
+// around each terminal a to radius 2 p_a finds every violated path, and the pairs whose
+// cheapest join is through the outside are checked against the sorted out_c - p_c. The
+// violated pairs join the candidates and the matching is solved again, until none is left
+// (proven optimal) or after kMaxPricingRounds (then optimal = false).
+constexpr int kMaxPricingRounds = 12;
 
 // Toggles x (over global curve ids) by a T-join of the component, minimum when it returns
 // true in exact. Returns false when no matching could be completed.
@@ -259,89 +257,117 @@ bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
     search.mark_terminal(local[terminals[a]]);
   }
   const bool outside = (k % 2 == 1);
+  auto key = [](int a, int c) {
+    return (uint64_t(uint32_t(std::min(a, c))) << 32) | uint32_t(std::max(a, c));
+  };
 
-  for (int nearest = std::min(k, std::max(1, nearest_terminals));; nearest *= 2) {
-    exact = nearest >= k - 1;
-    // candidate pairs from a search around each terminal
-    std::vector<double> out(k, kLocked), radius(k, kLocked);
-    std::vector<int> exit(k, -1);
+  std::vector<double> out(k, kLocked);
+  std::vector<int> exit(k, -1);
+  // candidate pairs (a < c) and their cost in the closure: a path, or both leaving the model
+  std::unordered_map<uint64_t, double> candidates;
+  std::vector<std::pair<int, int>> pairs;
+  auto add_pair = [&](int a, int c, double path) {
+    const double d = std::min(path, out[a] + out[c]);
+    if (!std::isfinite(d)) return false;
+    auto [it, fresh] = candidates.emplace(key(a, c), d);
+    if (fresh) pairs.push_back({std::min(a, c), std::max(a, c)});
+    else it->second = std::min(it->second, d);
+    return fresh;
+  };
+  auto nearest_pairs = [&](int nearest) {
     std::vector<std::vector<std::pair<int, double>>> near(k);
     for (int a = 0; a < k; ++a) {
       search.run(local[terminals[a]], nearest, g.has_boundary);
       out[a] = search.exit_cost;
       exit[a] = search.exit_node;
-      radius[a] = search.frontier;
       for (int v : search.settled_terminals) near[a].push_back({term_of[v], search.dist(v)});
     }
+    for (int a = 0; a < k; ++a)
+      for (auto [c, d] : near[a]) add_pair(a, c, d);
+  };
+  int nearest = std::min(std::max(1, k - 1), std::max(1, nearest_terminals));
+  nearest_pairs(nearest);
+
+  exact = false;
+  for (int round = 0;; ++round) {
     lemon::ListGraph mg;
     std::vector<lemon::ListGraph::Node> node(k);
     for (int a = 0; a < k; ++a) node[a] = mg.addNode();
     lemon::ListGraph::Node o = lemon::INVALID;
     if (outside) o = mg.addNode();
     lemon::ListGraph::EdgeMap<double> weight(mg);
-    // the cheapest of the two ways to join a and c: a path, or both leaving the model
-    std::vector<std::pair<std::pair<int, int>, double>> pairs;
-    for (int a = 0; a < k; ++a)
-      for (auto [c, d] : near[a]) {
-        const int lo = std::min(a, c), hi = std::max(a, c);
-        pairs.push_back({{lo, hi}, std::min(d, out[a] + out[c])});
-      }
-    std::sort(pairs.begin(), pairs.end());
-    std::map<std::pair<int, int>, double> chosen;
-    for (size_t i = 0; i < pairs.size(); ++i) {
-      if (i && pairs[i].first == pairs[i - 1].first) continue;  // same pair, smaller first
-      if (!std::isfinite(pairs[i].second)) continue;
-      chosen[pairs[i].first] = pairs[i].second;
-      weight[mg.addEdge(node[pairs[i].first.first], node[pairs[i].first.second])] =
-          -pairs[i].second;
-    }
+    for (auto [a, c] : pairs) weight[mg.addEdge(node[a], node[c])] = -candidates[key(a, c)];
     if (outside)
       for (int a = 0; a < k; ++a)
         if (std::isfinite(out[a])) weight[mg.addEdge(node[a], o)] = -out[a];
     lemon::MaxWeightedPerfectMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<double>> m(
         mg, weight);
     if (!m.run()) {
-      if (exact) return false;
-      continue;  // too few candidates: search wider
-    }
-    if (!exact) {
-      std::vector<double> y(k);
-      for (int a = 0; a < k; ++a) y[a] = m.nodeValue(node[a]);
-      exact = dual_feasible_elsewhere(y, radius, out, chosen);
-      if (!exact && (k <= kExactTerminals || nearest < kMaxNearestTerminals)) continue;
+      if (nearest >= k - 1) return false;
+      nearest = std::min(k - 1, 2 * nearest);  // too few candidates: search wider
+      nearest_pairs(nearest);
+      continue;
     }
 
-    std::vector<int> index(mg.maxNodeId() + 1, -1);
-    for (int a = 0; a < k; ++a) index[mg.id(node[a])] = a;
-    auto leave_model = [&](int a) {
-      search.run(local[terminals[a]], 0, false, exit[a]);
-      search.flip_path(exit[a], x);
-      x[g.boundary_curve[exit[a]]] ^= 1;
-    };
+    // pricing: the pairs left out whose dual constraint the potentials break
+    std::vector<double> p(k);
+    for (int a = 0; a < k; ++a) p[a] = -m.nodeValue(node[a]);
+    auto tol = [](double v) { return 1e-9 * (1. + std::abs(v)); };
+    int added = 0;
     for (int a = 0; a < k; ++a) {
-      const lemon::ListGraph::Node mate = m.mate(node[a]);
-      const int c = (outside && mate == o) ? -1 : index[mg.id(mate)];
-      if (c >= 0 && c < a) continue;  // each pair once, from its smaller end
-      if (c < 0) {
-        leave_model(a);
-        continue;
-      }
-      const double path = [&] {
-        for (auto [t, d] : near[a])
-          if (t == c) return d;
-        for (auto [t, d] : near[c])
-          if (t == a) return d;
-        return kLocked;
-      }();
-      if (out[a] + out[c] < path) {
-        leave_model(a);
-        leave_model(c);
-      } else {
-        search.run(local[terminals[a]], 0, false, local[terminals[c]]);
-        search.flip_path(local[terminals[c]], x);
+      if (!(p[a] > 0.)) continue;  // its pairs are found from the other end
+      search.run_within(local[terminals[a]], 2. * p[a] + tol(p[a]));
+      for (int v : search.settled_terminals) {
+        const int c = term_of[v];
+        const double d = search.dist(v);
+        if (d < p[a] + p[c] - tol(p[a] + p[c]) && !candidates.count(key(a, c)))
+          added += add_pair(a, c, d);
       }
     }
-    return true;
+    if (g.has_boundary) {
+      // out_a + out_c < p_a + p_c, i.e. out_c - p_c < p_a - out_a: a prefix of the sorted
+      std::vector<std::pair<double, int>> slack;
+      for (int c = 0; c < k; ++c)
+        if (std::isfinite(out[c])) slack.push_back({out[c] - p[c], c});
+      std::sort(slack.begin(), slack.end());
+      for (int a = 0; a < k; ++a) {
+        if (!std::isfinite(out[a])) continue;
+        const double limit = p[a] - out[a];
+        for (auto [s, c] : slack) {
+          if (s >= limit - tol(limit)) break;
+          if (c != a && !candidates.count(key(a, c))) added += add_pair(a, c, kLocked);
+        }
+      }
+    }
+    if (added == 0 || round + 1 >= kMaxPricingRounds) {
+      exact = added == 0;
+      std::vector<int> index(mg.maxNodeId() + 1, -1);
+      for (int a = 0; a < k; ++a) index[mg.id(node[a])] = a;
+      auto leave_model = [&](int a) {
+        search.run(local[terminals[a]], 0, false, exit[a]);
+        search.flip_path(exit[a], x);
+        x[g.boundary_curve[exit[a]]] ^= 1;
+      };
+      for (int a = 0; a < k; ++a) {
+        const lemon::ListGraph::Node mate = m.mate(node[a]);
+        const int c = (outside && mate == o) ? -1 : index[mg.id(mate)];
+        if (c >= 0 && c < a) continue;  // each pair once, from its smaller end
+        if (c < 0) {
+          leave_model(a);
+          continue;
+        }
+        // the cost was the smaller of the path and both ways out: take the one it was
+        search.run(local[terminals[a]], 0, false, local[terminals[c]]);
+        const double path = search.dist(local[terminals[c]]);
+        if (out[a] + out[c] < path) {
+          leave_model(a);
+          leave_model(c);
+        } else {
+          search.flip_path(local[terminals[c]], x);
+        }
+      }
+      return true;
+    }
   }
 }
 

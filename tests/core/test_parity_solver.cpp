@@ -244,3 +244,28 @@ TEST_CASE("solve_parity: the sparse matching is proven optimal against the full 
     }
   }
 }
+
+TEST_CASE("solve_parity: large components are proven optimal, whatever the first candidates",
+          "[parity_solver]") {
+  // about 1,800 odd surfaces in one component: above what the full closure can afford, so
+  // the proof rests on pricing the pairs left out. Two very different first candidate sets
+  // must reach the same proven cost.
+  std::mt19937 rng(47);
+  for (int trial = 0; trial < 2; ++trial) {
+    const ParityProblem p = torus_grid(60, rng);
+    ParityOptions few, many;
+    few.nearest_terminals = 1;
+    many.nearest_terminals = 16;
+    const ParitySolution a = solve_parity(p, few), b = solve_parity(p, many);
+    INFO("odd surfaces " << a.odd_before);
+    CHECK(a.odd_before > 1500);
+    CHECK(a.optimal);
+    CHECK(b.optimal);
+    CHECK(a.lower_bound == Approx(a.cost).epsilon(1e-12));
+    CHECK(a.cost == Approx(b.cost).epsilon(1e-12));
+    // a surface walled in by locked curves may stay odd: the same one both ways
+    CHECK(a.odd_surfaces.size() <= 2);
+    CHECK(a.odd_surfaces == b.odd_surfaces);
+    CHECK(odd_surfaces(p, a.flipped) == a.odd_surfaces);
+  }
+}
