@@ -205,6 +205,11 @@ def main():
     ap.add_argument("models", nargs="*")
     args = ap.parse_args()
     gmsh_exe = os.path.join(args.build, "gmsh-build", "gmsh")
+    # the executable's run path names the library of the build it was linked in: a copy of a
+    # build (to benchmark it while the build goes on) must load its own copy
+    os.environ["LD_LIBRARY_PATH"] = os.pathsep.join(
+        [os.path.abspath(os.path.join(args.build, "gmsh-build"))] +
+        [p for p in os.environ.get("LD_LIBRARY_PATH", "").split(os.pathsep) if p])
     sys.path.insert(0, os.path.join(args.build, "gmsh-build"))
     import gmsh
 

@@ -490,6 +490,9 @@ void quadflowMeshGFace(GFace *gf, bool print)
   // the written mesh can read back inverted (a quad with two corners of
   // Jacobian 1e-16 did)
   const double kDegenerateSICN = 1e-6;
+  // a mesh made all-quad by chords (quadflowFinish) is kept without trying the
+  // next method only from this min SICN up
+  const double kChordQuality = 0.5;
   const double minQuality =
     std::max(quadflowSettings().minQuality, kDegenerateSICN);
   // an odd boundary leaves one triangle at least
@@ -589,7 +592,9 @@ void quadflowMeshGFace(GFace *gf, bool print)
       reason = "reported an error";
     else if(q.quads + q.triangles == 0)
       reason = "produced no element";
+    const int chordsBefore = finished.chords;
     if(reason.empty()) q = finish(gf, q, minQuality, finished);
+    const bool chords = finished.chords > chordsBefore;
     if(reason.empty() && q.minSICN <= minQuality) {
       char text[128];
       snprintf(text, sizeof(text), "left an element of SICN %g (at most %g)",
@@ -602,6 +607,15 @@ void quadflowMeshGFace(GFace *gf, bool print)
       if(!best.held || better(q, best.quality)) best.take(gf, q, method.name);
       Msg::Debug("Quadflow: surface %d: %s left %d triangles, trying %s",
                  gf->tag(), method.name, q.triangles, chain[k + 1].name);
+      continue;
+    }
+    if(reason.empty() && chords && !last && q.minSICN < kChordQuality) {
+      // all-quad only thanks to chords, and not good: the next method might
+      // need none (what was tried before chords existed); the better is kept
+      if(!best.held || better(q, best.quality)) best.take(gf, q, method.name);
+      Msg::Debug("Quadflow: surface %d: %s needed chords (min SICN %g), "
+                 "trying %s too",
+                 gf->tag(), method.name, q.minSICN, chain[k + 1].name);
       continue;
     }
 
