@@ -22,8 +22,10 @@ struct TriangleRemovalReport {
                              ///< was nearly flat or reflex
   std::vector<int> nodes_removed;  ///< interior nodes of two quads only, removed (the two
                                    ///< quads merged); no element refers to them any more
-  std::string error;         ///< not empty when the input was not a consistently oriented
-                             ///< manifold mesh; the mesh is then left unchanged
+  int reoriented = 0;        ///< elements listed backwards against their neighbours, reversed
+                             ///< first (in each connected part the majority's orientation)
+  std::string error;         ///< not empty when the input was not a manifold mesh that can
+                             ///< be oriented; the mesh is then left unchanged
 };
 
 /// Pairs the triangles of a mesh and turns each pair into one quad. The triangles of a pair
@@ -48,13 +50,15 @@ struct TriangleRemovalReport {
 /// neighbour and split again by a new edge from that corner, without adding a triangle.
 /// After the walks, an unlocked node left in exactly two quads (which no position of the node
 /// can make both valid) is removed and its two quads merged: the only nodes removed.
-/// @param[in,out] mesh  a consistently oriented manifold mesh (points and elements are used)
+/// Elements listed backwards against their neighbours are first reversed.
+/// @param[in,out] mesh  a manifold mesh that can be oriented (points and elements are used)
 /// @return counts; mesh.elements holds the new elements
 TriangleRemovalReport remove_triangles(MixedMesh &mesh);
 
 /// remove_triangles without the walks: re-splits each element with a corner on three locked
 /// nodes whose sine is at most 0.3, then removes unlocked nodes of two quads.
-/// @param[in,out] mesh  a consistently oriented manifold mesh; unchanged if it is not
+/// @param[in,out] mesh  a manifold mesh that can be oriented (reoriented first); unchanged
+///                      if it is not
 /// @return the counts and the nodes removed (merged_pairs stays 0)
 TriangleRemovalReport repair_frozen_corners(MixedMesh &mesh);
 

@@ -84,6 +84,74 @@ namespace {
     return len > 0. ? Eigen::Vector3d(n / len) : n;
   }
 
+  // Reverses the node order of elements so that every interior edge is used once in each
+  // direction, in each connected component keeping the orientation most of its elements
+  // had (a mesher can leave a few elements listed backwards). Returns the number reversed;
+  // error tells why it could not (an edge of three elements or more, or a component that
+  // cannot be oriented), and then elements are unchanged.
+  int orient_consistently(std::vector<Element> &elements, std::string &error)
+  {
+    std::unordered_map<std::uint64_t, std::vector<std::pair<int, int>>> sides;  // edge ->
+    for(std::size_t i = 0; i < elements.size(); i++) {  // (element, +1 if a -> b, -1 if b -> a)
+      const Element &e = elements[i];
+      const int n = corner_count(e);
+      for(int k = 0; k < n; k++) {
+        const int a = e[k], b = e[(k + 1) % n];
+        sides[key(std::min(a, b), std::max(a, b))].push_back({(int)i, a < b ? 1 : -1});
+      }
+    }
+    for(const auto &[edge, list] : sides)
+      if(list.size() > 2) {
+        error = "edge " + std::to_string(edge >> 32) + "-" +
+                std::to_string((std::uint32_t)edge) + " has " + std::to_string(list.size()) +
+                " elements (non-manifold)";
+        return 0;
+      }
+    std::vector<int> flip(elements.size(), -1);  // -1: not reached yet
+    std::vector<int> reversed;
+    for(std::size_t seed = 0; seed < elements.size(); seed++) {
+      if(flip[seed] >= 0) continue;
+      std::vector<int> component{(int)seed};
+      flip[seed] = 0;
+      for(std::size_t q = 0; q < component.size(); q++) {
+        const int at = component[q];
+        const Element &e = elements[at];
+        const int n = corner_count(e);
+        for(int k = 0; k < n; k++) {
+          const int a = e[k], b = e[(k + 1) % n];
+          for(auto [other, dir] : sides[key(std::min(a, b), std::max(a, b))]) {
+            if(other == at) continue;
+            const int mine = (a < b ? 1 : -1) * (flip[at] ? -1 : 1);
+            // the neighbour must run the edge the other way once its flip is applied
+            const int want = (dir == -mine) ? 0 : 1;
+            if(flip[other] < 0) {
+              flip[other] = want;
+              component.push_back(other);
+            }
+            else if(flip[other] != want) {
+              error = "the elements around edge " + std::to_string(a) + "-" +
+                      std::to_string(b) + " cannot be oriented consistently";
+              return 0;
+            }
+          }
+        }
+      }
+      int flipped = 0;
+      for(int id : component) flipped += flip[id];
+      const bool invert = 2 * flipped > (int)component.size();
+      for(int id : component)
+        if(flip[id] != (int)invert) reversed.push_back(id);
+    }
+    for(int id : reversed) {
+      Element &e = elements[id];
+      if(corner_count(e) == 3)
+        std::swap(e[1], e[2]);
+      else
+        std::swap(e[1], e[3]);
+    }
+    return (int)reversed.size();
+  }
+
   class Remover {
   public:
     explicit Remover(MixedMesh &mesh) : mesh_(mesh), elements_(mesh.elements)
@@ -668,24 +736,41 @@ namespace {
 
 }  // namespace
 
+// Orients the mesh consistently when it is not (a manifold listed partly backwards);
+// returns the elements reversed, or -1 with error set.
+static int orient(MixedMesh &mesh, std::string &error)
+{
+  std::vector<Element> elements = mesh.elements;
+  const int reversed = orient_consistently(elements, error);
+  if(!error.empty()) return -1;
+  mesh.elements = elements;
+  return reversed;
+}
+
 TriangleRemovalReport remove_triangles(MixedMesh &mesh)
 {
-  Remover remover(mesh);
   TriangleRemovalReport report;
-  report.error = remover.check();
+  std::string error;
+  const int reversed = orient(mesh, error);
+  Remover remover(mesh);
+  report.error = error.empty() ? remover.check() : error;
   if(!report.error.empty()) {
     report.triangles_before = report.triangles_left = triangle_count(mesh);
     return report;
   }
-  return remover.run();
+  report = remover.run();
+  report.reoriented = reversed;
+  return report;
 }
 
 TriangleRemovalReport repair_frozen_corners(MixedMesh &mesh)
 {
   TriangleRemovalReport report;
   report.triangles_before = report.triangles_left = triangle_count(mesh);
+  std::string error;
+  report.reoriented = std::max(0, orient(mesh, error));
   Remover remover(mesh);
-  report.error = remover.check();
+  report.error = error.empty() ? remover.check() : error;
   if(!report.error.empty()) return report;
   report.corners_repaired = remover.repair_only(report.nodes_removed);
   return report;

@@ -207,6 +207,9 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
     const SVector3 n = gf->normal(SPoint2(uv.x(), uv.y()));
     mesh.normals[i] = Eigen::Vector3d(n.x(), n.y(), n.z());
   }
+  if(removal.reoriented > 0)
+    Msg::Debug("Quadflow: surface %d: %d elements listed backwards reversed",
+               gf->tag(), removal.reoriented);
   int locked = 0;
   for(char l : mesh.locked) locked += l;
   Msg::Debug(
@@ -282,7 +285,8 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
     nodes.push_back(v);
   }
   if(removal.merged_pairs > 0 || removal.chords > 0 ||
-     removal.corners_repaired > 0 || !removal.nodes_removed.empty()) {
+     removal.corners_repaired > 0 || removal.reoriented > 0 ||
+     !removal.nodes_removed.empty()) {
     undo.elementsChanged = true;
     for(MTriangle *t : gf->triangles)
       undo.elements.push_back(

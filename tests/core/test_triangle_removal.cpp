@@ -113,18 +113,40 @@ TEST_CASE("remove_triangles: an odd boundary keeps one triangle; components are 
   CHECK(fixtures::consistently_oriented(m));
 }
 
-TEST_CASE("remove_triangles: an inconsistently oriented mesh is refused untouched",
+TEST_CASE("remove_triangles: elements listed backwards are reversed; a non-manifold mesh "
+          "is refused untouched",
           "[triangle_removal]")
 {
   MixedMesh m = fixtures::quad_grid(3, 2);
   fixtures::split_quad(m, 0);
   fixtures::split_quad(m, 5);
+  const double area = fixtures::signed_area(m);
   std::swap(m.elements[2][1], m.elements[2][3]);  // one quad reversed
-  const auto before = m.elements;
-  const auto r = quadflow::remove_triangles(m);
+  std::swap(m.elements[6][1], m.elements[6][2]);  // and one triangle
+  CHECK_FALSE(fixtures::consistently_oriented(m));
+  auto r = quadflow::remove_triangles(m);
+  CHECK(r.error.empty());
+  CHECK(r.reoriented == 2);
+  CHECK(r.triangles_left == 0);
+  CHECK(fixtures::consistently_oriented(m));
+  CHECK(fixtures::signed_area(m) == Approx(area));  // the majority's side
+
+  // a third element on the interior edge 1-4 of a grid: a fin
+  MixedMesh n = fixtures::quad_grid(2, 1);
+  fixtures::split_quad(n, 0);
+  n.points.emplace_back(1, 1, 1);
+  n.points.emplace_back(1, 0, 1);
+  n.locked.insert(n.locked.end(), {1, 1});
+  n.params.insert(n.params.end(), {{1, 1}, {1, 0}});
+  n.elements.push_back({1, 4, (int)n.points.size() - 2, (int)n.points.size() - 1});
+  const auto before = n.elements;
+  r = quadflow::remove_triangles(n);
   CHECK_FALSE(r.error.empty());
-  CHECK(r.triangles_left == 4);
-  CHECK(m.elements == before);
+  CHECK(r.error.find("non-manifold") != std::string::npos);
+  CHECK(n.elements == before);
+  r = quadflow::repair_frozen_corners(n);
+  CHECK_FALSE(r.error.empty());
+  CHECK(n.elements == before);
 }
 
 namespace {
