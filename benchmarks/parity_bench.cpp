@@ -1,6 +1,7 @@
 // Solve time of the parity solver on generated incidence matrices, from 10^2 to 10^5 surfaces:
 // grid-like models (an n x n quad grid of surfaces on a closed torus, every curve between two
-// surfaces) and random planar ones (the same grid with random curves merged away, so that
+// surfaces; with diagonals, three curves per surface: 3 x 10^5 curves at 10^5 surfaces, as
+// issue #3 asks) and random planar ones (the same grid with random curves merged away, so that
 // surfaces have 3 to 8 neighbours), with random segment counts and costs.
 //
 //   build/benchmarks/parity_bench [max_surfaces]      (default 100000)
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <numeric>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "quadflow/parity_solver.h"
@@ -23,7 +25,7 @@ namespace {
 // n x n surfaces on a torus: curve (i, j, h) between (i, j) and (i, j+1), (i, j, v) between
 // (i, j) and (i+1, j). merge_fraction of the curves are dropped, merging their two surfaces
 // (union-find), which keeps the dual planar-like with larger, irregular faces.
-ParityProblem grid(int n, double merge_fraction, std::mt19937 &rng) {
+ParityProblem grid(int n, double merge_fraction, bool diagonals, std::mt19937 &rng) {
   const int S = n * n;
   std::vector<int> parent(S);
   std::iota(parent.begin(), parent.end(), 0);
@@ -37,6 +39,7 @@ ParityProblem grid(int n, double merge_fraction, std::mt19937 &rng) {
     for (int j = 0; j < n; ++j) {
       curves.push_back({i * n + j, i * n + (j + 1) % n});
       curves.push_back({i * n + j, ((i + 1) % n) * n + j});
+      if (diagonals) curves.push_back({i * n + j, ((i + 1) % n) * n + (j + 1) % n});
     }
   std::uniform_real_distribution<double> u(0., 1.);
   std::vector<char> kept(curves.size(), 1);
@@ -77,10 +80,11 @@ int main(int argc, char **argv) {
   std::mt19937 rng(12345);
   std::printf("| kind | surfaces | curves | odd | flips | cost | optimal | solve_parity (s) "
               "| elimination (s) | elimination cost |\n|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const char *kind : {"grid", "random planar"}) {
+  for (const std::string kind : {"grid", "grid with diagonals", "random planar"}) {
     for (int n : {10, 32, 100, 316}) {
       if (n * n > max_surfaces) continue;
-      const ParityProblem p = grid(n, kind[0] == 'g' ? 0. : 0.35, rng);
+      const ParityProblem p =
+          grid(n, kind == "random planar" ? 0.35 : 0., kind == "grid with diagonals", rng);
       auto t0 = std::chrono::steady_clock::now();
       const ParitySolution s = solve_parity(p);
       const double t = seconds_since(t0);
@@ -91,7 +95,7 @@ int main(int argc, char **argv) {
         std::snprintf(elim, sizeof elim, "%.4f", seconds_since(t0));
         std::snprintf(elim_cost, sizeof elim_cost, "%.3f", e.cost);
       }
-      std::printf("| %s | %zu | %zu | %d | %zu | %.3f | %s | %.4f | %s | %s |\n", kind,
+      std::printf("| %s | %zu | %zu | %d | %zu | %.3f | %s | %.4f | %s | %s |\n", kind.c_str(),
                   p.surface_curves.size(), p.segments.size(), s.odd_before, s.flipped.size(),
                   s.cost, s.optimal ? "yes" : "no", t, elim, elim_cost);
       std::fflush(stdout);

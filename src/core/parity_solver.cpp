@@ -13,7 +13,7 @@
 #include <string>
 #include <utility>
 
-#include <lemon/list_graph.h>
+#include <lemon/smart_graph.h>
 #include <lemon/matching.h>
 
 #include "quadflow/gf2_system.h"
@@ -288,19 +288,22 @@ bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
   int nearest = std::min(std::max(1, k - 1), std::max(1, nearest_terminals));
   nearest_pairs(nearest);
 
+  // each terminal's search radius so far in the pricing, and the terminals found within it
+  std::vector<double> searched(k, -1.);
+  std::vector<std::vector<std::pair<int, double>>> within(k);
   exact = false;
   for (int round = 0;; ++round) {
-    lemon::ListGraph mg;
-    std::vector<lemon::ListGraph::Node> node(k);
+    lemon::SmartGraph mg;
+    std::vector<lemon::SmartGraph::Node> node(k);
     for (int a = 0; a < k; ++a) node[a] = mg.addNode();
-    lemon::ListGraph::Node o = lemon::INVALID;
+    lemon::SmartGraph::Node o = lemon::INVALID;
     if (outside) o = mg.addNode();
-    lemon::ListGraph::EdgeMap<double> weight(mg);
+    lemon::SmartGraph::EdgeMap<double> weight(mg);
     for (auto [a, c] : pairs) weight[mg.addEdge(node[a], node[c])] = -candidates[key(a, c)];
     if (outside)
       for (int a = 0; a < k; ++a)
         if (std::isfinite(out[a])) weight[mg.addEdge(node[a], o)] = -out[a];
-    lemon::MaxWeightedPerfectMatching<lemon::ListGraph, lemon::ListGraph::EdgeMap<double>> m(
+    lemon::MaxWeightedPerfectMatching<lemon::SmartGraph, lemon::SmartGraph::EdgeMap<double>> m(
         mg, weight);
     if (!m.run()) {
       if (nearest >= k - 1) return false;
@@ -316,13 +319,16 @@ bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
     int added = 0;
     for (int a = 0; a < k; ++a) {
       if (!(p[a] > 0.)) continue;  // its pairs are found from the other end
-      search.run_within(local[terminals[a]], 2. * p[a] + tol(p[a]));
-      for (int v : search.settled_terminals) {
-        const int c = term_of[v];
-        const double d = search.dist(v);
+      const double radius = 2. * p[a] + tol(p[a]);
+      if (radius > searched[a]) {  // a search a little wider, kept for the next rounds
+        searched[a] = 1.25 * radius;
+        search.run_within(local[terminals[a]], searched[a]);
+        within[a].clear();
+        for (int v : search.settled_terminals) within[a].push_back({term_of[v], search.dist(v)});
+      }
+      for (auto [c, d] : within[a])
         if (d < p[a] + p[c] - tol(p[a] + p[c]) && !candidates.count(key(a, c)))
           added += add_pair(a, c, d);
-      }
     }
     if (g.has_boundary) {
       // out_a + out_c < p_a + p_c, i.e. out_c - p_c < p_a - out_a: a prefix of the sorted
@@ -349,7 +355,7 @@ bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
         x[g.boundary_curve[exit[a]]] ^= 1;
       };
       for (int a = 0; a < k; ++a) {
-        const lemon::ListGraph::Node mate = m.mate(node[a]);
+        const lemon::SmartGraph::Node mate = m.mate(node[a]);
         const int c = (outside && mate == o) ? -1 : index[mg.id(mate)];
         if (c >= 0 && c < a) continue;  // each pair once, from its smaller end
         if (c < 0) {
