@@ -16,7 +16,8 @@ struct TriangleRemovalReport {
   int moves = 0;             ///< quads a triangle was moved across (each a local re-split)
   int chords = 0;            ///< pairs the walks could not merge, joined by a chord of new
                              ///< nodes instead (or split into five quads)
-  int nodes_added = 0;       ///< new free nodes of the chords, appended to mesh.points
+  int nodes_added = 0;       ///< new free nodes (chords, five-quad splits), appended to
+                             ///< mesh.points
   int triangles_left = 0;    ///< triangles no other triangle could be paired with
   int corners_repaired = 0;  ///< elements re-split because a corner on three locked nodes
                              ///< was nearly flat or reflex
@@ -49,14 +50,17 @@ struct TriangleRemovalReport {
 /// angle above about 163 degrees, or reflex: no smoother can move it) is merged with a
 /// neighbour and split again by a new edge from that corner, without adding a triangle.
 /// After the walks, an unlocked node left in exactly two quads (which no position of the node
-/// can make both valid) is removed and its two quads merged: the only nodes removed.
+/// can make both valid) is removed and its two quads merged: the only nodes removed. When the
+/// merged quad would have a corner on three locked nodes of sine at most 0.1, it is split
+/// into five quads instead, as two touching triangles are.
 /// Elements listed backwards against their neighbours are first reversed.
 /// @param[in,out] mesh  a manifold mesh that can be oriented (points and elements are used)
 /// @return counts; mesh.elements holds the new elements
 TriangleRemovalReport remove_triangles(MixedMesh &mesh);
 
 /// remove_triangles without the walks: re-splits each element with a corner on three locked
-/// nodes whose sine is at most 0.3, then removes unlocked nodes of two quads.
+/// nodes whose sine is at most 0.3, then removes unlocked nodes of two quads (or splits their
+/// quads into five, as remove_triangles does; new nodes are appended).
 /// @param[in,out] mesh  a manifold mesh that can be oriented (reoriented first); unchanged
 ///                      if it is not
 /// @return the counts and the nodes removed (merged_pairs stays 0)

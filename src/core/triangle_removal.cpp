@@ -206,10 +206,21 @@ namespace {
 
     // Interior nodes in exactly two quads, which share the node's two edges: no position
     // makes both quads valid (their angles at the node add up to a full turn). The node goes
-    // and the two quads become one.
+    // and the two quads become one; when that quad would have a corner on three locked nodes
+    // at most kFrozenCorner (two boundary edges in a row), it becomes five quads instead
+    // (five_quads), with new free nodes.
     std::vector<int> collapse_valence_two()
     {
       std::vector<int> gone;
+      while(collapse_valence_two_pass(gone)) {
+      }
+      return gone;
+    }
+
+    // One pass of collapse_valence_two; returns true when it stopped early after splitting
+    // into five quads (the node lists it keeps are stale then), to be run again.
+    bool collapse_valence_two_pass(std::vector<int> &gone)
+    {
       std::vector<std::vector<int>> around(mesh_.points.size());
       for(std::size_t id = 0; id < elements_.size(); id++)
         if(!removed(id))
@@ -234,6 +245,11 @@ namespace {
         const int y = e2[(j + 2) % 4];
         if(x == y || edges_.has_edge(x, y)) continue;
         const Element merged = {a, x, b, y};
+        gone.push_back((int)v);
+        if(frozen_bad(merged, normal_of({a, x, b, y}))) {
+          five_quads({a, x, b, y}, q1, q2);
+          return true;
+        }
         edges_.remove(elements_[q1]);
         edges_.remove(elements_[q2]);
         elements_[q1] = merged;
@@ -245,15 +261,16 @@ namespace {
           list.erase(std::remove(list.begin(), list.end(), q2), list.end());
           if(std::find(list.begin(), list.end(), q1) == list.end()) list.push_back(q1);
         }
-        gone.push_back((int)v);
       }
-      return gone;
+      return false;
     }
 
-    int repair_only(std::vector<int> &gone)
+    int repair_only(std::vector<int> &gone, int &added)
     {
+      const std::size_t points = mesh_.points.size();
       const int n = repair_frozen_corners();
       gone = collapse_valence_two();
+      added = (int)(mesh_.points.size() - points);
       compact();
       return n;
     }
@@ -287,8 +304,10 @@ namespace {
             avoid.turns.insert({path[stop - 1], path[stop], path[stop + 1]});
         }
       }
-      report.chords = insert_chords(report.nodes_added);
+      const std::size_t points = mesh_.points.size();
+      report.chords = insert_chords();
       report.nodes_removed = collapse_valence_two();
+      report.nodes_added = (int)(mesh_.points.size() - points);
       compact();
       report.triangles_left = triangle_count(mesh_);
       return report;
@@ -306,11 +325,10 @@ namespace {
     // The triangles no walk could pair: each is joined to the nearest other triangle by a
     // chord of new nodes, laid along a path of quads (lay_chord), or when the two touch
     // and no such path exists, their quadrilateral is split into five quads. Returns the
-    // number of pairs; nodes_added counts the new nodes.
-    int insert_chords(int &nodes_added)
+    // number of pairs.
+    int insert_chords()
     {
       int chords = 0;
-      const std::size_t before = mesh_.points.size();
       for(std::size_t t = 0; t < elements_.size(); t++) {
         if(removed(t) || corner_count(elements_[t]) != 3) continue;
         const std::vector<Crossing> path = chord_path((int)t);
@@ -329,7 +347,6 @@ namespace {
           }
         }
       }
-      nodes_added = (int)(mesh_.points.size() - before);
       return chords;
     }
 
@@ -367,9 +384,12 @@ namespace {
       return {};
     }
 
-    // A new free node at the weighted mean of nodes; its parameters are those of the free
-    // nodes among them (a locked node on a seam may carry the other period's), else of all.
-    int add_node(const std::vector<int> &from, const std::vector<double> &weight)
+    // A new free node at the weighted mean of nodes. Its parameters, a guess the caller
+    // projects from, are those of the free nodes among them, else of the free nodes of
+    // context (the elements around), else of all: a locked node on a seam may carry the
+    // other period's parameters.
+    int add_node(const std::vector<int> &from, const std::vector<double> &weight,
+                 const std::vector<int> &context = {})
     {
       const int id = (int)mesh_.points.size();
       Eigen::Vector3d p = Eigen::Vector3d::Zero();
@@ -378,12 +398,23 @@ namespace {
       if(mesh_.params.size() == mesh_.points.size()) {
         Eigen::Vector2d uv = Eigen::Vector2d::Zero();
         double sum = 0.;
-        for(int pass = 0; pass < 2 && sum == 0.; pass++)
-          for(std::size_t k = 0; k < from.size(); k++)
-            if(pass == 1 || !locks || !mesh_.locked[from[k]]) {
-              uv += weight[k] * mesh_.params[from[k]];
-              sum += weight[k];
+        auto free = [&](int v) { return !locks || !mesh_.locked[v]; };
+        for(std::size_t k = 0; k < from.size(); k++)
+          if(free(from[k])) {
+            uv += weight[k] * mesh_.params[from[k]];
+            sum += weight[k];
+          }
+        if(sum == 0.)
+          for(int v : context)
+            if(free(v)) {
+              uv += mesh_.params[v];
+              sum += 1.;
             }
+        if(sum == 0.)
+          for(std::size_t k = 0; k < from.size(); k++) {
+            uv += weight[k] * mesh_.params[from[k]];
+            sum += weight[k];
+          }
         mesh_.params.push_back(uv / sum);
       }
       auto mean_normal = [&](const std::vector<Eigen::Vector3d> &normals) {
@@ -408,7 +439,14 @@ namespace {
     void lay_chord(int t, const std::vector<Crossing> &path)
     {
       std::vector<int> mid;
-      for(const Crossing &c : path) mid.push_back(add_node({c.u, c.v}, {0.5, 0.5}));
+      for(std::size_t s = 0; s < path.size(); s++) {
+        // the nodes of the two elements the edge lies between
+        std::vector<int> around;
+        for(int id : {s == 0 ? t : path[s - 1].element, path[s].element})
+          for(int k = 0; k < corner_count(elements_[id]); k++)
+            around.push_back(elements_[id][k]);
+        mid.push_back(add_node({path[s].u, path[s].v}, {0.5, 0.5}, around));
+      }
       std::vector<std::pair<int, std::vector<Element>>> replaced;
       // the triangle t: the new node after u on its edge u -> v
       auto insert_after = [](const Element &e, int a, int m) {
@@ -450,14 +488,22 @@ namespace {
     }
 
     // Two triangles t and o sharing t's edge u -> v whose quadrilateral no walk could use
-    // (a corner too flat, or reflex): the quadrilateral becomes a smaller quad inside it
-    // and four quads around, with four new nodes halfway to its centre. Each of its corners
-    // is shared by two quads, which the smoother can then make valid.
+    // (a corner too flat, or reflex) become five quads (five_quads).
     bool split_in_five(int t, int o, int u, int v)
     {
       const std::vector<int> q = merge(elements_[t], elements_[o], u, v);
       if(q.size() != 4 || std::unordered_set<int>(q.begin(), q.end()).size() != 4)
         return false;
+      five_quads(q, t, o);
+      return true;
+    }
+
+    // The quadrilateral q (oriented like the mesh) that elements id1 and id2 cover becomes a
+    // smaller quad inside it and four quads around, with four new free nodes halfway to its
+    // centre. Each corner of q is then shared by two quads, which the smoother can make
+    // valid whatever the corner's angle.
+    void five_quads(const std::vector<int> &q, int id1, int id2)
+    {
       int inner[4];
       for(int k = 0; k < 4; k++) {
         std::vector<double> w(4, 0.125);
@@ -467,8 +513,7 @@ namespace {
       std::vector<Element> parts{{inner[0], inner[1], inner[2], inner[3]}};
       for(int k = 0; k < 4; k++)
         parts.push_back({q[k], q[(k + 1) % 4], inner[(k + 1) % 4], inner[k]});
-      replace({{t, {parts[0], parts[1]}}, {o, {parts[2], parts[3], parts[4]}}});
-      return true;
+      replace({{id1, {parts[0], parts[1]}}, {id2, {parts[2], parts[3], parts[4]}}});
     }
 
     // Each listed element is replaced by the first of its new elements; the others are
@@ -772,7 +817,7 @@ TriangleRemovalReport repair_frozen_corners(MixedMesh &mesh)
   Remover remover(mesh);
   report.error = error.empty() ? remover.check() : error;
   if(!report.error.empty()) return report;
-  report.corners_repaired = remover.repair_only(report.nodes_removed);
+  report.corners_repaired = remover.repair_only(report.nodes_removed, report.nodes_added);
   return report;
 }
 

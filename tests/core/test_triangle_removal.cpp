@@ -259,3 +259,30 @@ TEST_CASE("remove_triangles: two touching triangles whose quad is reflex become 
   check_chords(m, 1, 4);
   CHECK(m.elements.size() == 5);
 }
+
+TEST_CASE("remove_triangles: a node of two quads whose merged quad would be flat becomes five "
+          "quads",
+          "[triangle_removal]")
+{
+  // v (free) in two quads only; merging them would leave a straight corner at x on three
+  // boundary nodes a, x, b
+  MixedMesh m;
+  m.points = {{1, 0.4, 0}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 0}};  // v, a, x, b, y
+  m.params = {{1, 0.4}, {0, 0}, {1, 0}, {2, 0}, {1, 1}};
+  m.normals.assign(5, Eigen::Vector3d(0, 0, 1));
+  m.locked = {0, 1, 1, 1, 1};
+  m.elements = {{0, 1, 2, 3}, {0, 3, 4, 1}};
+  const auto boundary = fixtures::boundary_edges(m);
+  const double area = fixtures::signed_area(m);
+  const auto r = quadflow::remove_triangles(m);
+  CHECK(r.error.empty());
+  CHECK(r.nodes_removed == std::vector<int>{0});
+  CHECK(r.nodes_added == 4);
+  CHECK(m.elements.size() == 5);
+  CHECK(fixtures::consistently_oriented(m));
+  CHECK(fixtures::boundary_edges(m) == boundary);
+  CHECK(fixtures::signed_area(m) == Approx(area));
+  for(const auto &e : m.elements)
+    for(int k = 0; k < 4; k++) CHECK(e[k] != 0);  // v is in no element any more
+  CHECK(smoothed_min_quality(m) > 0.1);
+}
