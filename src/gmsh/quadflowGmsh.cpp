@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,10 @@ namespace {
     int patternElements = 0,
         patternBelowTarget = 0; // ... and those below the option
     std::map<std::string, int> patternMisses;
+    // surfaces left out of the guiding field's background mesh, by tag
+    std::set<int> leftOutOfGuidingField;
+    // the guiding field is built for a model whose Mesh.Algorithm is quadflow's
+    bool globalQuadflow = false;
   };
 
   // parity repairs during one Mesh2D, at most (each may send surfaces to be
@@ -360,6 +365,8 @@ QuadflowGuidingFieldScope::QuadflowGuidingFieldScope(bool active)
     _recombineAll(CTX::instance()->mesh.recombineAll), _start(TimeOfDay())
 {
   if(!_active) return;
+  currentRun().leftOutOfGuidingField.clear();
+  currentRun().globalQuadflow = _algo2d == ALGO_2D_QUADFLOW;
   // Every surface will most likely take a pattern: no guiding field (half of
   // the time on such models). BuildBackgroundMeshAndGuidingField returns at
   // once for algorithm 13; a surface whose pattern fails then falls back to
@@ -401,6 +408,21 @@ QuadflowGuidingFieldScope::~QuadflowGuidingFieldScope()
   Run &run = currentRun();
   run.buildingGuidingField = false;
   run.guidingFieldSeconds = TimeOfDay() - _start;
+}
+
+bool quadflowTakesSurface(GFace *gf)
+{
+  if(gf->getMeshingAlgo() == ALGO_2D_QUADFLOW) return true;
+  const Run &run = currentRun();
+  return run.buildingGuidingField && run.globalQuadflow &&
+         !gf->meshAttributes.algorithm;
+}
+
+bool quadflowLeftOutOfGuidingField(GFace *gf)
+{
+  Run &run = currentRun();
+  std::lock_guard<std::mutex> guard(run.lock);
+  return run.leftOutOfGuidingField.count(gf->tag()) > 0;
 }
 
 void quadflowBeforeMesh2D(GModel *m)
@@ -452,13 +474,23 @@ void quadflowMeshGFace(GFace *gf, bool print)
 {
   Run &run = currentRun();
   if(run.buildingGuidingField) {
-    // inside the background triangulation that the guiding field is computed on
+    // inside the background triangulation that the guiding field is computed
+    // on. A surface that will most likely take a pattern needs no cross field:
+    // it is left out (the cross field of such surfaces was about half of the
+    // guiding field's time on the MAMBO models)
+    if(quadflowSettings().patterns && quadflowLikelyPattern(gf)) {
+      std::lock_guard<std::mutex> guard(run.lock);
+      run.leftOutOfGuidingField.insert(gf->tag());
+      gf->meshStatistics.status = GFace::DONE;
+      return;
+    }
     meshWith(gf, frontalTriangles, print);
     return;
   }
 
   std::vector<Method> chain;
-  if(backgroundMeshAndGuidingFieldExists(gf->model()))
+  if(backgroundMeshAndGuidingFieldExists(gf->model()) &&
+     !quadflowLeftOutOfGuidingField(gf))
     chain.push_back(popBlossom);
   else
     Msg::Debug("Quadflow: surface %d: no guiding field, skipping Packing of "

@@ -17,6 +17,11 @@ class GFace;
 // built.
 bool quadflowIsActive(GModel *m);
 
+// Whether meshGFace hands gf to quadflowMeshGFace: its algorithm is quadflow's,
+// or the guiding field's background mesh is being made (Mesh.Algorithm is then
+// Frontal-Delaunay for a while) and gf will be quadflow's by the global option.
+bool quadflowTakesSurface(GFace *gf);
+
 // Held by GenerateMesh around BuildBackgroundMeshAndGuidingField when quadflow
 // is active: the guiding field (cross field and size map) that Packing of
 // Parallelograms needs is built as for PoP itself, at quadflow's sizes (no
@@ -35,6 +40,12 @@ private:
   int _algo2d, _recombineAll;
   double _start;
 };
+
+// True for a surface quadflow left out of the background triangulation of the
+// guiding field (it will most likely take a pattern): BuildBackgroundMeshAnd-
+// GuidingField computes no cross field there, and Packing of Parallelograms is
+// not tried on it.
+bool quadflowLeftOutOfGuidingField(GFace *gf);
 
 // Global pass at the top of Mesh2D, on the 1D mesh, before any quadflow surface
 // is meshed.

@@ -958,6 +958,8 @@ namespace {
 
 } // namespace
 
+bool quadflowLikelyPattern(GFace *gf) { return likelyPattern(gf); }
+
 bool quadflowPatternsForEverySurface(GModel *m, int &surfaces)
 {
   surfaces = 0;

@@ -43,6 +43,11 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf);
 // how many quadflow surfaces.
 bool quadflowPatternsForEverySurface(GModel *m, int &surfaces);
 
+// Whether gf will most likely be meshed by a pattern, a structured grid or
+// sectors, judged from the CAD alone (the per-surface test of
+// quadflowPatternsForEverySurface).
+bool quadflowLikelyPattern(GFace *gf);
+
 // Error messages of the built-in catalogue (empty when every pattern file is
 // valid), and the number of patterns it holds, mirror images included.
 const std::vector<std::string> &quadflowPatternErrors();
