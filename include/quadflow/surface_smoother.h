@@ -30,6 +30,8 @@ struct SurfaceSmoothingOptions {
   int max_sweeps = 4;             ///< passes over the whole mesh, at most
   double stable = 1e-2;           ///< a sweep that moves no node by more than this fraction
                                   ///< of the mean edge length ends the smoothing
+  double time_budget = 0.;        ///< seconds (0: none): once spent, no further patch is
+                                  ///< started and the nodes keep the last accepted positions
   WinslowOptions winslow;         ///< settings of each patch's planar smoothing
 };
 
@@ -43,6 +45,7 @@ struct SurfaceSmoothingReport {
   int patches = 0;           ///< patches smoothed
   int patches_rejected = 0;  ///< patch results undone because they made the patch worse
   int nodes_moved = 0;       ///< distinct nodes that moved
+  bool out_of_time = false;  ///< the time budget ran out before the nodes stopped moving
 };
 
 /// The pragmatic scheme of section 5.2 of the seed method: from a node not yet visited, grow

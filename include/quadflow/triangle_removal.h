@@ -9,6 +9,12 @@
 
 namespace quadflow {
 
+/// Settings of remove_triangles.
+struct TriangleRemovalOptions {
+  double time_budget = 0.;  ///< seconds (0: none): once spent, no further walk or chord is
+                            ///< started; the triangles not yet paired stay
+};
+
 /// What remove_triangles did.
 struct TriangleRemovalReport {
   int triangles_before = 0;  ///< triangles in the input
@@ -25,6 +31,7 @@ struct TriangleRemovalReport {
                                    ///< quads merged); no element refers to them any more
   int reoriented = 0;        ///< elements listed backwards against their neighbours, reversed
                              ///< first (in each connected part the majority's orientation)
+  bool out_of_time = false;  ///< the time budget ran out with triangles left to pair
   std::string error;         ///< not empty when the input was not a manifold mesh that can
                              ///< be oriented; the mesh is then left unchanged
 };
@@ -55,8 +62,10 @@ struct TriangleRemovalReport {
 /// into five quads instead, as two touching triangles are.
 /// Elements listed backwards against their neighbours are first reversed.
 /// @param[in,out] mesh  a manifold mesh that can be oriented (points and elements are used)
+/// @param[in] options   settings
 /// @return counts; mesh.elements holds the new elements
-TriangleRemovalReport remove_triangles(MixedMesh &mesh);
+TriangleRemovalReport remove_triangles(MixedMesh &mesh,
+                                       const TriangleRemovalOptions &options = {});
 
 /// remove_triangles without the walks: re-splits each element with a corner on three locked
 /// nodes whose sine is at most 0.3, then removes unlocked nodes of two quads (or splits their

@@ -3,6 +3,7 @@
 #include "quadflow/surface_smoother.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <deque>
 #include <numeric>
@@ -51,7 +52,7 @@ namespace {
       quality_of_all(report.min_quality_before, report.mean_quality_before);
       const double floor = report.min_quality_before;
       std::vector<char> moved(mesh_.points.size(), 0);
-      for(int sweep = 0; sweep < options_.max_sweeps; sweep++) {
+      for(int sweep = 0; sweep < options_.max_sweeps && !report.out_of_time; sweep++) {
         report.sweeps++;
         const double displacement = run_sweep(sweep, floor, moved, report);
         if(displacement <= options_.stable * mean_edge_) break;
@@ -62,6 +63,11 @@ namespace {
     }
 
   private:
+    double seconds() const
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+
     Eigen::Vector3d newell(const std::array<int, 4> &e) const
     {
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -110,6 +116,10 @@ namespace {
       double largest = 0.;
       for(int seed : order) {
         if(done[seed] || mesh_.locked[seed] || around_[seed].empty()) continue;
+        if(options_.time_budget > 0. && seconds() > options_.time_budget) {
+          report.out_of_time = true;
+          break;
+        }
         largest = std::max(largest, smooth_patch(seed, floor, done, moved, report));
       }
       return largest;
@@ -254,6 +264,7 @@ namespace {
     double mean_edge_ = 0.;
     std::vector<int> element_stamp_, local_;
     int stamp_ = 0;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "quadflow/triangle_removal.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -275,8 +276,14 @@ namespace {
       return n;
     }
 
-    TriangleRemovalReport run()
+    TriangleRemovalReport run(double time_budget)
     {
+      const auto start = std::chrono::steady_clock::now();
+      auto out_of_time = [&] {
+        return time_budget > 0. &&
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+                 time_budget;
+      };
       TriangleRemovalReport report;
       for(const Element &e : elements_) report.triangles_before += corner_count(e) == 3;
       report.corners_repaired = repair_frozen_corners();
@@ -286,6 +293,10 @@ namespace {
       // such a corner excludes that partner, and the search starts again.
       for(std::size_t t = 0; t < elements_.size(); t++) {
         if(removed(t) || corner_count(elements_[t]) != 3) continue;
+        if(out_of_time()) {
+          report.out_of_time = true;
+          break;
+        }
         Avoid avoid;
         for(int attempt = 0; attempt < kMaxAttempts; attempt++) {
           const std::vector<int> path = shortest_path((int)t, avoid);
@@ -305,11 +316,12 @@ namespace {
         }
       }
       const std::size_t points = mesh_.points.size();
-      report.chords = insert_chords();
+      if(!report.out_of_time) report.chords = insert_chords(out_of_time);
       report.nodes_removed = collapse_valence_two();
       report.nodes_added = (int)(mesh_.points.size() - points);
       compact();
       report.triangles_left = triangle_count(mesh_);
+      report.out_of_time = (report.out_of_time || out_of_time()) && report.triangles_left > 0;
       return report;
     }
 
@@ -326,11 +338,12 @@ namespace {
     // chord of new nodes, laid along a path of quads (lay_chord), or when the two touch
     // and no such path exists, their quadrilateral is split into five quads. Returns the
     // number of pairs.
-    int insert_chords()
+    template <class Stop> int insert_chords(const Stop &stop)
     {
       int chords = 0;
       for(std::size_t t = 0; t < elements_.size(); t++) {
         if(removed(t) || corner_count(elements_[t]) != 3) continue;
+        if(stop()) break;
         const std::vector<Crossing> path = chord_path((int)t);
         if(!path.empty()) {
           lay_chord((int)t, path);
@@ -792,7 +805,7 @@ static int orient(MixedMesh &mesh, std::string &error)
   return reversed;
 }
 
-TriangleRemovalReport remove_triangles(MixedMesh &mesh)
+TriangleRemovalReport remove_triangles(MixedMesh &mesh, const TriangleRemovalOptions &options)
 {
   TriangleRemovalReport report;
   std::string error;
@@ -803,7 +816,7 @@ TriangleRemovalReport remove_triangles(MixedMesh &mesh)
     report.triangles_before = report.triangles_left = triangle_count(mesh);
     return report;
   }
-  report = remover.run();
+  report = remover.run(options.time_budget);
   report.reoriented = reversed;
   return report;
 }

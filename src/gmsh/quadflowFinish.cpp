@@ -126,7 +126,8 @@ void quadflowUndoFinish(GFace *gf, QuadflowFinishUndo &undo)
 
 QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
                                            bool smooth,
-                                           QuadflowFinishUndo &undo)
+                                           QuadflowFinishUndo &undo,
+                                           double timeBudget)
 {
   QuadflowFinishReport report;
   undo = QuadflowFinishUndo();
@@ -173,7 +174,10 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
   removal.triangles_before = removal.triangles_left =
     quadflow::triangle_count(mesh);
   if(removeTriangles && removal.triangles_before > 0) {
-    removal = quadflow::remove_triangles(mesh);
+    quadflow::TriangleRemovalOptions options;
+    options.time_budget = timeBudget;
+    removal = quadflow::remove_triangles(mesh, options);
+    report.outOfTime = removal.out_of_time;
     if(!removal.error.empty()) {
       report.error = removal.error;
       return report;
@@ -232,8 +236,13 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
       const SVector3 n = gf->normal(SPoint2(uv.x(), uv.y()));
       return Eigen::Vector3d(n.x(), n.y(), n.z());
     };
+    quadflow::SurfaceSmoothingOptions smoothing;
+    if(timeBudget > 0.) // what the triangle removal left of it
+      smoothing.time_budget =
+        std::max(1e-12, timeBudget - (TimeOfDay() - start));
     const quadflow::SurfaceSmoothingReport s =
-      quadflow::smooth_on_surface(mesh, surface);
+      quadflow::smooth_on_surface(mesh, surface, smoothing);
+    report.outOfTime = report.outOfTime || s.out_of_time;
     report.patches = s.patches;
     report.patchesRejected = s.patches_rejected;
     report.minBefore = s.min_quality_before;

@@ -36,6 +36,7 @@ struct QuadflowFinishReport {
   int patchesRejected = 0; // and undid because they made the patch worse
   double minBefore = 0., minAfter = 0.; // smallest corner scaled Jacobian
   double seconds = 0.;
+  bool outOfTime = false; // the time budget ran out before the finish was done
   std::string error; // why the finish did nothing, if it did nothing
 };
 
@@ -45,9 +46,12 @@ struct QuadflowFinishReport {
 // quadflow's Winslow smoother on the CAD surface. Nodes on curves and points
 // stay. Changes gf's elements and the positions and parameters of its interior
 // nodes in place.
+// timeBudget: seconds (0: no limit); once spent, no further triangle pair is
+// joined and no further patch smoothed (outOfTime in the report).
 QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
                                            bool smooth,
-                                           QuadflowFinishUndo &undo);
+                                           QuadflowFinishUndo &undo,
+                                           double timeBudget = 0.);
 
 // Puts back the mesh quadflowFinishSurface changed.
 void quadflowUndoFinish(GFace *gf, QuadflowFinishUndo &undo);

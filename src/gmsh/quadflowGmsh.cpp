@@ -283,14 +283,19 @@ namespace {
   // (quality q), kept only if the result is valid or the input was not; returns
   // the quality of what is kept.
   FaceQuality finish(GFace *gf, const FaceQuality &q, double minQuality,
-                     Finished &done)
+                     Finished &done, double deadline)
   {
     const QuadflowSettings &settings = quadflowSettings();
     const bool removeTriangles = settings.allQuad && q.triangles > 0;
     if(!removeTriangles && !settings.smoothing) return q;
     QuadflowFinishUndo undo;
-    const QuadflowFinishReport r =
-      quadflowFinishSurface(gf, removeTriangles, settings.smoothing, undo);
+    const QuadflowFinishReport r = quadflowFinishSurface(
+      gf, removeTriangles, settings.smoothing, undo,
+      deadline > 0. ? std::max(1e-12, deadline - TimeOfDay()) : 0.);
+    if(r.outOfTime)
+      Msg::Warning("Quadflow: surface %d: time budget (Mesh.QuadflowTimeBudget "
+                   "%g s) spent in the triangle-free finish and smoothing",
+                   gf->tag(), settings.timeBudget);
     done.surfaces++;
     done.trianglesBefore += r.trianglesBefore;
     done.patches += r.patches;
@@ -530,6 +535,8 @@ void quadflowMeshGFace(GFace *gf, bool print)
   // an odd boundary leaves one triangle at least
   const int triangleFloor = quadflowBoundarySegments(gf) % 2;
   const double start = TimeOfDay();
+  const double budget = quadflowSettings().timeBudget;
+  const double deadline = budget > 0. ? start + budget : 0.;
   quadflow::SurfaceMeshReport report;
   report.tag = gf->tag();
   report.attempts = 0;
@@ -545,7 +552,7 @@ void quadflowMeshGFace(GFace *gf, bool print)
     if(pattern.meshed) {
       report.attempts++;
       patternName = "pattern " + pattern.pattern;
-      FaceQuality q = finish(gf, measure(gf), minQuality, finished);
+      FaceQuality q = finish(gf, measure(gf), minQuality, finished, deadline);
       if(q.minSICN > minQuality && q.triangles == 0 &&
          q.minSICN >= quadflowSettings().patternQuality) {
         report.method = patternName;
@@ -625,7 +632,7 @@ void quadflowMeshGFace(GFace *gf, bool print)
     else if(q.quads + q.triangles == 0)
       reason = "produced no element";
     const int chordsBefore = finished.chords;
-    if(reason.empty()) q = finish(gf, q, minQuality, finished);
+    if(reason.empty()) q = finish(gf, q, minQuality, finished, deadline);
     const bool chords = finished.chords > chordsBefore;
     if(reason.empty() && q.minSICN <= minQuality) {
       char text[128];
@@ -633,7 +640,17 @@ void quadflowMeshGFace(GFace *gf, bool print)
                q.minSICN, minQuality);
       reason = text;
     }
-    if(reason.empty() && q.triangles > triangleFloor && !last &&
+    // the time budget is spent: no further method, if there is a mesh to keep
+    // (this one, or one held); otherwise the chain goes on, never leaving the
+    // surface empty
+    const bool outOfTime = !last && deadline > 0. && TimeOfDay() > deadline &&
+                           (reason.empty() || best.held);
+    if(outOfTime)
+      Msg::Warning("Quadflow: surface %d: time budget (Mesh.QuadflowTimeBudget "
+                   "%g s) spent after %s: no further method tried",
+                   gf->tag(), budget, method.name);
+    const bool final = last || outOfTime;
+    if(reason.empty() && q.triangles > triangleFloor && !final &&
        quadflowSettings().allQuad) {
       // valid, but not all-quad: kept aside while the next method tries
       if(!best.held || better(q, best.quality)) best.take(gf, q, method.name);
@@ -641,7 +658,7 @@ void quadflowMeshGFace(GFace *gf, bool print)
                  gf->tag(), method.name, q.triangles, chain[k + 1].name);
       continue;
     }
-    if(reason.empty() && chords && !last && q.minSICN < kChordQuality) {
+    if(reason.empty() && chords && !final && q.minSICN < kChordQuality) {
       // all-quad only thanks to chords, and not good: the next method might
       // need none (what was tried before chords existed); the better is kept
       if(!best.held || better(q, best.quality)) best.take(gf, q, method.name);
@@ -653,7 +670,7 @@ void quadflowMeshGFace(GFace *gf, bool print)
 
     // a held mesh wins over this one when it is better: a mesh with triangles
     // never beats an all-quad valid one, a pattern mesh can
-    if(best.held && (last || reason.empty()) &&
+    if(best.held && (final || reason.empty()) &&
        (!reason.empty() || better(best.quality, q))) {
       best.restore(gf);
       q = best.quality;
@@ -667,7 +684,7 @@ void quadflowMeshGFace(GFace *gf, bool print)
     }
     else
       report.method = method.name;
-    if(reason.empty() || last) {
+    if(reason.empty() || final) {
       if(!reason.empty())
         Msg::Warning(
           "Quadflow: surface %d: every method failed, the last one (%s) "

@@ -60,6 +60,17 @@ double opt_mesh_quadflow_pattern_quality(int num, int action, double val)
   return settings().patternQuality;
 }
 
+double opt_mesh_quadflow_time_budget(int num, int action, double val)
+{
+  if(action & GMSH_SET) {
+    if(val < 0.)
+      Msg::Error("Mesh.QuadflowTimeBudget must be >= 0 (got %g)", val);
+    else
+      settings().timeBudget = val;
+  }
+  return settings().timeBudget;
+}
+
 namespace {
 
   struct AlgorithmName {

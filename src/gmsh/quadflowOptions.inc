@@ -24,3 +24,8 @@
     "QuadFlow: a pattern mesh (after smoothing) whose minimum SICN reaches this value is kept "
     "without trying Packing of Parallelograms; below it, both are made and the better kept "
     "(valid first, then fewer triangles, then the higher minimum SICN)" },
+  { F|O, "QuadflowTimeBudget" , opt_mesh_quadflow_time_budget , 300. ,
+    "QuadFlow: seconds one surface may take (0: no limit); once spent, the surface keeps the "
+    "best valid mesh it has, no further method of the fallback chain is tried, and the "
+    "triangle-free finish and the smoother stop where they are (a method of Gmsh that is "
+    "running is not interrupted)" },

@@ -281,3 +281,41 @@ TEST_CASE("smooth_on_surface: a tangled patch on a cylinder is untangled", "[sur
   quadflow::smooth_on_surface(m, g);
   CHECK(min_quality(m, g, mean) > 0.);
 }
+
+TEST_CASE("smooth_on_surface and remove_triangles: a spent time budget stops them cleanly",
+          "[surface_smoother][triangle_removal]")
+{
+  const Analytic cylinder{[](const Eigen::Vector2d &uv) {
+    return Eigen::Vector3d(std::cos(uv.x()), std::sin(uv.x()), uv.y());
+  }};
+  const MixedMesh input = surface_grid(cylinder, 24, 8, 0., 1.5 * kPi, 0., 2., 0.3, 1);
+  const auto g = cylinder.geometry();
+  quadflow::SurfaceSmoothingOptions spent;
+  spent.time_budget = 1e-12;
+  MixedMesh m = input;
+  auto r = quadflow::smooth_on_surface(m, g, spent);
+  CHECK(r.out_of_time);
+  CHECK(r.patches == 0);
+  CHECK(m.points == input.points);
+  // a budget large enough changes nothing to the result
+  quadflow::SurfaceSmoothingOptions ample;
+  ample.time_budget = 1e6;
+  MixedMesh a = input, b = input;
+  const auto ra = quadflow::smooth_on_surface(a, g, ample);
+  quadflow::smooth_on_surface(b, g);
+  CHECK_FALSE(ra.out_of_time);
+  CHECK(a.points == b.points);
+
+  // triangles: none paired once the budget is spent, the mesh still consistent
+  MixedMesh t = fixtures::quad_grid(6, 4);
+  for(std::size_t k : {1u, 8u, 15u, 22u}) fixtures::split_quad(t, k);
+  const int triangles = quadflow::triangle_count(t);
+  quadflow::TriangleRemovalOptions stop;
+  stop.time_budget = 1e-12;
+  const auto rt = quadflow::remove_triangles(t, stop);
+  CHECK(rt.error.empty());
+  CHECK(rt.out_of_time);
+  CHECK(rt.merged_pairs == 0);
+  CHECK(rt.triangles_left == triangles);
+  CHECK(fixtures::consistently_oriented(t));
+}

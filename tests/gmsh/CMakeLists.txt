@@ -45,6 +45,7 @@ quadflow_gmsh_test("all quad" test_all_quad.py
   brep/cylinder.brep step/cube_filet.stp statreport/Torus_1.brep step/mambo_s34.step
   step/part.step brep/test_11551.brep)
 quadflow_gmsh_test("winslow smoothing" test_smoothing.py step/mambo_s34.step)
+quadflow_gmsh_test("time budget" test_time_budget.py step/part.step)
 # every CAD file of the Gmsh benchmarks, each in its own gmsh process with a time limit,
 # against the outcomes recorded in sweep_expected.csv (two files at a time)
 quadflow_gmsh_test("sweep of the benchmark CAD files" test_sweep.py --timeout 300)
