@@ -36,6 +36,7 @@ rc, log = qftest.run_gmsh([model, "-2", "-algo", "quadflow", "-o", out])
 check(rc == 0, "%s, default budget: gmsh exits with 0 (got %d)" % (name, rc))
 check("time budget" not in log, "%s, default budget: no surface runs out of time" % name)
 
-rc, log = qftest.run_gmsh([model, "-0", "-setnumber", "Mesh.QuadflowTimeBudget", "-1"])
+rc, log = qftest.run_gmsh([model, "-0", "-setnumber", "Mesh.QuadflowTimeBudget", "-1", "-o",
+                           os.path.join(qftest.OUT, name + "-budget.geo_unrolled")])
 check("Mesh.QuadflowTimeBudget must be >= 0" in log, "a negative budget is refused with an error")
 qftest.finish()
