@@ -46,6 +46,7 @@ quadflow_gmsh_test("all quad" test_all_quad.py
   step/part.step brep/test_11551.brep)
 quadflow_gmsh_test("winslow smoothing" test_smoothing.py step/mambo_s34.step)
 quadflow_gmsh_test("time budget" test_time_budget.py step/part.step)
+quadflow_gmsh_test("threads" test_threads.py step/cube_filet.stp brep/cylinder.brep)
 # every CAD file of the Gmsh benchmarks, each in its own gmsh process with a time limit,
 # against the outcomes recorded in sweep_expected.csv (two files at a time)
 quadflow_gmsh_test("sweep of the benchmark CAD files" test_sweep.py --timeout 300)
