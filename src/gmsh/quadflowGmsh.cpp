@@ -26,6 +26,7 @@
 #include "OS.h"
 #if defined(HAVE_POST)
 #include "PView.h"
+#include "PViewData.h"
 #endif
 #include "SVector3.h"
 #include "meshGFace.h"
@@ -412,6 +413,17 @@ QuadflowGuidingFieldScope::~QuadflowGuidingFieldScope()
   CTX::instance()->mesh.recombineAll = _recombineAll;
   Run &run = currentRun();
   run.buildingGuidingField = false;
+#if defined(HAVE_POST)
+  // Gmsh builds a view's octree on its first lookup, behind an OpenMP barrier
+  // (PViewData::searchVector). From Mesh1D's parallel loop that barrier waited
+  // for ever when a thread had no curve left (-nt 2 on a one-curve sphere,
+  // statreport/sphere_Rhino3D_default.igs): one lookup here, on one thread,
+  // builds it first
+  if(PView *view = PView::getViewByName("guiding_field")) {
+    double values[64];
+    view->getData()->searchVector(0., 0., 0., values, 0);
+  }
+#endif
   run.guidingFieldSeconds = TimeOfDay() - _start;
 }
 

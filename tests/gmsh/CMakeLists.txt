@@ -52,6 +52,11 @@ quadflow_gmsh_test("threads" test_threads.py step/cube_filet.stp brep/cylinder.b
 quadflow_gmsh_test("sweep of the benchmark CAD files" test_sweep.py --timeout 300)
 set_tests_properties("gmsh: sweep of the benchmark CAD files" PROPERTIES TIMEOUT 3600
   PROCESSORS 2)
+# the same with two threads per gmsh process (-nt 2), one file at a time: same outcomes
+quadflow_gmsh_test("sweep of the benchmark CAD files, 2 threads" test_sweep.py --threads 2
+  --jobs 1 --timeout 300)
+set_tests_properties("gmsh: sweep of the benchmark CAD files, 2 threads" PROPERTIES
+  TIMEOUT 3600 PROCESSORS 2)
 quadflow_gmsh_test("python api" test_python_api.py)
 quadflow_gmsh_test("geo per surface" test_geo_per_surface.py)
 quadflow_gmsh_test("registration" test_registration.py)
