@@ -50,6 +50,7 @@ namespace {
   struct Finished {
     int surfaces = 0, trianglesBefore = 0, mergedPairs = 0, undone = 0;
     int cornersRepaired = 0, nodesRemoved = 0, chords = 0, nodesAdded = 0;
+    int outOfTime = 0; // finishes stopped by the time budget
     int patches = 0, patchesRejected = 0;
     double seconds = 0.;
     void add(const Finished &o)
@@ -293,10 +294,12 @@ namespace {
     const QuadflowFinishReport r = quadflowFinishSurface(
       gf, removeTriangles, settings.smoothing, undo,
       deadline > 0. ? std::max(1e-12, deadline - TimeOfDay()) : 0.);
-    if(r.outOfTime)
+    if(r.outOfTime) {
       Msg::Warning("Quadflow: surface %d: time budget (Mesh.QuadflowTimeBudget "
                    "%g s) spent in the triangle-free finish and smoothing",
                    gf->tag(), settings.timeBudget);
+      done.outOfTime++;
+    }
     done.surfaces++;
     done.trianglesBefore += r.trianglesBefore;
     done.patches += r.patches;
@@ -657,10 +660,12 @@ void quadflowMeshGFace(GFace *gf, bool print)
     // surface empty
     const bool outOfTime = !last && deadline > 0. && TimeOfDay() > deadline &&
                            (reason.empty() || best.held);
-    if(outOfTime)
+    if(outOfTime) {
       Msg::Warning("Quadflow: surface %d: time budget (Mesh.QuadflowTimeBudget "
                    "%g s) spent after %s: no further method tried",
                    gf->tag(), budget, method.name);
+      finished.outOfTime++;
+    }
     const bool final = last || outOfTime;
     if(reason.empty() && q.triangles > triangleFloor && !final &&
        quadflowSettings().allQuad) {
@@ -718,6 +723,10 @@ void quadflowMeshGFace(GFace *gf, bool print)
       best.take(gf, q, method.name);
   }
   report.seconds = TimeOfDay() - start;
+  if(deadline > 0. && TimeOfDay() > deadline && !finished.outOfTime)
+    Msg::Warning("Quadflow: surface %d: time budget (Mesh.QuadflowTimeBudget "
+                 "%g s) spent (%.3g s)",
+                 gf->tag(), budget, report.seconds);
   Msg::Debug(
     "Quadflow: surface %d: kept %s, %d quads, %d triangles, min SICN %g",
     gf->tag(), report.method.c_str(), report.quads, report.triangles,
