@@ -203,9 +203,23 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
   // the chords' nodes, placed at the middle of what they split: onto the
   // surface
   for(std::size_t i = nodes.size(); i < mesh.points.size(); i++) {
+    const Eigen::Vector3d p = mesh.points[i];
     Eigen::Vector3d closest;
     Eigen::Vector2d uv;
-    if(!project(gf, mesh.points[i], mesh.params[i], closest, uv)) continue;
+    bool found = project(gf, p, mesh.params[i], closest, uv);
+    // the guess may be far off (the mean of parameters on either side of a
+    // seam, when every node around is on a curve): Gmsh's global projection
+    // then, if it lands closer
+    const SPoint2 g = gf->parFromPoint(SPoint3(p.x(), p.y(), p.z()));
+    const GPoint q = gf->point(g);
+    const Eigen::Vector3d global(q.x(), q.y(), q.z());
+    if(q.succeeded() && global.allFinite() &&
+       (!found || (global - p).norm() < (closest - p).norm())) {
+      closest = global;
+      uv = Eigen::Vector2d(g.x(), g.y());
+      found = true;
+    }
+    if(!found) continue;
     mesh.points[i] = closest;
     mesh.params[i] = uv;
     const SVector3 n = gf->normal(SPoint2(uv.x(), uv.y()));
