@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """quadflow's Winslow smoother side by side with Gmsh's own smoothing of quad meshes, on the
 same input meshes: each model is meshed once with quadflow without smoothing
-(Mesh.QuadflowSmoothing = 0), then every method starts from that mesh (node positions put
-back in between) and the result is measured.
+(Mesh.QuadflowSmoothing = 0), then every method starts from that mesh (written to a .msh and
+merged back onto the CAD model in between) and the result is measured.
 
-  python3 benchmarks/smoothing_compare.py [--build build] [--size 0.02] [MODEL ...]
+  python3 benchmarks/smoothing_compare.py [--build build] [--size 0.02] [--out DIR] [MODEL ...]
 
-Methods: gmsh.model.mesh.optimize("QuadflowWinslow"), optimize("Laplace2D") with 1 and 10
-iterations (what Mesh.Smoothing does), and optimize("QuadQuasiStructured") last (it may
-change the topology). Prints, per model and method: min / mean SICN, inverted elements,
+Methods: optimize("QuadQuasiStructured") first (right after meshing: it needs the guiding
+field's background mesh; it may change the topology), then gmsh.model.mesh.optimize(
+"QuadflowWinslow") and optimize("Laplace2D") with 1 and 10 iterations (what Mesh.Smoothing
+does). Prints, per model and method: min / mean SICN, inverted elements,
 seconds and surface nodes per second.
 """
 import argparse
@@ -26,6 +27,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--size", type=float, default=0.02, help="fraction of the diagonal")
+    ap.add_argument("--out", default="/tmp", help="where the input meshes are written")
     ap.add_argument("models", nargs="*")
     args = ap.parse_args()
     sys.path.insert(0, os.path.join(args.build, "gmsh-build"))
@@ -47,8 +49,10 @@ def main():
                     values.extend(gmsh.model.mesh.getElementQualities(list(tags), "minSICN"))
         return min(values), sum(values) / len(values), sum(1 for v in values if v <= 0)
 
-    methods = [("quadflow Winslow", "QuadflowWinslow", 1), ("Laplace2D x1", "Laplace2D", 1),
-               ("Laplace2D x10", "Laplace2D", 10), ("QQS optimizer", "QuadQuasiStructured", 1)]
+    # the QQS optimizer first: it needs the background mesh of the guiding field that meshing
+    # built, which reading the mesh back (for the others) does not restore
+    methods = [("QQS optimizer", "QuadQuasiStructured", 1), ("quadflow Winslow", "QuadflowWinslow", 1),
+               ("Laplace2D x1", "Laplace2D", 1), ("Laplace2D x10", "Laplace2D", 10)]
     print("| model | surface nodes | method | min SICN | mean SICN | inverted | s | nodes/s |")
     print("|---|---|---|---|---|---|---|---|")
     for model in models:
@@ -61,20 +65,33 @@ def main():
         gmsh.option.setNumber("Mesh.Algorithm", 13)
         gmsh.option.setNumber("Mesh.QuadflowSmoothing", 0)
         gmsh.option.setNumber("Mesh.MeshSizeMax", args.size * diag)
+        gmsh.logger.start()
         gmsh.model.mesh.generate(2)
-        saved = []
-        for _, tag in gmsh.model.getEntities(2):
-            tags, coords, params = gmsh.model.mesh.getNodes(2, tag)
-            saved.append((tags, coords, params))
-        nodes = sum(len(t) for t, _, _ in saved)
+        # the QQS optimizer needs the background mesh of a guiding field, which quadflow
+        # does not build when every surface takes a pattern (Gmsh 4.13.1 then aborts with
+        # "failed to get triangles from background mesh")
+        guided = not any("no guiding field" in line for line in gmsh.logger.get())
+        gmsh.logger.stop()
+        # every method starts from this mesh, read back onto the CAD model: quadflow's
+        # smoother may also repair the topology (a node of two quads) and the QQS
+        # optimizer changes it, so putting node positions back is not enough
+        saved = os.path.join(args.out, name + "-input.msh")
+        gmsh.option.setNumber("Mesh.SaveParametric", 1)
+        gmsh.write(saved)
+        nodes = sum(len(gmsh.model.mesh.getNodes(2, tag)[0])
+                    for _, tag in gmsh.model.getEntities(2))
         q = quality()
         print("| %s | %d | input | %.3f | %.3f | %d | - | - |" % (name, nodes, q[0], q[1], q[2]),
               flush=True)
-        for label, method, niter in methods:
-            for tags, coords, params in saved:
-                for i, t in enumerate(tags):
-                    gmsh.model.mesh.setNode(int(t), list(coords[3 * i:3 * i + 3]),
-                                            list(params[2 * i:2 * i + 2]))
+        for k, (label, method, niter) in enumerate(methods):
+            if method == "QuadQuasiStructured" and not guided:
+                print("| %s | %d | %s | - | - | - | - | - (no guiding field) |"
+                      % (name, nodes, label), flush=True)
+                continue
+            if k > 0:
+                gmsh.clear()
+                gmsh.open(model)
+                gmsh.merge(saved)
             t0 = time.time()
             gmsh.model.mesh.optimize(method, niter=niter)
             seconds = time.time() - t0
