@@ -116,20 +116,11 @@ public:
   // Stops at once when `target` (>= 0) is settled. Fills settled_terminals in the order
   // found and the best exit (cost, node) among the settled nodes.
   void run(int source, int terminals, bool want_exit, int target = -1) {
-    reset();
-    settled_terminals.clear();
     exit_cost = kLocked;
     exit_node = -1;
     frontier = kLocked;
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-    set(source, 0., -1, -1);
-    heap.push({0., source});
-    while (!heap.empty()) {
-      auto [d, u] = heap.top();
-      heap.pop();
-      if (d > dist_[u]) continue;
-      if (u == target) return;
+    search(source, kLocked, [&](int u, double d) {
+      if (u == target) return true;
       if (u != source && is_terminal_[u]) settled_terminals.push_back(u);
       if (g_.boundary_curve[u] >= 0 && d + g_.boundary_cost[u] < exit_cost) {
         exit_cost = d + g_.boundary_cost[u];
@@ -139,40 +130,18 @@ public:
       const bool exit_done = !want_exit || exit_cost <= d;
       if (target < 0 && int(settled_terminals.size()) >= terminals && exit_done) {
         frontier = d;  // every node not settled is at least this far
-        return;
+        return true;
       }
-      for (auto [v, j] : g_.adj[u]) {
-        const double nd = d + w_[j];
-        if (nd < dist_[v]) {
-          set(v, nd, u, j);
-          heap.push({nd, v});
-        }
-      }
-    }
+      return false;
+    });
   }
 
   // Settles every node within radius of source; fills settled_terminals (not the source).
   void run_within(int source, double radius) {
-    reset();
-    settled_terminals.clear();
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-    set(source, 0., -1, -1);
-    heap.push({0., source});
-    while (!heap.empty()) {
-      auto [d, u] = heap.top();
-      heap.pop();
-      if (d > dist_[u]) continue;
-      if (d > radius) return;
+    search(source, radius, [&](int u, double) {
       if (u != source && is_terminal_[u]) settled_terminals.push_back(u);
-      for (auto [v, j] : g_.adj[u]) {
-        const double nd = d + w_[j];
-        if (nd < dist_[v] && nd <= radius) {
-          set(v, nd, u, j);
-          heap.push({nd, v});
-        }
-      }
-    }
+      return false;
+    });
   }
 
   double dist(int v) const { return dist_[v]; }
@@ -187,6 +156,31 @@ public:
   double frontier = kLocked;  // after a run stopped early: no node closer was left out
 
 private:
+  // Dijkstra from source over the nodes within radius; visit(u, d) is called as each node is
+  // settled and returns true to stop there.
+  template <class Visit>
+  void search(int source, double radius, const Visit &visit) {
+    reset();
+    settled_terminals.clear();
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    set(source, 0., -1, -1);
+    heap.push({0., source});
+    while (!heap.empty()) {
+      auto [d, u] = heap.top();
+      heap.pop();
+      if (d > dist_[u]) continue;
+      if (d > radius || visit(u, d)) return;
+      for (auto [v, j] : g_.adj[u]) {
+        const double nd = d + w_[j];
+        if (nd < dist_[v] && nd <= radius) {
+          set(v, nd, u, j);
+          heap.push({nd, v});
+        }
+      }
+    }
+  }
+
   void set(int v, double d, int pn, int pc) {
     if (dist_[v] == kLocked) touched_.push_back(v);
     dist_[v] = d;
