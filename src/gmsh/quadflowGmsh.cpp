@@ -504,7 +504,19 @@ void quadflowMeshGFace(GFace *gf, bool print)
       gf->meshStatistics.status = GFace::DONE;
       return;
     }
-    meshWith(gf, frontalTriangles, print);
+    // Frontal-Delaunay triangles, as Gmsh meshes the other surfaces of the
+    // background mesh. Mesh2D meshes these surfaces in parallel: only gf's own
+    // attributes may change here, not the model's background field as meshWith
+    // does (a -nt 2 sweep crashed once, with signal 11, after quadflow started
+    // taking these surfaces)
+    const int algorithm = gf->meshAttributes.algorithm;
+    const int recombine = gf->meshAttributes.recombine;
+    gf->meshAttributes.algorithm = ALGO_2D_FRONTAL;
+    gf->meshAttributes.recombine = 0;
+    meshGFace mesher;
+    mesher(gf, print);
+    gf->meshAttributes.algorithm = algorithm;
+    gf->meshAttributes.recombine = recombine;
     return;
   }
 
