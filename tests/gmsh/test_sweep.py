@@ -61,8 +61,9 @@ def run(args, timeout):
                            stderr=subprocess.STDOUT, text=True, errors="replace",
                            timeout=timeout, stdin=subprocess.DEVNULL)
         return p.returncode, p.stdout
-    except subprocess.TimeoutExpired:
-        return None, ""
+    except subprocess.TimeoutExpired as e:
+        out = e.stdout or ""
+        return None, out.decode(errors="replace") if isinstance(out, bytes) else out
 
 
 def sweep_one(rel, work, timeout, threads):
@@ -76,12 +77,15 @@ def sweep_one(rel, work, timeout, threads):
     seconds = time.time() - t0
     row = {"file": rel, "seconds": "%.1f" % seconds, "quads": "", "triangles": "",
            "min_sicn": "", "detail": ""}
-    if code is None:
-        row["outcome"] = "timeout"
-        return row
-    if code < 0:
-        row["outcome"] = "crash"
-        row["detail"] = "signal %d" % -code
+    if code is None or code < 0:
+        # the log, for whoever looks into it (a crash seen once in CI is hard to reproduce)
+        saved = os.path.join(work, re.sub(r"\W", "_", rel) + "-nt%d.log" % threads)
+        with open(saved, "w") as f:
+            f.write(log or "")
+        row["outcome"] = "timeout" if code is None else "crash"
+        row["detail"] = ("" if code is None else "signal %d, " % -code) + "log: " + saved
+        print("last lines of %s:\n%s" % (rel, "\n".join((log or "").splitlines()[-15:])),
+              flush=True)
         return row
     errors = re.findall(r"^Error\s*:\s*(.*)$", log, re.M)
     if code != 0:
