@@ -101,13 +101,17 @@ namespace {
         sides[key(std::min(a, b), std::max(a, b))].push_back({(int)i, a < b ? 1 : -1});
       }
     }
-    for(const auto &[edge, list] : sides)
+    bool consistent = true;
+    for(const auto &[edge, list] : sides) {
       if(list.size() > 2) {
         error = "edge " + std::to_string(edge >> 32) + "-" +
                 std::to_string((std::uint32_t)edge) + " has " + std::to_string(list.size()) +
                 " elements (non-manifold)";
         return 0;
       }
+      consistent &= list.size() < 2 || list[0].second != list[1].second;
+    }
+    if(consistent) return 0;  // the usual case: nothing to search
     std::vector<int> flip(elements.size(), -1);  // -1: not reached yet
     std::vector<int> reversed;
     for(std::size_t seed = 0; seed < elements.size(); seed++) {
@@ -795,14 +799,11 @@ namespace {
 }  // namespace
 
 // Orients the mesh consistently when it is not (a manifold listed partly backwards);
-// returns the elements reversed, or -1 with error set.
+// returns the elements reversed, or -1 with error set (the elements then unchanged).
 static int orient(MixedMesh &mesh, std::string &error)
 {
-  std::vector<Element> elements = mesh.elements;
-  const int reversed = orient_consistently(elements, error);
-  if(!error.empty()) return -1;
-  mesh.elements = elements;
-  return reversed;
+  const int reversed = orient_consistently(mesh.elements, error);
+  return error.empty() ? reversed : -1;
 }
 
 TriangleRemovalReport remove_triangles(MixedMesh &mesh, const TriangleRemovalOptions &options)
