@@ -50,7 +50,7 @@ namespace {
   struct Finished {
     int surfaces = 0, trianglesBefore = 0, mergedPairs = 0, undone = 0;
     int cornersRepaired = 0, nodesRemoved = 0, chords = 0, nodesAdded = 0;
-    int outOfTime = 0; // finishes stopped by the time budget
+    int outOfTime = 0; // time-budget warnings given (per surface, not summed)
     int patches = 0, patchesRejected = 0;
     double seconds = 0.;
     void add(const Finished &o)
@@ -281,6 +281,16 @@ namespace {
     std::vector<MVertex *> _vertices;
   };
 
+  // The warning that names a surface whose Mesh.QuadflowTimeBudget is spent;
+  // what tells where
+  void warnTimeBudget(GFace *gf, const std::string &what)
+  {
+    Msg::Warning(
+      "Quadflow: surface %d: time budget (Mesh.QuadflowTimeBudget %g "
+      "s) spent %s",
+      gf->tag(), quadflowSettings().timeBudget, what.c_str());
+  }
+
   // The triangle-free finish and the smoother on the mesh a method made
   // (quality q), kept only if the result is valid or the input was not; returns
   // the quality of what is kept.
@@ -295,9 +305,7 @@ namespace {
       gf, removeTriangles, settings.smoothing, undo,
       deadline > 0. ? std::max(1e-12, deadline - TimeOfDay()) : 0.);
     if(r.outOfTime) {
-      Msg::Warning("Quadflow: surface %d: time budget (Mesh.QuadflowTimeBudget "
-                   "%g s) spent in the triangle-free finish and smoothing",
-                   gf->tag(), settings.timeBudget);
+      warnTimeBudget(gf, "in the triangle-free finish and smoothing");
       done.outOfTime++;
     }
     done.surfaces++;
@@ -506,9 +514,9 @@ void quadflowMeshGFace(GFace *gf, bool print)
     }
     // Frontal-Delaunay triangles, as Gmsh meshes the other surfaces of the
     // background mesh. Mesh2D meshes these surfaces in parallel: only gf's own
-    // attributes may change here, not the model's background field as meshWith
-    // does (a -nt 2 sweep crashed once, with signal 11, after quadflow started
-    // taking these surfaces)
+    // attributes change here; meshWith would also switch the model's background
+    // field off and on when a guiding field exists already (a second mesh in
+    // one process), shared state between threads
     const int algorithm = gf->meshAttributes.algorithm;
     const int recombine = gf->meshAttributes.recombine;
     gf->meshAttributes.algorithm = ALGO_2D_FRONTAL;
@@ -673,9 +681,8 @@ void quadflowMeshGFace(GFace *gf, bool print)
     const bool outOfTime = !last && deadline > 0. && TimeOfDay() > deadline &&
                            (reason.empty() || best.held);
     if(outOfTime) {
-      Msg::Warning("Quadflow: surface %d: time budget (Mesh.QuadflowTimeBudget "
-                   "%g s) spent after %s: no further method tried",
-                   gf->tag(), budget, method.name);
+      warnTimeBudget(gf, std::string("after ") + method.name +
+                           ": no further method tried");
       finished.outOfTime++;
     }
     const bool final = last || outOfTime;
@@ -735,10 +742,11 @@ void quadflowMeshGFace(GFace *gf, bool print)
       best.take(gf, q, method.name);
   }
   report.seconds = TimeOfDay() - start;
-  if(deadline > 0. && TimeOfDay() > deadline && !finished.outOfTime)
-    Msg::Warning("Quadflow: surface %d: time budget (Mesh.QuadflowTimeBudget "
-                 "%g s) spent (%.3g s)",
-                 gf->tag(), budget, report.seconds);
+  if(deadline > 0. && TimeOfDay() > deadline && !finished.outOfTime) {
+    char took[32];
+    snprintf(took, sizeof(took), "(%.3g s)", report.seconds);
+    warnTimeBudget(gf, took);
+  }
   Msg::Debug(
     "Quadflow: surface %d: kept %s, %d quads, %d triangles, min SICN %g",
     gf->tag(), report.method.c_str(), report.quads, report.triangles,
