@@ -24,6 +24,7 @@
 #include "MQuadrangle.h"
 #include "MTriangle.h"
 #include "OS.h"
+#include "Octree.h"
 #if defined(HAVE_POST)
 #include "PView.h"
 #include "PViewData.h"
@@ -453,9 +454,25 @@ bool quadflowLeftOutOfGuidingField(GFace *gf)
   return run.leftOutOfGuidingField.count(gf->tag()) > 0;
 }
 
+// Gmsh numbers nodes as they are made, so curves meshed on several threads get
+// interleaved node numbers. Packing of Parallelograms starts from the boundary
+// nodes in the order of their numbers (and Delaunay breaks ties by them):
+// numbering the 1D mesh again in the order of the entities gives the same
+// surface meshes for any thread count
+static void renumberNodesOfPointsAndCurves(GModel *m)
+{
+  m->destroyMeshCaches();
+  std::size_t n = m->getMaxVertexNumber();
+  for(auto it = m->firstVertex(); it != m->lastVertex(); ++it)
+    for(MVertex *v : (*it)->mesh_vertices) v->forceNum(++n);
+  for(auto it = m->firstEdge(); it != m->lastEdge(); ++it)
+    for(MVertex *v : (*it)->mesh_vertices) v->forceNum(++n);
+}
+
 void quadflowBeforeMesh2D(GModel *m)
 {
   if(!quadflowIsActive(m)) return;
+  renumberNodesOfPointsAndCurves(m);
   Run &run = currentRun();
   run.reports.clear();
   run.refineRequests.clear();
@@ -527,6 +544,11 @@ void quadflowMeshGFace(GFace *gf, bool print)
     gf->meshAttributes.recombine = recombine;
     return;
   }
+
+  // Packing of Parallelograms looks the guiding field up: from a clean start
+  // on each surface, so that its mesh does not depend on what this thread
+  // looked up before (the curves and surfaces it happened to mesh)
+  Octree_ForgetPreviousElements();
 
   std::vector<Method> chain;
   if(backgroundMeshAndGuidingFieldExists(gf->model()) &&

@@ -46,17 +46,19 @@ quadflow_gmsh_test("all quad" test_all_quad.py
   step/part.step brep/test_11551.brep)
 quadflow_gmsh_test("winslow smoothing" test_smoothing.py step/mambo_s34.step)
 quadflow_gmsh_test("time budget" test_time_budget.py step/part.step)
-quadflow_gmsh_test("threads" test_threads.py step/cube_filet.stp brep/cylinder.brep)
+quadflow_gmsh_test("threads" test_threads.py step/cube_filet.stp brep/cylinder.brep
+                   step/mambo_s34.step step/part.step)
 # every CAD file of the Gmsh benchmarks, each in its own gmsh process with a time limit,
 # against the outcomes recorded in sweep_expected.csv (two files at a time)
 quadflow_gmsh_test("sweep of the benchmark CAD files" test_sweep.py --timeout 300)
 set_tests_properties("gmsh: sweep of the benchmark CAD files" PROPERTIES TIMEOUT 3600
   PROCESSORS 2)
-# the same with two threads per gmsh process (-nt 2), one file at a time: same outcomes
+# the same with two threads per gmsh process (-nt 2), one file at a time: same outcomes, and
+# the same meshes byte for byte as the one-thread sweep's (run first)
 quadflow_gmsh_test("sweep of the benchmark CAD files, 2 threads" test_sweep.py --threads 2
-  --jobs 1 --timeout 300)
+  --same-as 1 --jobs 1 --timeout 300)
 set_tests_properties("gmsh: sweep of the benchmark CAD files, 2 threads" PROPERTIES
-  TIMEOUT 3600 PROCESSORS 2)
+  TIMEOUT 3600 PROCESSORS 2 DEPENDS "gmsh: sweep of the benchmark CAD files")
 quadflow_gmsh_test("python api" test_python_api.py)
 quadflow_gmsh_test("geo per surface" test_geo_per_surface.py)
 quadflow_gmsh_test("registration" test_registration.py)

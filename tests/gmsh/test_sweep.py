@@ -9,14 +9,18 @@ a file Gmsh loads), "invalid" (an inverted element or an unmeshed surface in the
 mesh). The test prints the table and fails on a crash, a timeout or an error on a file Gmsh
 loads, and on a regression against sweep_expected.csv, which records for each file the
 outcome of the last accepted run: "meshed" (must stay meshed), "fragile" (meshed with an
-element of SICN below 0.05, or invalid: Packing of Parallelograms is not deterministic, so
-either may come) or "invalid" (a known failure, listed in every run until it is fixed).
+element of SICN below 0.05, or invalid: a small change elsewhere may tip it either way) or
+"invalid" (a known failure, listed in every run until it is fixed).
 
-  test_sweep.py [--threads N] [--timeout S] [--update] [FILE ...]
+With --same-as M, every mesh written must also be byte-identical to the one written with
+-nt M (the M-thread sweep's file, or one made here when that sweep has not run).
+
+  test_sweep.py [--threads N] [--same-as M] [--timeout S] [--update] [FILE ...]
 """
 import argparse
 import concurrent.futures
 import csv
+import filecmp
 import glob
 import gzip
 import os
@@ -66,10 +70,14 @@ def run(args, timeout):
         return None, out.decode(errors="replace") if isinstance(out, bytes) else out
 
 
+def msh_path(rel, work, threads):
+    return os.path.join(work, re.sub(r"\W", "_", rel) + "-nt%d.msh" % threads)
+
+
 def sweep_one(rel, work, timeout, threads):
     t0 = time.time()
     model = local_copy(rel, work)
-    msh = os.path.join(work, re.sub(r"\W", "_", rel) + ".msh")
+    msh = msh_path(rel, work, threads)
     if os.path.exists(msh):
         os.remove(msh)
     code, log = run([model, "-2", "-algo", "quadflow", "-nt", str(threads), "-o", msh],
@@ -102,6 +110,16 @@ def sweep_one(rel, work, timeout, threads):
     return row
 
 
+def same_as(row, work, timeout, threads, reference):
+    """Whether the mesh written for row is byte-identical to the -nt reference one."""
+    mine = msh_path(row["file"], work, threads)
+    ref = msh_path(row["file"], work, reference)
+    if not os.path.exists(ref):
+        run([local_copy(row["file"], work), "-2", "-algo", "quadflow", "-nt", str(reference),
+             "-o", ref], timeout)
+    return os.path.exists(ref) and filecmp.cmp(mine, ref, shallow=False)
+
+
 def measure(row):
     """Reads a written mesh back (in the main thread: gmsh.initialize installs a signal
     handler) and classifies it."""
@@ -127,6 +145,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--threads", type=int, default=1, help="gmsh -nt")
     ap.add_argument("--jobs", type=int, default=2, help="files meshed at the same time")
+    ap.add_argument("--same-as", type=int, default=0,
+                    help="require the meshes of -nt SAME_AS, byte for byte")
     ap.add_argument("--timeout", type=float, default=300.)
     ap.add_argument("--update", action="store_true", help="rewrite sweep_expected.csv")
     ap.add_argument("files", nargs="*")
@@ -141,9 +161,19 @@ def main():
 
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         rows = list(pool.map(lambda f: sweep_one(f, work, args.timeout, args.threads), files))
+    written = [r["file"] for r in rows if r["outcome"] == "written"]
     for r in rows:
         if r["outcome"] == "written":
             measure(r)
+    if args.same_as:
+        differ = [f for f in written if not same_as({"file": f}, work, args.timeout,
+                                                    args.threads, args.same_as)]
+        for f in differ:
+            check(False, "%s: the mesh of -nt %d is identical to that of -nt %d"
+                  % (f, args.threads, args.same_as))
+        check(not differ and written, "%d of %d meshes of -nt %d are identical to those of "
+              "-nt %d" % (len(written) - len(differ), len(written), args.threads,
+                          args.same_as))
 
     print("| file | outcome | s | quads | triangles | min SICN | detail |")
     print("|---|---|---|---|---|---|---|")

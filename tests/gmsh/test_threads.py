@@ -1,27 +1,32 @@
-"""The same mesh with 1 and 2 threads (-nt 1, -nt 2), on models quadflow meshes without
-Packing of Parallelograms (every surface a pattern, a tube grid or sectors: no guiding field).
+"""The same mesh, byte for byte, with 1 and 2 threads (-nt 1, -nt 2), and from one run to the
+next with one thread.
 
-Models with PoP surfaces are not held to this: their meshes differ even between two runs with
-one thread. With address randomization off (`setarch -R`) two one-thread runs of mambo_s34 gave
-byte-identical files, so something on Gmsh's path through the guiding field and PoP depends on
-memory addresses (not found yet); with two threads the guiding field's background mesh is also
-made and numbered in parallel. This test prints the two node counts of mambo_s34 for the
-record.
+A model meshed only with patterns, tube grids and sectors has no guiding field. A model with
+Packing of Parallelograms surfaces goes through Gmsh's guiding field (a background
+triangulation, cross fields, a size map in a view) and a 1D mesh sized by it. Four things made
+such meshes change from run to run or with the thread count, and the build's patch to Gmsh
+mends them:
+- the guiding field's size smoothing and the cross fields' curve order followed memory
+  addresses (two one-thread runs differed under address randomization);
+- the background triangulation was made and numbered in parallel;
+- the view's octree remembered the last element any thread found, so a curve's nodes depended
+  on what the other thread looked up at the time;
+- curve nodes were numbered in the order threads made them, and Packing of Parallelograms
+  starts from boundary nodes in the order of their numbers.
 
 usage: test_threads.py MODEL... (relative to the Gmsh source's benchmarks/ folder)
 """
 import filecmp
 import os
-import re
 import sys
 
 import qftest
 from qftest import check
 
 
-def mesh(model, threads):
+def mesh(model, threads, run=""):
     name = os.path.basename(model).split(".")[0]
-    out = os.path.join(qftest.OUT, "%s-nt%d.msh" % (name, threads))
+    out = os.path.join(qftest.OUT, "%s-nt%d%s.msh" % (name, threads, run))
     if os.path.exists(out):
         os.remove(out)
     rc, log = qftest.run_gmsh([os.path.join(qftest.BENCHMARKS, model), "-2", "-algo",
@@ -30,26 +35,23 @@ def mesh(model, threads):
     return out, log
 
 
+def same(a, b):
+    return os.path.exists(a) and os.path.exists(b) and filecmp.cmp(a, b, shallow=False)
+
+
+kinds = set()
 for model in sys.argv[1:]:
     one, log = mesh(model, 1)
+    again, _ = mesh(model, 1, "-again")
     two, _ = mesh(model, 2)
-    check("no guiding field" in log,
-          "%s: every surface looks fit for a pattern (no guiding field, no PoP)" % model)
-    check(os.path.exists(one) and os.path.exists(two) and filecmp.cmp(one, two, shallow=False),
-          "%s: the .msh files of -nt 1 and -nt 2 are identical" % model)
+    kind = "no guiding field" if "no guiding field" in log else "guiding field and PoP"
+    if kind != "no guiding field":
+        check("Packing of Parallelograms" in log, "%s: some surface is meshed with PoP" % model)
+    kinds.add(kind)
+    check(same(one, again), "%s (%s): two runs with -nt 1 write identical .msh files" %
+          (model, kind))
+    check(same(one, two), "%s (%s): the .msh files of -nt 1 and -nt 2 are identical" %
+          (model, kind))
 
-# for the record only (see above)
-one, _ = mesh("step/mambo_s34.step", 1)
-two, _ = mesh("step/mambo_s34.step", 2)
-
-
-def nodes(path):
-    with open(path) as f:
-        text = f.read()
-    m = re.search(r"\$Nodes\n\d+ (\d+)", text)
-    return int(m.group(1)) if m else -1
-
-
-print("mambo_s34 (PoP surfaces, not required to match): %d nodes with -nt 1, %d with -nt 2, "
-      "identical: %s" % (nodes(one), nodes(two), filecmp.cmp(one, two, shallow=False)))
+check(len(kinds) == 2, "the models include both kinds (with and without a guiding field)")
 qftest.finish()
