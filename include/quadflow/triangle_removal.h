@@ -31,6 +31,9 @@ struct TriangleRemovalReport {
                                    ///< quads merged); no element refers to them any more
   int reoriented = 0;        ///< elements listed backwards against their neighbours, reversed
                              ///< first (in each connected part the majority's orientation)
+  int pillows = 0;           ///< triangles listed twice at a node no other element uses (a
+                             ///< cone's apex), removed and the node put back by splitting a
+                             ///< neighbouring quad in two
   bool out_of_time = false;  ///< the time budget ran out with triangles left to pair
   std::string error;         ///< not empty when the input was not a manifold mesh that can
                              ///< be oriented; the mesh is then left unchanged

@@ -798,6 +798,113 @@ namespace {
 
 }  // namespace
 
+// A "pillow": one triangle listed twice, over the same three nodes, glued on an edge b-c
+// that two other elements share already, with its third node a in no other element. Gmsh's
+// periodic meshers leave one at a cone's apex: the quad next to it cuts the tip off below
+// the apex, and the pillow is what still reaches the apex. The pillow is removed and the
+// quad on either side of b-c that makes the better pair is split in two through a,
+// (b, x, y, c) -> (a, b, x, y) and (a, y, c, b), so the apex is in the mesh again and the
+// mesh is a manifold. Returns the pillows removed (the elements before, in original, when
+// there is one); any other repeated element is left for the manifold check to report.
+static int remove_pillows(MixedMesh &mesh, std::vector<Element> &original)
+{
+  std::map<std::array<int, 3>, std::vector<int>> triangles;
+  std::vector<int> uses(mesh.points.size(), 0);
+  for(std::size_t i = 0; i < mesh.elements.size(); i++) {
+    const Element &e = mesh.elements[i];
+    for(int k = 0; k < corner_count(e); k++) uses[e[k]]++;
+    if(corner_count(e) != 3) continue;
+    std::array<int, 3> nodes{e[0], e[1], e[2]};
+    std::sort(nodes.begin(), nodes.end());
+    triangles[nodes].push_back((int)i);
+  }
+  std::vector<char> removed(mesh.elements.size(), 0);
+  std::vector<std::pair<int, Element>> replaced;
+  std::vector<Element> added;
+  int pillows = 0;
+  for(const auto &[nodes, list] : triangles) {
+    if(list.size() != 2) continue;
+    int apex = -1, loose = 0;
+    for(int v : nodes)
+      if(uses[v] == 2) {
+        apex = v;
+        loose++;
+      }
+    if(loose != 1) continue;
+    int b = -1, c = -1;
+    for(int v : nodes)
+      if(v != apex) (b < 0 ? b : c) = v;
+    // the two quads on b-c, besides the pillow
+    std::vector<int> sides;
+    for(std::size_t i = 0; i < mesh.elements.size(); i++) {
+      const Element &e = mesh.elements[i];
+      if(removed[i] || (int)i == list[0] || (int)i == list[1]) continue;
+      if(std::any_of(replaced.begin(), replaced.end(),
+                     [&](const std::pair<int, Element> &r) { return r.first == (int)i; }))
+        continue;
+      const int n = corner_count(e);
+      for(int k = 0; k < n; k++)
+        if((e[k] == b && e[(k + 1) % n] == c) || (e[k] == c && e[(k + 1) % n] == b))
+          sides.push_back((int)i);
+    }
+    if(sides.size() != 2) continue;
+    double best = 0.;
+    int chosen = -1;
+    Element q1{}, q2{};
+    for(int quad : sides) {
+      const Element &e = mesh.elements[quad];
+      if(corner_count(e) != 4) continue;
+      int k = 0;
+      while(!((e[k] == b || e[k] == c) && (e[(k + 1) % 4] == b || e[(k + 1) % 4] == c))) k++;
+      const int u = e[k], v = e[(k + 1) % 4], x = e[(k + 2) % 4], y = e[(k + 3) % 4];
+      const Element first{apex, v, x, y}, second{apex, y, u, v};
+      // each new quad against the surface's normal at its nodes but the apex (where a
+      // cone has none), on the side the split quad faces; without normals, against its own
+      // normal if that faces the split quad's side
+      const Eigen::Vector3d n = polygon_normal(mesh.points, {u, v, x, y});
+      const bool normals = mesh.normals.size() == mesh.points.size();
+      double facing = 1.;
+      if(normals) {
+        const Eigen::Vector3d m =
+          mesh.normals[u] + mesh.normals[v] + mesh.normals[x] + mesh.normals[y];
+        facing = m.dot(n) < 0. ? -1. : 1.;
+      }
+      double q = 1.;
+      for(const Element &f : {first, second}) {
+        Eigen::Vector3d nf = polygon_normal(mesh.points, {f[0], f[1], f[2], f[3]});
+        if(normals) {
+          nf = facing * (mesh.normals[f[1]] + mesh.normals[f[2]] + mesh.normals[f[3]]);
+          nf.normalize();
+        }
+        else if(nf.dot(n) <= 0.)
+          nf = n;
+        q = std::min(q, scaled_jacobian(mesh.points, f, nf));
+      }
+      if(q > best) {
+        best = q;
+        chosen = quad;
+        q1 = first;
+        q2 = second;
+      }
+    }
+    if(chosen < 0) continue;
+    removed[list[0]] = removed[list[1]] = 1;
+    replaced.push_back({chosen, q1});
+    added.push_back(q2);
+    uses[apex] += 2;  // used by the new quads only: another pillow cannot claim it
+    pillows++;
+  }
+  if(!pillows) return 0;
+  original = mesh.elements;
+  for(const auto &[i, e] : replaced) mesh.elements[i] = e;
+  std::vector<Element> kept;
+  for(std::size_t i = 0; i < mesh.elements.size(); i++)
+    if(!removed[i]) kept.push_back(mesh.elements[i]);
+  kept.insert(kept.end(), added.begin(), added.end());
+  mesh.elements.swap(kept);
+  return pillows;
+}
+
 // Orients the mesh consistently when it is not (a manifold listed partly backwards);
 // returns the elements reversed, or -1 with error set (the elements then unchanged).
 static int orient(MixedMesh &mesh, std::string &error)
@@ -810,27 +917,40 @@ TriangleRemovalReport remove_triangles(MixedMesh &mesh, const TriangleRemovalOpt
 {
   TriangleRemovalReport report;
   std::string error;
+  std::vector<Element> original;
+  const int pillows = remove_pillows(mesh, original);
   const int reversed = orient(mesh, error);
   Remover remover(mesh);
   report.error = error.empty() ? remover.check() : error;
   if(!report.error.empty()) {
+    if(pillows) mesh.elements.swap(original);  // unchanged, as promised
     report.triangles_before = report.triangles_left = triangle_count(mesh);
     return report;
   }
   report = remover.run(options.time_budget);
   report.reoriented = reversed;
+  report.pillows = pillows;
+  report.triangles_before += 2 * pillows;
   return report;
 }
 
 TriangleRemovalReport repair_frozen_corners(MixedMesh &mesh)
 {
   TriangleRemovalReport report;
-  report.triangles_before = report.triangles_left = triangle_count(mesh);
+  report.triangles_before = triangle_count(mesh);
+  std::vector<Element> original;
+  report.pillows = remove_pillows(mesh, original);
+  report.triangles_left = triangle_count(mesh);
   std::string error;
   report.reoriented = std::max(0, orient(mesh, error));
   Remover remover(mesh);
   report.error = error.empty() ? remover.check() : error;
-  if(!report.error.empty()) return report;
+  if(!report.error.empty()) {
+    if(report.pillows) mesh.elements.swap(original);  // unchanged, as promised
+    report.pillows = 0;
+    report.triangles_left = report.triangles_before;
+    return report;
+  }
   report.corners_repaired = remover.repair_only(report.nodes_removed, report.nodes_added);
   return report;
 }

@@ -228,6 +228,10 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
   if(removal.reoriented > 0)
     Msg::Debug("Quadflow: surface %d: %d elements listed backwards reversed",
                gf->tag(), removal.reoriented);
+  if(removal.pillows > 0)
+    Msg::Debug("Quadflow: surface %d: %d triangles listed twice at a node of "
+               "no other element (a cone's apex) replaced",
+               gf->tag(), removal.pillows);
   int locked = 0;
   for(char l : mesh.locked) locked += l;
   Msg::Debug(
@@ -309,7 +313,7 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
   }
   if(removal.merged_pairs > 0 || removal.chords > 0 ||
      removal.corners_repaired > 0 || removal.reoriented > 0 ||
-     !removal.nodes_removed.empty()) {
+     removal.pillows > 0 || !removal.nodes_removed.empty()) {
     undo.elementsChanged = true;
     for(MTriangle *t : gf->triangles)
       undo.elements.push_back(

@@ -769,10 +769,10 @@ void quadflowMeshGFace(GFace *gf, bool print)
     snprintf(took, sizeof(took), "(%.3g s)", report.seconds);
     warnTimeBudget(gf, took);
   }
-  Msg::Debug(
-    "Quadflow: surface %d: kept %s, %d quads, %d triangles, min SICN %g",
-    gf->tag(), report.method.c_str(), report.quads, report.triangles,
-    report.min_sicn);
+  Msg::Debug("Quadflow: surface %d: kept %s, %d quads, %d triangles, min SICN "
+             "%g (%.3g s)",
+             gf->tag(), report.method.c_str(), report.quads, report.triangles,
+             report.min_sicn, report.seconds);
 
   std::lock_guard<std::mutex> guard(run.lock);
   run.reports[report.tag] = report;

@@ -286,3 +286,65 @@ TEST_CASE("remove_triangles: a node of two quads whose merged quad would be flat
     for(int k = 0; k < 4; k++) CHECK(e[k] != 0);  // v is in no element any more
   CHECK(smoothed_min_quality(m) > 0.1);
 }
+
+TEST_CASE("remove_triangles: a triangle listed twice at a cone's apex becomes two quads through "
+          "the apex",
+          "[triangle_removal]")
+{
+  // A cone, apex 8 above a base of radius 5; an inner ring of 4 nodes at radius 2, the
+  // outer ring at the base. As Gmsh's periodic mesher leaves it: one quad over the inner
+  // ring cuts the tip off below the apex, and the triangle (apex, r0, r3) is listed twice
+  // on the edge r3-r0, which that quad and the outer quad below it share.
+  const double pi = std::acos(-1.);
+  auto cone = [&](double r, double angle) {
+    return Eigen::Vector3d(r * std::cos(angle), r * std::sin(angle), 8. * (1. - r / 5.));
+  };
+  MixedMesh m;
+  for(int i = 0; i < 4; i++) m.points.push_back(cone(2., i * pi / 2));  // r0..r3: 0..3
+  for(int i = 0; i < 4; i++) m.points.push_back(cone(5., i * pi / 2));  // o0..o3: 4..7
+  m.points.push_back({0, 0, 8});                                         // the apex: 8
+  m.locked = {0, 0, 0, 0, 1, 1, 1, 1, 1};
+  m.elements.push_back({0, 1, 2, 3});
+  for(int i = 0; i < 4; i++) m.elements.push_back({(i + 1) % 4, i, 4 + i, 4 + (i + 1) % 4});
+  m.elements.push_back({8, 3, 0, -1});
+  m.elements.push_back({8, 0, 3, -1});
+  const MixedMesh bare = m;
+  // the surface's outward normals at the nodes (the apex's is not defined: straight up)
+  for(const auto &p : m.points) {
+    const double r = std::hypot(p.x(), p.y());
+    m.normals.push_back(r > 0. ? Eigen::Vector3d(p.x() / r, p.y() / r, 5. / 8.).normalized()
+                               : Eigen::Vector3d(0, 0, 1));
+  }
+  const auto r = quadflow::remove_triangles(m);
+  CHECK(r.error.empty());
+  CHECK(r.pillows == 1);
+  CHECK(r.triangles_before == 2);
+  CHECK(quadflow::triangle_count(m) == 0);
+  CHECK(m.elements.size() == 6);  // the cap quad split in two, the outer four
+  int atApex = 0;
+  for(const auto &e : m.elements) atApex += std::count(e.begin(), e.end(), 8);
+  CHECK(atApex == 2);
+  CHECK(fixtures::consistently_oriented(m));
+  for(const auto &e : m.elements) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for(int v : e) c += m.points[v] / 4.;
+    const Eigen::Vector3d outward = Eigen::Vector3d(c.x(), c.y(), 5. / 8. * std::hypot(c.x(), c.y()))
+                                      .normalized();
+    CHECK(quadflow::scaled_jacobian(m.points, e, outward) > 0.3);
+  }
+  // without normals, the same (each new quad judged against its own normal)
+  MixedMesh n = bare;
+  CHECK(quadflow::remove_triangles(n).pillows == 1);
+  CHECK(n.elements == m.elements);
+
+  // a repeated triangle whose nodes all have other elements is not a pillow: the mesh is
+  // reported non-manifold and left as it was
+  MixedMesh bad = fixtures::quad_grid(3, 3);
+  fixtures::split_quad(bad, 4);
+  bad.elements.push_back(bad.elements.back());
+  const auto before = bad.elements;
+  const auto rb = quadflow::remove_triangles(bad);
+  CHECK_FALSE(rb.error.empty());
+  CHECK(rb.pillows == 0);
+  CHECK(bad.elements == before);
+}
