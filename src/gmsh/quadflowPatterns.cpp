@@ -5,6 +5,7 @@
 #include "quadflowPatterns.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -16,6 +17,7 @@
 #include "GModel.h"
 #include "GVertex.h"
 #include "GmshMessage.h"
+#include "MLine.h"
 #include "MQuadrangle.h"
 #include "MVertex.h"
 #include "SVector3.h"
@@ -543,6 +545,174 @@ namespace {
     return true;
   }
 
+  // A whole sphere: one loop of a seam (a meridian, twice) and the degenerate
+  // curves at its poles, every sampled point at one distance from the centre of
+  // its box. Returns the seam, and the centre and radius.
+  GEdge *fullSphere(GFace *gf, SVector3 &centre, double &radius)
+  {
+    // any parametrization (a B-spline sphere from IGES too): the samples below
+    // must lie on the sphere of its box
+    if(gf->edgeLoops.size() != 1 || !gf->haveParametrization()) return nullptr;
+    std::map<GEdge *, int> count;
+    for(const GEdgeSigned &es : gf->edgeLoops[0])
+      if(!es.getEdge()->degenerate(0)) count[es.getEdge()]++;
+    if(count.size() != 1 || count.begin()->second != 2) return nullptr;
+    GEdge *seam = count.begin()->first;
+    // the seam's 1D mesh is made again: not one the user fixed
+    if(seam->meshAttributes.method == MESH_TRANSFINITE ||
+       (seam->meshAttributes.extrude &&
+        seam->meshAttributes.extrude->mesh.ExtrudeMesh))
+      return nullptr;
+    if(seam->faces().size() != 1 || !seam->getBeginVertex() ||
+       !seam->getEndVertex() || seam->getBeginVertex() == seam->getEndVertex())
+      return nullptr;
+    const SBoundingBox3d box = gf->bounds();
+    const SPoint3 c = box.center();
+    centre = SVector3(c.x(), c.y(), c.z());
+    radius = 0.5 * (box.max().x() - box.min().x());
+    if(!(radius > 0.)) return nullptr;
+    // every sampled point on the sphere of the box
+    const Range<double> u = gf->parBounds(0), v = gf->parBounds(1);
+    for(int i = 0; i <= 4; i++)
+      for(int j = 1; j < 4; j++) {
+        const GPoint p = gf->point(u.low() + (u.high() - u.low()) * i / 4.,
+                                   v.low() + (v.high() - v.low()) * j / 4.);
+        const SVector3 d = SVector3(p.x(), p.y(), p.z()) - centre;
+        if(std::abs(d.norm() - radius) > 1e-6 * radius) return nullptr;
+      }
+    return seam;
+  }
+
+  // A whole sphere as a cube's six faces projected on it (equal angles along
+  // each cube edge), n cells along each, n even: the poles at the centres of
+  // two cube faces, the seam along grid lines (n segments on the side face, n/2
+  // on each polar face). The seam's 1D mesh is made again to match (2n
+  // segments, about as many as it had): the seam bounds this surface only.
+  QuadflowPatternAttempt meshSphere(GFace *gf, GEdge *seam, const SVector3 &c,
+                                    double radius)
+  {
+    QuadflowPatternAttempt a;
+    a.candidate = true;
+    auto skip = [&](const std::string &why) {
+      a.reason = why;
+      return a;
+    };
+    MVertex *south = seam->getBeginVertex()->mesh_vertices.empty() ?
+                       nullptr :
+                       seam->getBeginVertex()->mesh_vertices[0];
+    MVertex *north = seam->getEndVertex()->mesh_vertices.empty() ?
+                       nullptr :
+                       seam->getEndVertex()->mesh_vertices[0];
+    if(!south || !north) return skip("a sphere whose poles have no node");
+    const int segments = (int)seam->lines.size();
+    const int n = std::max(2, 2 * (int)std::lround(segments / 4.));
+    // the frame: z to the north pole, x towards the seam's middle
+    const SVector3 z =
+      unit(SVector3(north->x() - south->x(), north->y() - south->y(),
+                    north->z() - south->z()));
+    const Range<double> t = seam->parBounds(0);
+    const GPoint mid = seam->point(0.5 * (t.low() + t.high()));
+    SVector3 x = SVector3(mid.x(), mid.y(), mid.z()) - c;
+    x -= z * dot(x, z);
+    if(x.norm() < 1e-6 * radius)
+      return skip("a sphere whose seam is not a meridian");
+    x = unit(x);
+    const SVector3 y = crossprod(z, x);
+    // the six cube faces: axis and two tangents, right-handed
+    const SVector3 faces[6][3] = {{x, y, z}, {x * -1., z, y},
+                                  {y, z, x}, {y * -1., x, z},
+                                  {z, x, y}, {z * -1., y, x}};
+    std::map<std::array<long long, 3>, MVertex *> nodes;
+    std::vector<std::pair<double, std::array<long long, 3>>> onSeam;
+    std::vector<std::vector<std::array<long long, 3>>> keys(6);
+    std::map<std::array<long long, 3>, SVector3> position;
+    for(int f = 0; f < 6; f++)
+      for(int j = 0; j <= n; j++)
+        for(int i = 0; i <= n; i++) {
+          const double alpha = -M_PI / 4 + i * (M_PI / 2) / n;
+          const double beta = -M_PI / 4 + j * (M_PI / 2) / n;
+          // the cube point in the frame (x, y, z)
+          const SVector3 q = faces[f][0] + faces[f][1] * std::tan(alpha) +
+                             faces[f][2] * std::tan(beta);
+          const SVector3 local(dot(q, x), dot(q, y), dot(q, z));
+          const std::array<long long, 3> key = {std::llround(local.x() * 1e9),
+                                                std::llround(local.y() * 1e9),
+                                                std::llround(local.z() * 1e9)};
+          keys[f].push_back(key);
+          if(position.count(key)) continue;
+          position[key] = c + unit(q) * radius;
+          if(key[1] == 0 && key[0] >= 0)
+            onSeam.emplace_back(dot(unit(q), z), key);
+        }
+    std::sort(onSeam.begin(), onSeam.end());
+    if((int)onSeam.size() != 2 * n + 1)
+      return skip("a sphere grid off its seam");
+
+    // the seam again: its nodes where the grid crosses it
+    std::vector<MVertex *> seamNodes;
+    for(std::size_t k = 1; k + 1 < onSeam.size(); k++) {
+      const SVector3 &p = position[onSeam[k].second];
+      const double tp = seam->parFromPoint(SPoint3(p.x(), p.y(), p.z()));
+      const GPoint g = seam->point(tp);
+      if(!g.succeeded()) return skip("a seam point that does not project");
+      seamNodes.push_back(new MEdgeVertex(g.x(), g.y(), g.z(), seam, tp));
+    }
+    for(MLine *l : seam->lines) delete l;
+    seam->lines.clear();
+    for(MVertex *v : seam->mesh_vertices) delete v;
+    seam->mesh_vertices = seamNodes;
+    nodes[onSeam.front().second] = south;
+    nodes[onSeam.back().second] = north;
+    for(std::size_t k = 1; k + 1 < onSeam.size(); k++)
+      nodes[onSeam[k].second] = seamNodes[k - 1];
+    MVertex *prev = south;
+    for(MVertex *v : seamNodes) {
+      seam->lines.push_back(new MLine(prev, v));
+      prev = v;
+    }
+    seam->lines.push_back(new MLine(prev, north));
+    gf->model()->destroyMeshCaches();
+
+    // the other nodes, on the surface
+    for(const auto &[key, p] : position) {
+      if(nodes.count(key)) continue;
+      const SPoint2 uv = gf->parFromPoint(SPoint3(p.x(), p.y(), p.z()));
+      MVertex *v = addFaceNode(gf, gf->point(uv));
+      if(!v) {
+        gf->deleteMesh();
+        return skip("a sphere node that does not project");
+      }
+      nodes[key] = v;
+    }
+    // quads facing outwards, or inwards if the surface does
+    const SVector3 outward =
+      unit(SVector3(north->x(), north->y(), north->z()) - c);
+    const SPoint2 atNorth = gf->parFromPoint(
+      SPoint3(c.x() + outward.x() * radius * 0.7 + x.x() * radius * 0.7,
+              c.y() + outward.y() * radius * 0.7 + x.y() * radius * 0.7,
+              c.z() + outward.z() * radius * 0.7 + x.z() * radius * 0.7));
+    const GPoint g = gf->point(atNorth);
+    const SVector3 away = unit(SVector3(g.x(), g.y(), g.z()) - c);
+    const bool inwards = dot(surfaceNormal(gf, atNorth), away) < 0.;
+    for(int f = 0; f < 6; f++)
+      for(int j = 0; j < n; j++)
+        for(int i = 0; i < n; i++) {
+          MVertex *q[4] = {nodes[keys[f][j * (n + 1) + i]],
+                           nodes[keys[f][j * (n + 1) + i + 1]],
+                           nodes[keys[f][(j + 1) * (n + 1) + i + 1]],
+                           nodes[keys[f][(j + 1) * (n + 1) + i]]};
+          if(inwards) std::swap(q[1], q[3]);
+          addQuad(gf, q[0], q[1], q[2], q[3]);
+        }
+    gf->meshStatistics.status = GFace::DONE;
+    a.meshed = true;
+    a.pattern = "cube sphere";
+    Msg::Debug("Quadflow: surface %d: whole sphere as a cube, %d cells along "
+               "each edge (seam %d -> %d segments)",
+               gf->tag(), n, segments, 2 * n);
+    return a;
+  }
+
   const quadflow::Pattern *namedPattern(const std::string &name)
   {
     for(const quadflow::Pattern &p : catalogue().catalogue.patterns)
@@ -798,6 +968,12 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
     return skip("embedded curves or points");
   if(gf->edgeLoops.size() == 2) return meshRing(gf);
   if(gf->edgeLoops.size() != 1) return skip("not one boundary loop");
+  {
+    SVector3 centre;
+    double radius;
+    if(GEdge *seam = fullSphere(gf, centre, radius))
+      return meshSphere(gf, seam, centre, radius);
+  }
 
   LoopShape shape;
   std::string why;
@@ -919,6 +1095,9 @@ namespace {
     if(!gf->embeddedEdges().empty() || !gf->embeddedVertices().empty())
       return false;
     if(gf->edgeLoops.size() == 1) {
+      SVector3 centre;
+      double radius;
+      if(fullSphere(gf, centre, radius)) return true;
       std::map<GEdge *, int> count;
       bool degenerate = false;
       for(const GEdgeSigned &es : gf->edgeLoops[0]) {

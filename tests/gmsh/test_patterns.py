@@ -17,6 +17,8 @@ IRREGULAR.update({k + "~": v for k, v in list(IRREGULAR.items())})
 # faces with a seam: the structured grid of a tube or a torus, quad4-u cut open along the seam
 IRREGULAR.update({"periodic grid (tube)": 0, "periodic grid (torus)": 0,
                   "quad4-u on a tube": 4})
+# a whole sphere: a cube's faces projected on it, its 8 corners of 3 quads each
+IRREGULAR["cube sphere"] = 8
 
 
 def polygon(occ, points):
@@ -71,6 +73,8 @@ SHAPES = {
     "cylinder": (lambda occ: occ.addCylinder(0, 0, 0, 0, 0, 2, 0.5), 0.1,
                  {"periodic grid (tube)", "disk0"}),
     "torus": (lambda occ: occ.addTorus(0, 0, 0, 1, 0.3), 0.1, {"periodic grid (torus)"}),
+    # one face: a seam from pole to pole and the two poles' degenerate curves
+    "sphere": (lambda occ: occ.addSphere(0.5, -1, 2, 1.3), 0.1, {"cube sphere"}),
     "frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.85), 0.1,
                 {"quad4-u on a tube", "disk0"}),
     "steep frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.6), 0.1,
