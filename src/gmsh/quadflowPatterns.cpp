@@ -654,7 +654,10 @@ namespace {
       const SVector3 &p = position[onSeam[k].second];
       const double tp = seam->parFromPoint(SPoint3(p.x(), p.y(), p.z()));
       const GPoint g = seam->point(tp);
-      if(!g.succeeded()) return skip("a seam point that does not project");
+      if(!g.succeeded()) {
+        for(MVertex *v : seamNodes) delete v;
+        return skip("a seam point that does not project");
+      }
       seamNodes.push_back(new MEdgeVertex(g.x(), g.y(), g.z(), seam, tp));
     }
     for(MLine *l : seam->lines) delete l;
@@ -684,16 +687,17 @@ namespace {
       }
       nodes[key] = v;
     }
-    // quads facing outwards, or inwards if the surface does
+    // quads facing outwards, or inwards if the surface does: its normal at a
+    // point half way between the north pole and the seam's middle
     const SVector3 outward =
       unit(SVector3(north->x(), north->y(), north->z()) - c);
-    const SPoint2 atNorth = gf->parFromPoint(
+    const SPoint2 probe = gf->parFromPoint(
       SPoint3(c.x() + outward.x() * radius * 0.7 + x.x() * radius * 0.7,
               c.y() + outward.y() * radius * 0.7 + x.y() * radius * 0.7,
               c.z() + outward.z() * radius * 0.7 + x.z() * radius * 0.7));
-    const GPoint g = gf->point(atNorth);
+    const GPoint g = gf->point(probe);
     const SVector3 away = unit(SVector3(g.x(), g.y(), g.z()) - c);
-    const bool inwards = dot(surfaceNormal(gf, atNorth), away) < 0.;
+    const bool inwards = dot(surfaceNormal(gf, probe), away) < 0.;
     for(int f = 0; f < 6; f++)
       for(int j = 0; j < n; j++)
         for(int i = 0; i < n; i++) {

@@ -75,6 +75,10 @@ SHAPES = {
     "torus": (lambda occ: occ.addTorus(0, 0, 0, 1, 0.3), 0.1, {"periodic grid (torus)"}),
     # one face: a seam from pole to pole and the two poles' degenerate curves
     "sphere": (lambda occ: occ.addSphere(0.5, -1, 2, 1.3), 0.1, {"cube sphere"}),
+    # the same facing inwards: a spherical cavity in a box
+    "spherical cavity": (lambda occ: occ.cut([(3, occ.addBox(-2, -2, -2, 4, 4, 4))],
+                                             [(3, occ.addSphere(0, 0, 0, 1))]), 0.2,
+                         {"cube sphere", "quad4"}),
     "frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.85), 0.1,
                 {"quad4-u on a tube", "disk0"}),
     "steep frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.6), 0.1,
