@@ -18,6 +18,7 @@
 #include "GModel.h"
 #include "MLine.h"
 #include "MVertex.h"
+#include "Octree.h"
 #include "meshGEdge.h"
 #include "meshGFace.h"
 #include "quadflow/parity_solver.h"
@@ -53,6 +54,9 @@ namespace {
   // by the target size there.
   double targetSegments(GEdge *ge)
   {
+    // sizes looked up from a clean start, not from the element this thread
+    // found last (the curves it meshed depend on the thread count)
+    Octree_ForgetPreviousElements();
     double n = 0.;
     for(MLine *l : ge->lines) {
       MVertex *a = l->getVertex(0), *b = l->getVertex(1);

@@ -128,3 +128,37 @@ def record(name, row):
             w.writerow(["test", "quads", "triangles", "quad_fraction", "min_sicn"])
         w.writerow([name, row["quads"], row["triangles"], "%.4f" % row["quad_fraction"],
                     row["min_sicn"]])
+
+
+def mesh_difference(path_a, path_b):
+    """How far apart two mesh files are: 0. when byte-identical; else the largest distance
+    between matching nodes (each entity's nodes sorted by coordinates) over the diagonal of
+    the first mesh's box; None when the entities or their node and element counts differ."""
+    with open(path_a, "rb") as fa, open(path_b, "rb") as fb:
+        if fa.read() == fb.read():
+            return 0.
+    meshes = []
+    for path in (path_a, path_b):
+        gmsh.initialize(readConfigFiles=False)
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.open(path)
+        mesh = {}
+        for dim, tag in gmsh.model.getEntities():
+            _, xyz, _ = gmsh.model.mesh.getNodes(dim, tag, includeBoundary=False)
+            types, elements, _ = gmsh.model.mesh.getElements(dim, tag)
+            nodes = sorted(tuple(xyz[i:i + 3]) for i in range(0, len(xyz), 3))
+            mesh[(dim, tag)] = (nodes, [(t, len(e)) for t, e in zip(types, elements)])
+        box = gmsh.model.getBoundingBox(-1, -1)
+        gmsh.finalize()
+        meshes.append((mesh, box))
+    (a, box), (b, _) = meshes
+    if a.keys() != b.keys():
+        return None
+    worst = 0.
+    for key in a:
+        if len(a[key][0]) != len(b[key][0]) or a[key][1] != b[key][1]:
+            return None
+        for p, q in zip(a[key][0], b[key][0]):
+            worst = max(worst, max(abs(p[i] - q[i]) for i in range(3)))
+    diagonal = sum((box[i + 3] - box[i]) ** 2 for i in range(3)) ** 0.5
+    return worst / diagonal if diagonal > 0. else worst
