@@ -170,8 +170,8 @@ def main():
             measure(r)
     if args.same_as:
         # byte-identical is the aim; a rounding difference (a few nodes moved by less than
-        # 1e-8 of the diagonal) is reported but allowed: one file in some runs shows one,
-        # from an ordering on memory addresses not found yet (src/gmsh/README.md)
+        # 1e-8 of the diagonal, what a tie broken by memory addresses gives) is reported but
+        # allowed (src/gmsh/README.md)
         exact, close = 0, []
         for f in written:
             d = same_as(f, work, args.timeout, args.threads, args.same_as)

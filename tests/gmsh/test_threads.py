@@ -36,8 +36,8 @@ def mesh(model, threads, run=""):
 
 def same(a, b, label):
     """Byte-identical, or apart by rounding only (reported): a few nodes moved by less than
-    1e-8 of the diagonal, from an ordering on memory addresses not found yet (it shows in a
-    few percent of runs of presse_asm.step, none seen on these models)."""
+    1e-8 of the diagonal, what a tie broken by memory addresses would give (one did, on
+    presse_asm.step, until the k-d tree of the guiding field broke its ties by coordinates)."""
     if not (os.path.exists(a) and os.path.exists(b)):
         return False
     d = qftest.mesh_difference(a, b)
