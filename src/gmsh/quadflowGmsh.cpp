@@ -203,28 +203,34 @@ namespace {
   }
 
   // Meshes the surface with a concrete Gmsh method through Gmsh's own
-  // per-surface mesher, and restores the surface's own attributes afterwards.
-  // The guiding field (the model's background field while quadflow runs) is
-  // PoP's: other methods mesh without it, with the sizes of the boundary and
-  // the global options. With it, Frontal-Delaunay on the periodic face of a
-  // cone refined without end (4.4 GB after 13 minutes, BDS edge collapses), the
-  // size vanishing at the apex.
-  void meshWith(GFace *gf, const Method &method, bool print)
+  // per-surface mesher, changing only the surface's own attributes for the
+  // time being.
+  void meshSurfaceWith(GFace *gf, const Method &method, bool print)
   {
     const int algorithm = gf->meshAttributes.algorithm;
     const int recombine = gf->meshAttributes.recombine;
     gf->meshAttributes.algorithm = method.algorithm;
     gf->meshAttributes.recombine = method.recombine ? 1 : 0;
+    meshGFace mesher;
+    mesher(gf, print);
+    gf->meshAttributes.algorithm = algorithm;
+    gf->meshAttributes.recombine = recombine;
+  }
+
+  // meshSurfaceWith in quadflow's chain. The guiding field (the model's
+  // background field while quadflow runs) is PoP's: other methods mesh without
+  // it, with the sizes of the boundary and the global options. With it,
+  // Frontal-Delaunay on the periodic face of a cone refined without end (4.4 GB
+  // after 13 minutes, BDS edge collapses), the size vanishing at the apex.
+  void meshWith(GFace *gf, const Method &method, bool print)
+  {
     FieldManager *fields = gf->model()->getFields();
     const int background = fields->getBackgroundField();
     if(method.algorithm != ALGO_2D_PACK_PRLGRMS &&
        backgroundMeshAndGuidingFieldExists(gf->model()))
       fields->setBackgroundFieldId(0);
-    meshGFace mesher;
-    mesher(gf, print);
+    meshSurfaceWith(gf, method, print);
     fields->setBackgroundFieldId(background);
-    gf->meshAttributes.algorithm = algorithm;
-    gf->meshAttributes.recombine = recombine;
   }
 
   // a better surface mesh: valid before invalid, then fewer triangles, then a
@@ -530,18 +536,10 @@ void quadflowMeshGFace(GFace *gf, bool print)
       return;
     }
     // Frontal-Delaunay triangles, as Gmsh meshes the other surfaces of the
-    // background mesh. Mesh2D meshes these surfaces in parallel: only gf's own
-    // attributes change here; meshWith would also switch the model's background
-    // field off and on when a guiding field exists already (a second mesh in
-    // one process), shared state between threads
-    const int algorithm = gf->meshAttributes.algorithm;
-    const int recombine = gf->meshAttributes.recombine;
-    gf->meshAttributes.algorithm = ALGO_2D_FRONTAL;
-    gf->meshAttributes.recombine = 0;
-    meshGFace mesher;
-    mesher(gf, print);
-    gf->meshAttributes.algorithm = algorithm;
-    gf->meshAttributes.recombine = recombine;
+    // background mesh. Only gf's own attributes change here: meshWith would
+    // also switch the model's background field off and on when a guiding field
+    // exists already (a second mesh in one process)
+    meshSurfaceWith(gf, frontalTriangles, print);
     return;
   }
 
