@@ -146,6 +146,8 @@ namespace {
 
 } // namespace
 
+bool quadflowCurveLocked(GEdge *ge) { return isLocked(ge); }
+
 int quadflowBoundarySegments(GFace *gf)
 {
   int n = 0;

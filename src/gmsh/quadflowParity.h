@@ -6,6 +6,7 @@
 
 #include <vector>
 
+class GEdge;
 class GFace;
 
 // What the pass did, for the log and the run summary.
@@ -46,5 +47,10 @@ quadflowMakeBoundariesEven(const std::vector<GFace *> &faces, int method,
 // Number of boundary segments of a surface (a seam counts twice, embedded
 // curves not at all)
 int quadflowBoundarySegments(GFace *gf);
+
+// Whether quadflow may not mesh a curve again: the user fixed its mesh
+// (transfinite, extruded, none), another mesher made it (boundary layer,
+// discrete, compound), or it has no mesh or parametrization to put nodes on
+bool quadflowCurveLocked(GEdge *ge);
 
 #endif

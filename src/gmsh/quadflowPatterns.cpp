@@ -3,6 +3,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 
 #include "quadflowPatterns.h"
+#include "quadflowParity.h"
 
 #include <algorithm>
 #include <array>
@@ -558,11 +559,8 @@ namespace {
       if(!es.getEdge()->degenerate(0)) count[es.getEdge()]++;
     if(count.size() != 1 || count.begin()->second != 2) return nullptr;
     GEdge *seam = count.begin()->first;
-    // the seam's 1D mesh is made again: not one the user fixed
-    if(seam->meshAttributes.method == MESH_TRANSFINITE ||
-       (seam->meshAttributes.extrude &&
-        seam->meshAttributes.extrude->mesh.ExtrudeMesh))
-      return nullptr;
+    // the seam's 1D mesh is made again: only where the parity pass could too
+    if(quadflowCurveLocked(seam)) return nullptr;
     if(seam->faces().size() != 1 || !seam->getBeginVertex() ||
        !seam->getEndVertex() || seam->getBeginVertex() == seam->getEndVertex())
       return nullptr;
