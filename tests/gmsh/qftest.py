@@ -130,6 +130,11 @@ def record(name, row):
                     row["min_sicn"]])
 
 
+# two meshes whose nodes are at most this far apart (over the diagonal), with the same
+# entities and counts, differ by rounding only: what a tie broken by memory addresses gives
+ROUNDING = 1e-8
+
+
 def mesh_difference(path_a, path_b):
     """How far apart two mesh files are: 0. when byte-identical; else the largest distance
     between matching nodes (each entity's nodes sorted by coordinates) over the diagonal of

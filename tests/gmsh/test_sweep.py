@@ -149,7 +149,7 @@ def main():
     ap.add_argument("--threads", type=int, default=1, help="gmsh -nt")
     ap.add_argument("--jobs", type=int, default=2, help="files meshed at the same time")
     ap.add_argument("--same-as", type=int, default=0,
-                    help="require the meshes of -nt SAME_AS, byte for byte")
+                    help="require the meshes of -nt SAME_AS (byte for byte, or rounding only)")
     ap.add_argument("--timeout", type=float, default=300.)
     ap.add_argument("--update", action="store_true", help="rewrite sweep_expected.csv")
     ap.add_argument("files", nargs="*")
@@ -169,15 +169,14 @@ def main():
         if r["outcome"] == "written":
             measure(r)
     if args.same_as:
-        # byte-identical is the aim; a rounding difference (a few nodes moved by less than
-        # 1e-8 of the diagonal, what a tie broken by memory addresses gives) is reported but
+        # byte-identical is the aim; a rounding difference (qftest.ROUNDING) is reported but
         # allowed (src/gmsh/README.md)
         exact, close = 0, []
         for f in written:
             d = same_as(f, work, args.timeout, args.threads, args.same_as)
             if d == 0.:
                 exact += 1
-            elif d is not None and d <= 1e-8:
+            elif d is not None and d <= qftest.ROUNDING:
                 close.append("%s (%.1e of the diagonal)" % (f, d))
             else:
                 check(False, "%s: the mesh of -nt %d is the one of -nt %d (%s)"

@@ -3,7 +3,7 @@ thread: byte for byte, or apart by rounding only (reported; see same()).
 
 A model meshed only with patterns, tube grids and sectors has no guiding field. A model with
 Packing of Parallelograms surfaces goes through Gmsh's guiding field (a background
-triangulation, cross fields, a size map in a view) and a 1D mesh sized by it. Four things made
+triangulation, cross fields, a size map in a view) and a 1D mesh sized by it. These made
 such meshes change from run to run or with the thread count, and the build's patch to Gmsh
 mends them:
 - the guiding field's size smoothing and the cross fields' curve order followed memory
@@ -12,7 +12,9 @@ mends them:
 - the view's octree remembered the last element any thread found, so a curve's nodes depended
   on what the other thread looked up at the time;
 - curve nodes were numbered in the order threads made them, and Packing of Parallelograms
-  starts from boundary nodes in the order of their numbers.
+  starts from boundary nodes in the order of their numbers;
+- where a point is outside the view's triangles, the nearest of two nodes at the same
+  distance came out of the k-d tree either way from run to run.
 
 usage: test_threads.py MODEL... (relative to the Gmsh source's benchmarks/ folder)
 """
@@ -35,16 +37,16 @@ def mesh(model, threads, run=""):
 
 
 def same(a, b, label):
-    """Byte-identical, or apart by rounding only (reported): a few nodes moved by less than
-    1e-8 of the diagonal, what a tie broken by memory addresses would give (one did, on
-    presse_asm.step, until the k-d tree of the guiding field broke its ties by coordinates)."""
+    """Byte-identical, or apart by rounding only (qftest.ROUNDING; reported): what a tie broken
+    by memory addresses would give (one did, on presse_asm.step, until the k-d tree of the
+    guiding field broke its ties by coordinates)."""
     if not (os.path.exists(a) and os.path.exists(b)):
         return False
     d = qftest.mesh_difference(a, b)
     if d:
         print("  %s: not byte-identical, nodes apart by %s of the diagonal" %
               (label, "other counts" if d is None else "%.1e" % d))
-    return d is not None and d <= 1e-8
+    return d is not None and d <= qftest.ROUNDING
 
 
 kinds = set()
