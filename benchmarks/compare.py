@@ -25,6 +25,7 @@ import gzip
 import shutil
 import os
 import re
+import signal
 import subprocess
 import sys
 import time
@@ -45,13 +46,21 @@ METHODS = [
 
 
 def diagonal(gmsh, path):
+    """The bounding-box diagonal and the numbers of surfaces and curves; None when Gmsh cannot
+    read the file or it holds no surface."""
     gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
-    gmsh.open(path)
-    x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(-1, -1)
-    n = len(gmsh.model.getEntities(2))
-    gmsh.finalize()
-    return ((x1 - x0) ** 2 + (y1 - y0) ** 2 + (z1 - z0) ** 2) ** 0.5, n
+    try:
+        gmsh.open(path)
+        x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(-1, -1)
+        n, c = len(gmsh.model.getEntities(2)), len(gmsh.model.getEntities(1))
+    except Exception:
+        return None
+    finally:
+        gmsh.finalize()
+    if n == 0:
+        return None
+    return ((x1 - x0) ** 2 + (y1 - y0) ** 2 + (z1 - z0) ** 2) ** 0.5, n, c
 
 
 def measure(gmsh, msh):
@@ -121,16 +130,21 @@ def quadflow_log(log):
 def run_timed(cmd, timeout):
     """Runs cmd under /usr/bin/time; returns (status, log, peak memory in MB)."""
     full = ["/usr/bin/time", "-f", "QUADFLOW_BENCH_MAXRSS %M"] + cmd
+    # a session of its own, so that a run over the limit is killed with gmsh itself, not only
+    # /usr/bin/time (an orphaned gmsh would go on and slow down the runs after it)
+    p = subprocess.Popen(full, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                         errors="replace", stdin=subprocess.DEVNULL, start_new_session=True)
     try:
-        p = subprocess.run(full, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                           errors="replace", timeout=timeout, stdin=subprocess.DEVNULL)
+        log, _ = p.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.communicate()
         return "timeout", "", ""
-    rss = re.findall(r"QUADFLOW_BENCH_MAXRSS (\d+)", p.stdout)
+    rss = re.findall(r"QUADFLOW_BENCH_MAXRSS (\d+)", log)
     status = "ok" if p.returncode == 0 else "exit %d" % p.returncode
-    if re.search(r"Command terminated by signal (\d+)", p.stdout):
-        status = "crash (signal %s)" % re.findall(r"terminated by signal (\d+)", p.stdout)[0]
-    return status, p.stdout, "%.0f" % (int(rss[-1]) / 1024.) if rss else ""
+    if re.search(r"Command terminated by signal (\d+)", log):
+        status = "crash (signal %s)" % re.findall(r"terminated by signal (\d+)", log)[0]
+    return status, log, "%.0f" % (int(rss[-1]) / 1024.) if rss else ""
 
 
 def plots(rows, sicn, out):
@@ -159,7 +173,7 @@ def plots(rows, sicn, out):
         ys = []
         for name in models:
             r = [x for x in rows if x["model"] == name and x["method"] == m]
-            ys.append(r[0]["seconds"] if r else 0)
+            ys.append(r[0]["seconds"] if r and r[0]["seconds"] == r[0]["seconds"] else 0)
         ax.bar([i + k * width for i in range(len(models))], ys, width, label=m)
     ax.set_xticks([i + 0.4 - width / 2 for i in range(len(models))])
     ax.set_xticklabels(models, rotation=70, fontsize=7)
@@ -243,7 +257,16 @@ def main():
     rows, sicn = [], {}
     for k, model in enumerate(models):
         name = os.path.basename(model).split(".")[0]
-        diag, nsurf = diagonal(gmsh, model)
+        read = diagonal(gmsh, model)
+        if read is None:
+            # a missing or corrupt file, or one without surfaces: a failure of every method
+            for method, _, _ in methods:
+                rows.append({"model": name, "surfaces": "", "curves": "", "method": method,
+                             "status": "unreadable", "seconds": float("nan"), "peak_mb": ""})
+            print("[%d/%d] %-24s unreadable by Gmsh (missing, corrupt or without surfaces)"
+                  % (k + 1, len(models), name), flush=True)
+            continue
+        diag, nsurf, ncurv = read
         for method, margs, mult in methods:
             out = os.path.join(work, "%s-%s.msh" % (name, re.sub(r"\W+", "_", method)))
             if os.path.exists(out):
@@ -254,8 +277,8 @@ def main():
             t0 = time.time()
             status, log, peak = run_timed(cmd, args.timeout)
             seconds = time.time() - t0
-            row = {"model": name, "surfaces": nsurf, "method": method, "status": status,
-                   "seconds": seconds, "peak_mb": peak}
+            row = {"model": name, "surfaces": nsurf, "curves": ncurv, "method": method,
+                   "status": status, "seconds": seconds, "peak_mb": peak}
             # Gmsh's own stage times, for every method
             for stage in ("1D", "2D"):
                 wall = re.findall(r"Done meshing %s \(Wall ([\d.e+-]+)s" % stage, log)
@@ -273,12 +296,12 @@ def main():
                      row.get("triangles"), row.get("invalid"),
                      "%.3f" % row["sicn_min"] if "sicn_min" in row else "-"), flush=True)
 
-    keys = ["model", "surfaces", "method", "status", "seconds", "peak_mb", "quads",
+    keys = ["model", "surfaces", "curves", "method", "status", "seconds", "peak_mb", "quads",
             "triangles", "invalid", "unmeshed", "sicn_min", "sicn_avg", "sicn_p5",
             "n_irregular", "n_val3", "n_val5", "n_val_other", "parity_flips",
             "faces_by_method", "faces_pattern", "pattern_candidates", "pattern_sicn_min",
-            "pattern_sicn_avg", "pattern_faces_below_target", "t_mesh_1D", "t_mesh_2D", "t_guiding_field", "t_parity", "t_surfaces", "t_finish",
-            "t_post"]
+            "pattern_sicn_avg", "pattern_faces_below_target", "t_mesh_1D", "t_mesh_2D",
+            "t_guiding_field", "t_parity", "t_surfaces", "t_finish", "t_post"]
     # QQS's statistics names where they apply
     names = {"quads": "n_quads", "triangles": "n_triangles", "invalid": "n_invalid",
              "sicn_min": "SICN_min", "sicn_avg": "SICN_avg", "sicn_med": "SICN_med",
@@ -288,15 +311,17 @@ def main():
         w = csv.writer(f)
         w.writerow([names.get(k, k) for k in keys])
         for r in rows:
-            w.writerow([r.get(k, "") for k in keys])
+            w.writerow([r.get(k, "") if r.get(k, "") == r.get(k, "") else "" for k in keys])
 
     md = []
-    md.append("| model | method | status | time (s) | peak MB | quads | triangles | invalid "
+    md.append("| model | surfaces / curves | method | status | time (s) | peak MB | quads "
+              "| triangles | invalid "
               "| SICN min | SICN avg | SICN 5% | irregular (3 / 5 / other) | flips "
               "| faces by pattern | stages (s) |")
-    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        f = lambda k, fmt="%s": (fmt % r[k]) if r.get(k, "") != "" else "-"
+        f = lambda k, fmt="%s": (fmt % r[k]) if r.get(k, "") not in ("", None) and \
+            r[k] == r[k] else "-"
         stages = "-"
         if "t_mesh_2D" in r:
             stages = "1D %.2f, 2D %.2f" % (r.get("t_mesh_1D", 0.), r["t_mesh_2D"])
@@ -307,10 +332,12 @@ def main():
             r["n_irregular"], r["n_val3"], r["n_val5"], r["n_val_other"])
         pat = "-" if r.get("faces_pattern", "") == "" else "%d of %s (%d candidates)" % (
             r["faces_pattern"], r.get("surfaces", "?"), r["pattern_candidates"])
-        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            r["model"], r["method"], r["status"], f("seconds", "%.1f"), f("peak_mb"),
-            f("quads"), f("triangles"), f("invalid"), f("sicn_min", "%.3f"),
-            f("sicn_avg", "%.3f"), f("sicn_p5", "%.3f"), irr, f("parity_flips"), pat, stages))
+        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |"
+                  % (r["model"], "%s / %s" % (f("surfaces"), f("curves")), r["method"],
+                     r["status"], f("seconds", "%.1f"), f("peak_mb"),
+                     f("quads"), f("triangles"), f("invalid"), f("sicn_min", "%.3f"),
+                     f("sicn_avg", "%.3f"), f("sicn_p5", "%.3f"), irr, f("parity_flips"), pat,
+                     stages))
 
     summary = ["| method | models | failed | with unmeshed surfaces | with triangles "
                "| with inverted elements | median min SICN | median mean SICN "
@@ -347,12 +374,14 @@ def main():
     for method, _, _ in methods:
         if method == "quadflow":
             continue
-        t, q, loses = [], [], []
+        t, q, loses, sums = [], [], [], [0., 0.]
         for name in sorted({r["model"] for r in rows}):
             a, b = by.get((name, "quadflow")), by.get((name, method))
             if not a or not b or a["status"] != "ok" or b["status"] != "ok":
                 continue
             t.append(a["seconds"] / b["seconds"])
+            sums[0] += a["seconds"]
+            sums[1] += b["seconds"]
             if "sicn_min" in a and "sicn_min" in b:
                 if b["sicn_min"] > 0 and a["sicn_min"] > 0:
                     q.append(a["sicn_min"] / b["sicn_min"])
@@ -364,9 +393,11 @@ def main():
                                         worse), ("%.1f s > %.1f s" % (a["seconds"],
                                         b["seconds"]), slower)) if c)))
         if t:
-            summary.append("quadflow / %s: time ratio median %.2f over %d models, min SICN "
-                           "ratio median %.2f; quadflow loses on %d: %s" % (
-                               method, median(t), len(t), median(q), len(loses),
+            summary.append("quadflow / %s: time ratio median %.2f over %d models (%.2f over the "
+                           "summed times, %.1f s against %.1f s), min SICN ratio median %.2f; "
+                           "quadflow loses on %d: %s" % (
+                               method, median(t), len(t), sums[0] / sums[1], sums[0], sums[1],
+                               median(q), len(loses),
                                "; ".join(loses) if loses else "none"))
             summary.append("")
     text = "\n".join(md) + "\n\n" + "\n".join(summary) + "\n"

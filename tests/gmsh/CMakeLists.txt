@@ -68,6 +68,9 @@ quadflow_gmsh_test("parity repair" test_parity_repair.py)
 quadflow_gmsh_test("parity periodic" test_parity_periodic.py)
 quadflow_gmsh_test("algorithm names" test_algorithm_names.py)
 quadflow_gmsh_test("readme examples" test_examples.py)
+# benchmarks/compare.py: every method on two small models, a corrupt and a missing file, and a
+# time limit shorter than any run
+quadflow_gmsh_test("benchmark harness" test_benchmark.py brep/cylinder.brep step/cube_filet.stp)
 
 # the GUI's algorithm list, read back from the FLTK widget under a virtual X server
 find_program(XVFB_RUN xvfb-run REQUIRED)

@@ -1,0 +1,137 @@
+"""benchmarks/compare.py, the side-by-side benchmark, on two small models of the Gmsh
+benchmarks plus a missing and a corrupt file: every method runs, every row of the CSV and the
+Markdown table says what the issue asks for (QQS's statistics names, counts that match the
+model, quadflow's stages, flips and faces by method), the summary has a line per method and a
+ratio per other method, the failures are listed, and the three plots are PNG files. A second
+run with a time limit shorter than any mesh gives "timeout" rows, not a hang or a traceback.
+
+usage: test_benchmark.py MODEL [MODEL ...] (relative to the Gmsh source's benchmarks/ folder)
+"""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+
+import qftest
+from qftest import check
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+COMPARE = os.path.join(HERE, "..", "..", "benchmarks", "compare.py")
+# compare.py takes a build folder and runs <build>/gmsh-build/gmsh
+BUILD = os.path.dirname(os.path.abspath(os.environ["GMSH_PYDIR"]))
+METHODS = ["quadflow", "QQS (11)", "PoP + Blossom (9)", "Frontal + Blossom + subdiv. (6)"]
+
+
+def compare(out, args, timeout=900):
+    if os.path.isdir(out):
+        shutil.rmtree(out)
+    p = subprocess.run([sys.executable, COMPARE, "--build", BUILD, "--out", out] + args,
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                       errors="replace", timeout=timeout, stdin=subprocess.DEVNULL)
+    print(p.stdout[-3000:])
+    return p.returncode, p.stdout
+
+
+def read_csv(out):
+    with open(os.path.join(out, "benchmark.csv"), newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def counts(path):
+    qftest.gmsh.initialize(readConfigFiles=False)
+    qftest.gmsh.option.setNumber("General.Terminal", 0)
+    qftest.gmsh.open(path)
+    n = (len(qftest.gmsh.model.getEntities(2)), len(qftest.gmsh.model.getEntities(1)))
+    qftest.gmsh.finalize()
+    return n
+
+
+models = [os.path.join(qftest.BENCHMARKS, m) for m in sys.argv[1:]]
+names = [os.path.basename(m).split(".")[0] for m in models]
+work = os.path.join(qftest.OUT, "benchmark")
+os.makedirs(work, exist_ok=True)
+corrupt = os.path.join(work, "corrupt_input.step")
+with open(corrupt, "w") as f:
+    f.write("ISO-10303-21;\nHEADER;\nthis is not a STEP file\n")
+missing = os.path.join(work, "missing_input.step")
+
+out = os.path.join(work, "all-methods")
+rc, log = compare(out, ["--size", "0.05", "--timeout", "300"] + models + [corrupt, missing])
+check(rc == 0, "compare.py exits with 0 (got %d)" % rc)
+check("Traceback" not in log, "compare.py prints no traceback")
+rows = read_csv(out) if os.path.exists(os.path.join(out, "benchmark.csv")) else []
+check(len(rows) == 4 * (len(models) + 2),
+      "benchmark.csv: a row per model and method (%d rows)" % len(rows))
+header = set(rows[0].keys()) if rows else set()
+for key in ["model", "surfaces", "curves", "method", "status", "seconds", "peak_mb", "n_quads",
+            "n_triangles", "n_invalid", "SICN_min", "SICN_avg", "SICN_med", "SICN_p5",
+            "n_irregular", "n_val3", "n_val5", "n_val_other", "parity_flips",
+            "faces_by_method", "faces_pattern", "t_mesh_1D", "t_mesh_2D", "t_guiding_field",
+            "t_parity", "t_surfaces", "t_finish"]:
+    check(key in header, "benchmark.csv has the column " + key)
+by = {(r["model"], r["method"]): r for r in rows}
+
+for model, name in zip(models, names):
+    nsurf, ncurv = counts(model)
+    for method in METHODS:
+        r = by.get((name, method))
+        if r is None:
+            check(False, "%s, %s: a row" % (name, method))
+            continue
+        what = "%s, %s" % (name, method)
+        check(r["status"] == "ok", "%s: status ok (%s)" % (what, r["status"]))
+        check(r["surfaces"] == str(nsurf) and r["curves"] == str(ncurv),
+              "%s: %s surfaces and %s curves, the model has %d and %d"
+              % (what, r["surfaces"], r["curves"], nsurf, ncurv))
+        check(int(r["n_quads"] or 0) > 0, "%s: %s quads" % (what, r["n_quads"]))
+        check(float(r["peak_mb"] or 0) > 10, "%s: peak memory %s MB" % (what, r["peak_mb"]))
+        check(float(r["seconds"]) > 0 and float(r["t_mesh_2D"] or -1) >= 0,
+              "%s: total and 2D time (%s s, %s s)" % (what, r["seconds"], r["t_mesh_2D"]))
+        irr = int(r["n_irregular"] or -1)
+        check(irr == int(r["n_val3"]) + int(r["n_val5"]) + int(r["n_val_other"]),
+              "%s: irregular vertices %s = valence 3 + 5 + other" % (what, r["n_irregular"]))
+        lo, mean = float(r["SICN_min"] or "nan"), float(r["SICN_avg"] or "nan")
+        check(-1 <= lo <= float(r["SICN_p5"]) <= float(r["SICN_med"]) <= 1 and lo <= mean,
+              "%s: SICN min %s <= 5%% %s <= median %s" % (what, r["SICN_min"], r["SICN_p5"],
+                                                         r["SICN_med"]))
+    q = by.get((name, "quadflow"), {})
+    check(q.get("n_triangles") == "0" and q.get("n_invalid") == "0" and
+          float(q.get("SICN_min") or 0) > 0.3,
+          "%s, quadflow: all-quad, valid, min SICN %s > 0.3" % (name, q.get("SICN_min")))
+    check(q.get("parity_flips", "") != "" and q.get("faces_by_method", "") != "" and
+          q.get("t_surfaces", "") != "" and q.get("t_guiding_field", "") != "",
+          "%s, quadflow: flips (%s), faces by method (%s) and stage times from its log"
+          % (name, q.get("parity_flips"), q.get("faces_by_method")))
+    check(by.get((name, "PoP + Blossom (9)"), {}).get("parity_flips") == "",
+          "%s: quadflow's columns stay empty for the other methods" % name)
+
+for bad in ["corrupt_input", "missing_input"]:
+    check(all(by.get((bad, m), {}).get("status") == "unreadable" for m in METHODS),
+          "%s: every method's row says unreadable" % bad)
+
+md = open(os.path.join(out, "benchmark.md")).read() if rows else ""
+for method in METHODS:
+    check(("\n| %s | %d |" % (method, len(models) + 2)) in md,
+          "benchmark.md: a summary line for %s over %d models" % (method, len(models) + 2))
+    if method != "quadflow":
+        check(("quadflow / %s: time ratio median" % method) in md and "summed times" in md,
+              "benchmark.md: the time and quality ratios of quadflow / %s" % method)
+check("Failures (crash, timeout, non-zero exit, unmeshed surfaces): " in md and
+      "quadflow: corrupt_input unreadable" in md and "quadflow: missing_input unreadable" in md,
+      "benchmark.md: the failures name the two unreadable files")
+for png in ["sicn_histograms.png", "time_per_model.png", "time_vs_quads.png"]:
+    path = os.path.join(out, png)
+    ok = os.path.exists(path) and os.path.getsize(path) > 1000
+    check(ok and open(path, "rb").read(8) == b"\x89PNG\r\n\x1a\n", "plot %s is a PNG" % png)
+
+# a limit far below the time any of these methods takes on the first model
+out = os.path.join(work, "timeout")
+rc, log = compare(out, ["--methods", "QQS,PoP", "--timeout", "0.01", models[0]])
+check(rc == 0 and "Traceback" not in log, "compare.py with a 0.01 s limit exits with 0")
+rows = read_csv(out) if os.path.exists(os.path.join(out, "benchmark.csv")) else []
+check([r["method"] for r in rows] == ["QQS (11)", "PoP + Blossom (9)"],
+      "--methods QQS,PoP runs those two methods only")
+check(rows and all(r["status"] == "timeout" for r in rows),
+      "a run over the limit is a timeout row (%s)" % [r["status"] for r in rows])
+qftest.finish()
