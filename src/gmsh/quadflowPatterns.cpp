@@ -142,6 +142,13 @@ namespace {
     return true;
   }
 
+  const quadflow::Pattern *namedPattern(const std::string &name)
+  {
+    for(const quadflow::Pattern &p : catalogue().catalogue.patterns)
+      if(p.name == name) return &p;
+    return nullptr;
+  }
+
 } // namespace
 
 const std::vector<std::string> &quadflowPatternErrors()
@@ -255,6 +262,279 @@ namespace {
     return true;
   }
 
+  // The lateral face of a cone: one loop of a rim (closed, any curves), the
+  // seam (twice) and the degenerate curve at the apex. Cut by k lines from the
+  // rim to the apex (the seam one of them) into sectors, each meshed with tri3:
+  // the apex gets k quads, each sector a node of valence 3. k follows the
+  // developed angle theta at the apex (the rim seen from it), about 85 degrees
+  // per sector and at least 2. Nodes are placed by a harmonic map in the
+  // developed plane (distance to the apex, angle about it), mapped back along
+  // the generatrices, where the parameter plane squeezes the apex into a line.
+  QuadflowPatternAttempt meshCone(GFace *gf)
+  {
+    QuadflowPatternAttempt a;
+    auto skip = [&](const std::string &why) {
+      a.reason = "a cone: " + why;
+      return a;
+    };
+    std::vector<std::pair<GEdge *, int>> loop;
+    std::map<GEdge *, int> count;
+    int apexAt = -1;
+    for(const GEdgeSigned &es : gf->edgeLoops[0]) {
+      if(es.getEdge()->degenerate(0)) {
+        if(apexAt >= 0) return skip("two degenerate curves");
+        apexAt = (int)loop.size();
+      }
+      loop.emplace_back(es.getEdge(), es.getSign());
+      count[es.getEdge()]++;
+    }
+    // from just after the apex: the seam to the rim, the rim, the seam back
+    std::rotate(loop.begin(), loop.begin() + apexAt + 1, loop.end());
+    loop.pop_back();
+    if(loop.size() < 3 || loop.front().first != loop.back().first ||
+       count[loop.front().first] != 2)
+      return skip("not a rim, a seam and an apex");
+    GEdge *seam = loop.front().first;
+    for(std::size_t k = 1; k + 1 < loop.size(); k++)
+      if(count[loop[k].first] != 1) return skip("a curve twice in the rim");
+    GVertex *apexVertex =
+      loop.front().second > 0 ? seam->getBeginVertex() : seam->getEndVertex();
+    if(!apexVertex || apexVertex->mesh_vertices.empty())
+      return skip("an apex without a node");
+    MVertex *apex = apexVertex->mesh_vertices[0];
+    const SVector3 A(apex->x(), apex->y(), apex->z());
+
+    // the seam, from the rim to the apex, with its parameters on the curve
+    std::vector<std::pair<MVertex *, double>> seamNodes;
+    if(!orientedCurveNodes(seam, -loop.front().second, seamNodes))
+      return skip("a seam without a 1D mesh");
+    if(seamNodes.back().first != apex) return skip("a seam not to the apex");
+    const int R = (int)seamNodes.size() - 1;
+    // which parameter is periodic: the one in which the seam's two parametric
+    // curves differ
+    const Range<double> ts = seam->parBounds(0);
+    const double tmid = 0.5 * (ts.low() + ts.high());
+    const SPoint2 s1 = seam->reparamOnFace(gf, tmid, 1),
+                  s2 = seam->reparamOnFace(gf, tmid, -1);
+    const int P =
+      std::abs(s1.x() - s2.x()) >= std::abs(s1.y() - s2.y()) ? 0 : 1;
+    const int Q = 1 - P;
+    const double period = std::abs(P == 0 ? s1.x() - s2.x() : s1.y() - s2.y());
+    if(!(period > 0.)) return skip("a seam with one parametric curve");
+
+    // the rim, from the seam's rim end around and back to it (rim[n] = rim[0]),
+    // its periodic parameter unwrapped
+    std::vector<MVertex *> rim;
+    std::vector<Eigen::Vector2d> rimUV;
+    for(std::size_t k = 1; k + 1 < loop.size(); k++) {
+      std::vector<std::pair<MVertex *, double>> n;
+      if(!orientedCurveNodes(loop[k].first, loop[k].second, n))
+        return skip("a rim curve without a 1D mesh");
+      if(!rim.empty()) {
+        if(rim.back() != n.front().first)
+          return skip("a rim that does not join");
+        rim.pop_back();
+        rimUV.pop_back();
+      }
+      for(const auto &[v, t] : n) {
+        const SPoint2 p = loop[k].first->reparamOnFace(gf, t, 1);
+        rim.push_back(v);
+        rimUV.emplace_back(p.x(), p.y());
+      }
+    }
+    const int n = (int)rim.size() - 1;
+    if(rim.front() != seamNodes.front().first || rim.back() != rim.front())
+      return skip("a rim that does not close at the seam");
+    if(n < 4 || n % 2) return skip("an odd or too short rim");
+    for(int j = 1; j <= n; j++) {
+      double &p = rimUV[j][P];
+      p += period * std::round((rimUV[j - 1][P] - p) / period);
+    }
+    if(std::abs(std::abs(rimUV[n][P] - rimUV[0][P]) - period) > 1e-6 * period)
+      return skip("a rim that does not go once around");
+    // the seam's parameters on either side: its periodic parameter as the
+    // rim's at its start (radial line 0) or end (radial line k)
+    std::vector<Eigen::Vector2d> seamUV;
+    for(const auto &[v, t] : seamNodes) {
+      const SPoint2 p = seam->reparamOnFace(gf, t, 1);
+      seamUV.emplace_back(p.x(), p.y());
+    }
+    const double qApex = seamUV.back()[Q];
+
+    // the developed plane: distance to the apex, angle about it along the rim
+    auto distance = [&](MVertex *v) {
+      return (SVector3(v->x(), v->y(), v->z()) - A).norm();
+    };
+    std::vector<double> psi(n + 1, 0.), rho(n + 1);
+    for(int j = 0; j <= n; j++) {
+      rho[j] = distance(rim[j]);
+      if(!(rho[j] > 0.)) return skip("a rim node at the apex");
+      if(j) {
+        const SVector3 d0 =
+          SVector3(rim[j - 1]->x(), rim[j - 1]->y(), rim[j - 1]->z()) - A;
+        const SVector3 d1 = SVector3(rim[j]->x(), rim[j]->y(), rim[j]->z()) - A;
+        psi[j] = psi[j - 1] + std::atan2(norm(crossprod(d0, d1)), dot(d0, d1));
+      }
+    }
+    const double theta = psi[n];
+    if(!(theta > 0.)) return skip("a flat apex");
+
+    // k sectors, the rim split at even positions nearest equal angles; each
+    // sector's tri3 needs its rim half shorter than the seam
+    std::vector<int> cut;
+    const int k0 = std::max(2, (int)std::lround(theta / (85. * M_PI / 180.)));
+    for(int k = std::min(k0, 6); k <= n / 2 && cut.empty(); k++) {
+      std::vector<int> c = {0};
+      for(int i = 1; i < k; i++) {
+        int best = c.back() + 2;
+        for(int j = best; j <= n - 2 * (k - i); j += 2)
+          if(std::abs(psi[j] - theta * i / k) <
+             std::abs(psi[best] - theta * i / k))
+            best = j;
+        c.push_back(best);
+      }
+      c.push_back(n);
+      bool fits = true;
+      for(int i = 0; i < k; i++)
+        fits &= c[i + 1] - c[i] >= 2 && (c[i + 1] - c[i]) / 2 <= R - 1;
+      if(fits) cut = c;
+    }
+    if(cut.empty())
+      return skip("a seam of " + std::to_string(R) + " segments for a rim of " +
+                  std::to_string(n));
+    const int k = (int)cut.size() - 1;
+    const quadflow::Pattern *tri = namedPattern("tri3");
+    if(!tri) return skip("no tri3 in the catalogue");
+
+    // a point of the developed plane back on the surface: its angle gives the
+    // generatrix (between two rim nodes), its distance the place along it
+    auto onSurface = [&](double r, double angle) {
+      int j =
+        (int)(std::upper_bound(psi.begin(), psi.end(), angle) - psi.begin());
+      j = std::max(1, std::min(n, j));
+      const double w =
+        psi[j] > psi[j - 1] ? (angle - psi[j - 1]) / (psi[j] - psi[j - 1]) : 0.;
+      const Eigen::Vector2d uvRim =
+        rimUV[j - 1] + (rimUV[j] - rimUV[j - 1]) * w;
+      const double rr = rho[j - 1] + (rho[j] - rho[j - 1]) * w;
+      Eigen::Vector2d uv = uvRim;
+      uv[Q] = qApex + (uvRim[Q] - qApex) * std::max(0., std::min(1., r / rr));
+      return gf->point(uv.x(), uv.y());
+    };
+
+    gf->deleteMesh();
+    // radial lines from the rim (m = 0) to the apex (m = R), their developed
+    // coordinates (distance, angle)
+    std::vector<std::vector<MVertex *>> line(k + 1);
+    std::vector<std::vector<Eigen::Vector2d>> developed(k + 1);
+    for(int i = 0; i <= k; i++) {
+      const double angle = psi[cut[i]];
+      for(int m = 0; m <= R; m++) {
+        MVertex *v = nullptr;
+        if(m == R)
+          v = apex;
+        else if(m == 0)
+          v = rim[cut[i]];
+        else if(i == 0 || i == k)
+          v = seamNodes[m].first;
+        else {
+          // as far down the generatrix as the seam's node m
+          const double f = distance(seamNodes[m].first) / rho[0];
+          if(!(v = addFaceNode(gf, onSurface(f * rho[cut[i]], angle)))) {
+            gf->deleteMesh();
+            return skip("a node off the surface's parametrization");
+          }
+        }
+        line[i].push_back(v);
+        developed[i].emplace_back(m == R ? 0. : distance(v), angle);
+      }
+    }
+    auto plane = [](const Eigen::Vector2d &polar) {
+      return Eigen::Vector2d(polar[0] * std::cos(polar[1]),
+                             polar[0] * std::sin(polar[1]));
+    };
+    // the sectors: apex, down line i, along the rim, up line i + 1
+    // in the sectors' order, the face cut open along the seam runs clockwise in
+    // (u, v) or counter-clockwise: the quads must turn as Su x Sv does
+    const bool reversed = [&]() {
+      std::vector<SPoint2> open;
+      Eigen::Vector2d uv;
+      uv[P] = 0.5 * (rimUV[0][P] + rimUV[n][P]);
+      uv[Q] = qApex;
+      open.emplace_back(uv.x(), uv.y());
+      for(int m = R - 1; m > 0; m--) {
+        uv = seamUV[m];
+        uv[P] = rimUV[0][P];
+        open.emplace_back(uv.x(), uv.y());
+      }
+      for(int j = 0; j <= n; j++) open.emplace_back(rimUV[j].x(), rimUV[j].y());
+      for(int m = 1; m < R; m++) {
+        uv = seamUV[m];
+        uv[P] = rimUV[n][P];
+        open.emplace_back(uv.x(), uv.y());
+      }
+      return signedArea(open) < 0.;
+    }();
+    for(int i = 0; i < k; i++) {
+      std::vector<MVertex *> nodes;
+      std::vector<Eigen::Vector2d> at;
+      auto add = [&](MVertex *v, const Eigen::Vector2d &polar) {
+        nodes.push_back(v);
+        at.push_back(plane(polar));
+      };
+      for(int m = R; m > 0; m--) add(line[i][m], developed[i][m]);
+      for(int j = cut[i]; j < cut[i + 1]; j++)
+        add(rim[j], Eigen::Vector2d(rho[j], psi[j]));
+      for(int m = 0; m < R; m++) add(line[i + 1][m], developed[i + 1][m]);
+      if(reversed) {
+        std::reverse(nodes.begin() + 1, nodes.end());
+        std::reverse(at.begin() + 1, at.end());
+      }
+      const int ni = cut[i + 1] - cut[i];
+      const std::vector<int> sides = {R, ni, R};
+      const quadflow::ChordSolution sol = quadflow::quantize_chords(
+        tri->w, sides, quadflow::chord_targets(*tri, sides));
+      if(sol.status != quadflow::ChordStatus::Solved) {
+        gf->deleteMesh();
+        return skip("a sector no tri3 takes");
+      }
+      const quadflow::PatternMesh mesh = quadflow::pattern_mesh(*tri, sol.s);
+      if(mesh.boundary_nodes != (int)nodes.size()) {
+        gf->deleteMesh();
+        return skip("a sector's boundary does not match (a bug)");
+      }
+      const std::vector<Eigen::Vector2d> x =
+        quadflow::harmonic_positions(mesh, at);
+      std::vector<MVertex *> all(nodes);
+      all.resize(mesh.node_count, nullptr);
+      for(int v = (int)nodes.size(); v < mesh.node_count; v++) {
+        const double r = x[v].norm(), angle = std::atan2(x[v].y(), x[v].x());
+        // angles run from 0 to theta, beyond pi too
+        const double unwrapped =
+          angle + 2 * M_PI *
+                    std::round((0.5 * (psi[cut[i]] + psi[cut[i + 1]]) - angle) /
+                               (2 * M_PI));
+        if(!(all[v] = addFaceNode(gf, onSurface(r, unwrapped)))) {
+          gf->deleteMesh();
+          return skip("a node off the surface's parametrization");
+        }
+      }
+      for(const auto &q : mesh.quads)
+        if(!addQuad(gf, all[q[0]], all[q[1]], all[q[2]], all[q[3]])) {
+          gf->deleteMesh();
+          return skip("a quad on a node twice");
+        }
+    }
+    gf->meshStatistics.status = GFace::DONE;
+    a.meshed = true;
+    a.candidate = true;
+    a.pattern = "cone of " + std::to_string(k) + " tri3";
+    Msg::Debug("Quadflow: surface %d: cone, developed angle %g degrees, %d "
+               "sectors (rim %d, seam %d segments)",
+               gf->tag(), theta * 180. / M_PI, k, n, R);
+    return a;
+  }
+
   // A face whose loop is four chains of curves (a, b, a', b'), where a and a'
   // have as many segments, and b and b': the lateral face of a cylinder (a, a'
   // its two circles, b and b' the two sides of its seam) or of a torus (two
@@ -270,8 +550,7 @@ namespace {
     std::vector<std::pair<GEdge *, int>> loop;
     std::map<GEdge *, int> count;
     for(const GEdgeSigned &es : gf->edgeLoops[0]) {
-      if(es.getEdge()->degenerate(0))
-        return skip("a seam and a degenerate curve (a cone?)");
+      if(es.getEdge()->degenerate(0)) return meshCone(gf);
       loop.emplace_back(es.getEdge(), es.getSign());
       count[es.getEdge()]++;
     }
@@ -715,13 +994,6 @@ namespace {
     return a;
   }
 
-  const quadflow::Pattern *namedPattern(const std::string &name)
-  {
-    for(const quadflow::Pattern &p : catalogue().catalogue.patterns)
-      if(p.name == name) return &p;
-    return nullptr;
-  }
-
   // Splits each sector [bi[j], bi[j+1]] x [ai[j], ai[j+1]] whose arcs differ by
   // d (even) into min(d / 2, shorter arc / 3) sectors, the difference spread so
   // that each takes a single U (s_U = 1) where the arcs are long enough.
@@ -1088,9 +1360,9 @@ namespace {
   }
 
   // Whether a surface will most likely get a pattern, from its CAD alone: a
-  // disk with at most 5 convex corners and no reflex one, a tube or a torus, a
-  // face with one smooth hole whose outer loop has no reflex corner. The side
-  // counts are not known yet.
+  // disk with at most 5 convex corners and no reflex one, a tube, a torus or a
+  // cone, a face with one smooth hole whose outer loop has no reflex corner.
+  // The side counts are not known yet.
   bool likelyPattern(GFace *gf)
   {
     if(gf->getMeshMaster() != gf) return true; // a copy of its master's mesh
@@ -1108,6 +1380,12 @@ namespace {
       }
       int seams = 0;
       for(const auto &c : count) seams += c.second == 2;
+      if(seams == 1 && degenerate) {
+        // a cone: a rim of any curves, the seam twice and the apex
+        int apexes = 0;
+        for(const auto &c : count) apexes += c.first->degenerate(0);
+        return apexes == 1 && count.size() >= 3;
+      }
       if(seams) {
         // a tube (A, S, B, S^-1) or a torus (S1, S2, S1^-1, S2^-1), chains of
         // one curve

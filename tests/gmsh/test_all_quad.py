@@ -26,11 +26,10 @@ SHAPES = {
 }
 
 
-# The cone's lateral face (a seam and the apex) ends all-quad in most runs, but in about 1 run
-# of 16 here Gmsh's periodic mesher failed on it with every method and asked for its curves to
-# be refined, and the mesh kept triangles (2 once, all of them once): the outcome depends on
-# memory addresses inside Packing of Parallelograms and Frontal-Delaunay. Issue #6 is open on it.
-KNOWN_TRIANGLES = {"cone"}
+# Shapes whose surfaces may keep triangles, printed but not required. The cone was one: Gmsh's
+# periodic meshers failed on its lateral face in about 1 run of 16; it now gets the cone
+# pattern (sectors of tri3 around the apex).
+KNOWN_TRIANGLES = set()
 
 
 def boundary_segments(tag):

@@ -19,6 +19,9 @@ IRREGULAR.update({"periodic grid (tube)": 0, "periodic grid (torus)": 0,
                   "quad4-u on a tube": 4})
 # a whole sphere: a cube's faces projected on it, its 8 corners of 3 quads each
 IRREGULAR["cube sphere"] = 8
+# a cone: k sectors of tri3 around the apex, one valence-3 node each ("cone of k tri3"
+# counts as k "cone sector"); the apex (k quads) is a point of the CAD, not interior
+IRREGULAR["cone sector"] = 1
 
 
 def polygon(occ, points):
@@ -79,6 +82,14 @@ SHAPES = {
     "spherical cavity": (lambda occ: occ.cut([(3, occ.addBox(-2, -2, -2, 4, 4, 4))],
                                              [(3, occ.addSphere(0, 0, 0, 1))]), 0.2,
                          {"cube sphere", "quad4"}),
+    # cones: the apex gets k sectors of tri3, k from the developed angle at the apex (169,
+    # 345 and 203 degrees here: 2, 4 and 2 sectors)
+    "cone": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1.5, 0.8, 0), 0.1,
+             {"cone sector", "disk0"}),
+    "flat cone": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 0.3, 1, 0), 0.1,
+                  {"cone sector", "disk0"}),
+    "cone, apex down": (lambda occ: occ.addCone(0, 0, 2, 0, 0, -2, 1.2, 0), 0.15,
+                        {"cone sector", "disk0"}),
     "frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.85), 0.1,
                 {"quad4-u on a tube", "disk0"}),
     "steep frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.6), 0.1,
@@ -120,6 +131,25 @@ def interior_irregular(tag):
     return sum(1 for v in inner if valence.get(v, 0) != 4)
 
 
+def apex_valences():
+    """Quads at each cone apex: the model points of Cone surfaces off every other surface."""
+    cones = [t for _, t in gmsh.model.getEntities(2) if gmsh.model.getType(2, t) == "Cone"]
+    others = set()
+    for _, t in gmsh.model.getEntities(2):
+        if t not in cones:
+            others.update(p for _, p in gmsh.model.getBoundary([(2, t)], recursive=True))
+    valences = []
+    for t in cones:
+        for _, p in gmsh.model.getBoundary([(2, t)], recursive=True):
+            if p in others:
+                continue
+            node = gmsh.model.mesh.getNodes(0, p)[0][0]
+            types, _, nodes = gmsh.model.mesh.getElements(2, t)
+            valences.append(sum(list(n).count(node) for ty, n in zip(types, nodes)
+                                if ty == qftest.MSH_QUA_4))
+    return valences
+
+
 def off_surface(tag):
     """Largest distance from a node of the surface's interior to the CAD surface."""
     _, coords, _ = gmsh.model.mesh.getNodes(2, tag, includeBoundary=False)
@@ -152,6 +182,18 @@ def mesh_and_check(label, size, expected):
                 int(m.group(1)) * patterns.pop(name)
     for name, k in sectors.items():
         patterns[name] = patterns.get(name, 0) + k
+    cones = {}
+    for name in list(patterns):
+        m = re.match(r"cone of (\d+) tri3$", name)
+        if m:
+            cones[int(m.group(1))] = cones.get(int(m.group(1)), 0) + patterns[name]
+            patterns["cone sector"] = patterns.get("cone sector", 0) + \
+                int(m.group(1)) * patterns.pop(name)
+    if cones:
+        print("  %s: cones by number of sectors %s" % (label, cones))
+        check(sorted(apex_valences()) == sorted(k for k, n in cones.items() for _ in range(n)),
+              "%s: each cone's apex has as many quads as the pattern has sectors (%s, "
+              "sectors %s)" % (label, apex_valences(), cones))
     # a ring of k sectors: each sector quad4 (no irregular vertex) or quad4-u (four);
     # "ring of sectors" counts the sectors
     rings = 0
