@@ -378,11 +378,32 @@ namespace {
     }
     const double theta = psi[n];
     if(!(theta > 0.)) return skip("a flat apex");
+    // the angle at the apex itself: the rim seen from the apex, but on a curve
+    // close to it (a dome's smooth pole gives 360 degrees there, its rim less)
+    double apexAngle = 0.;
+    {
+      SVector3 previous;
+      for(int j = 0; j <= n; j++) {
+        Eigen::Vector2d uv = rimUV[j];
+        uv[Q] = qApex + 0.02 * (uv[Q] - qApex);
+        const GPoint g = gf->point(uv.x(), uv.y());
+        const SVector3 d = SVector3(g.x(), g.y(), g.z()) - A;
+        if(!g.succeeded() || !(d.norm() > 0.)) {
+          apexAngle = theta;
+          break;
+        }
+        if(j)
+          apexAngle +=
+            std::atan2(norm(crossprod(previous, d)), dot(previous, d));
+        previous = d;
+      }
+    }
 
     // k sectors, the rim split at even positions nearest equal angles; each
     // sector's tri3 needs its rim half shorter than the seam
     std::vector<int> cut;
-    const int k0 = std::max(2, (int)std::lround(theta / (85. * M_PI / 180.)));
+    const int k0 =
+      std::max(2, (int)std::lround(apexAngle / (85. * M_PI / 180.)));
     for(int k = std::min(k0, 6); k <= n / 2 && cut.empty(); k++) {
       std::vector<int> c = {0};
       for(int i = 1; i < k; i++) {
@@ -529,9 +550,10 @@ namespace {
     a.meshed = true;
     a.candidate = true;
     a.pattern = "cone of " + std::to_string(k) + " tri3";
-    Msg::Debug("Quadflow: surface %d: cone, developed angle %g degrees, %d "
-               "sectors (rim %d, seam %d segments)",
-               gf->tag(), theta * 180. / M_PI, k, n, R);
+    Msg::Debug("Quadflow: surface %d: cone, angle %g degrees at the apex (%g "
+               "to the rim), %d sectors (rim %d, seam %d segments)",
+               gf->tag(), apexAngle * 180. / M_PI, theta * 180. / M_PI, k, n,
+               R);
     return a;
   }
 
