@@ -415,9 +415,12 @@ namespace {
         c.push_back(best);
       }
       c.push_back(n);
+      // a sector around more than half the axis folds its apex quad (two of 160
+      // and 200 degrees on a rim of 18 segments): more sectors then
       bool fits = true;
       for(int i = 0; i < k; i++)
-        fits &= c[i + 1] - c[i] >= 2 && (c[i + 1] - c[i]) / 2 <= R - 1;
+        fits &= c[i + 1] - c[i] >= 2 && (c[i + 1] - c[i]) / 2 <= R - 1 &&
+                psi[c[i + 1]] - psi[c[i]] <= 0.53 * theta;
       if(fits) cut = c;
     }
     if(cut.empty())

@@ -83,13 +83,18 @@ SHAPES = {
                                              [(3, occ.addSphere(0, 0, 0, 1))]), 0.2,
                          {"cube sphere", "quad4"}),
     # cones: the apex gets k sectors of tri3, k from the developed angle at the apex (169,
-    # 345 and 203 degrees here: 2, 4 and 2 sectors)
+    # 345 and 203 degrees here: 2, 4 and 2 sectors); a fourth entry: the min SICN required
+    # instead of 0.5
     "cone": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1.5, 0.8, 0), 0.1,
              {"cone sector", "disk0"}),
     "flat cone": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 0.3, 1, 0), 0.1,
                   {"cone sector", "disk0"}),
     "cone, apex down": (lambda occ: occ.addCone(0, 0, 2, 0, 0, -2, 1.2, 0), 0.15,
                         {"cone sector", "disk0"}),
+    # 53 degrees: two sectors of 160 and 200 degrees around the axis (an 18-segment rim)
+    # folded the larger one's apex quad; 3 sectors instead (min SICN about 0.26)
+    "sharp cone": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 2, 0.3, 0), 0.1,
+                   {"cone sector", "disk0"}, 0.2),
     "frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.85), 0.1,
                 {"quad4-u on a tube", "disk0"}),
     "steep frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.6), 0.1,
@@ -160,7 +165,7 @@ def off_surface(tag):
                for k in range(len(coords) // 3))
 
 
-def mesh_and_check(label, size, expected):
+def mesh_and_check(label, size, expected, floor=0.5):
     gmsh.option.setNumber("Mesh.Algorithm", 13)
     gmsh.option.setNumber("Mesh.MeshSizeMax", size)
     gmsh.option.setNumber("Mesh.MeshSizeMin", size)
@@ -224,7 +229,7 @@ def mesh_and_check(label, size, expected):
             continue
         worst = min(worst, s["min_sicn"])
     if expected is not None:
-        check(worst >= 0.5, "%s: min SICN %.3f >= 0.5 on pattern faces" % (label, worst))
+        check(worst >= floor, "%s: min SICN %.3f >= %g on pattern faces" % (label, worst, floor))
         check(all(s["triangles"] == 0 for s in stats), "%s: all-quad" % label)
         irregular = sum(interior_irregular(s["tag"]) for s in stats)
         want = sum(IRREGULAR[p] * n for p, n in patterns.items() if p in IRREGULAR)
@@ -245,12 +250,12 @@ def mesh_and_check(label, size, expected):
 def main():
     gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
-    for label, (build, size, expected) in SHAPES.items():
+    for label, (build, size, expected, *floor) in SHAPES.items():
         gmsh.clear()
         gmsh.model.add(label)
         build(gmsh.model.occ)
         gmsh.model.occ.synchronize()
-        mesh_and_check(label, size, expected)
+        mesh_and_check(label, size, expected, *floor)
 
     # patterns off: the same plate goes to Packing of Parallelograms
     gmsh.clear()
