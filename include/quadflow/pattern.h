@@ -36,6 +36,7 @@ struct Pattern {
   std::vector<double> chord_width;       ///< c: mean drawn length of the layout edges chord j
                                          ///< crosses, over the mean drawn boundary edge
   int irregular = 0;                     ///< interior layout vertices of valence other than 4
+  std::vector<int> boundary_irregular;   ///< boundary vertices between corners in 3 quads
   std::vector<int> side_start;           ///< #sides: position in boundary where side i starts
 
   /// Number of sides: m, or 1 for a pattern without corners (its one side is the whole loop,
@@ -54,8 +55,9 @@ struct PatternError {
 /// every edge in one or two quads, interior edges used once in each direction (one
 /// orientation), the edges used once forming exactly the boundary loop in its direction,
 /// every vertex used, a disk (V - E + F = 1), corners in the loop in ascending order, each
-/// corner in exactly one quad and every other boundary vertex in exactly two (no flat or
-/// reflex corner hides in the layout).
+/// corner in exactly one quad and every other boundary vertex in two (no flat or reflex
+/// corner hides in the layout) or three (an irregular boundary vertex, listed in
+/// boundary_irregular: a sliver's side too short for a layout without one).
 /// Chords are numbered in the order they are first met on the boundary, walking side 1 from
 /// its start, then the chords that never reach the boundary, in the order of the quads.
 /// @param[in,out] p  the pattern as read; its derived fields are filled in when valid

@@ -144,14 +144,15 @@ PatternMatch match_pattern(const PatternCatalogue &catalogue, const std::vector<
   for(int k = 0; k < (int)catalogue.patterns.size(); k++) {
     const Pattern &p = catalogue.patterns[k];
     if((int)p.corners.size() != corners || p.side_count() != m) continue;
-    if(p.irregular > best_irregular) continue;
+    const int irregular = p.irregular + (int)p.boundary_irregular.size();
+    if(irregular > best_irregular) continue;
     for(int r = 0; r < m; r++) {
       std::vector<int> rotated(m);
       for(int i = 0; i < m; i++) rotated[i] = N[(i + r) % m];
       const ChordSolution sol = quantize_chords(p.w, rotated, chord_targets(p, rotated));
       if(sol.status != ChordStatus::Solved) continue;
-      if(p.irregular < best_irregular || sol.score < best.score) {
-        best_irregular = p.irregular;
+      if(irregular < best_irregular || sol.score < best.score) {
+        best_irregular = irregular;
         best.pattern = k;
         best.rotation = r;
         best.s = sol.s;

@@ -104,13 +104,15 @@ PatternError complete_pattern(Pattern &p)
   }
   std::vector<char> is_corner(V, 0);
   for(int c : p.corners) is_corner[p.boundary[c]] = 1;
+  p.boundary_irregular.clear();
   for(int k = 0; k < B; k++) {
     const int v = p.boundary[k];
-    const int want = is_corner[v] ? 1 : 2;
-    if(quads_at[v] != want)
+    const bool ok = is_corner[v] ? quads_at[v] == 1 : (quads_at[v] == 2 || quads_at[v] == 3);
+    if(!ok)
       return fail("boundary vertex " + std::to_string(v) + " is in " +
                   std::to_string(quads_at[v]) + " quads; a " +
-                  (is_corner[v] ? "corner needs 1" : "vertex between corners needs 2"));
+                  (is_corner[v] ? "corner needs 1" : "vertex between corners needs 2 (or 3)"));
+    if(!is_corner[v] && quads_at[v] == 3) p.boundary_irregular.push_back(v);
   }
 
   // chords: opposite edges of a quad belong to the same chord

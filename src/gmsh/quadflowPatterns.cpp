@@ -113,13 +113,19 @@ namespace {
   // the curves before and after it (not zero), orientation: +1 when the loop
   // runs counter-clockwise about n. The tangents are projected onto the tangent
   // plane; a turn of more than kQuadflowCornerTurn degrees either way counts.
-  int cornerKind(SVector3 n, SVector3 tin, SVector3 tout, double orientation)
+  // At a pole (pole true: a degenerate curve, or a point where Su x Sv
+  // vanishes) the normal is a guess and a tip turns by nearly 180 degrees,
+  // where the sign of the turn is lost: a turn of more than 150 degrees either
+  // way is a tip, convex (a reflex cusp is no pole of a parametrization).
+  int cornerKind(SVector3 n, SVector3 tin, SVector3 tout, double orientation,
+                 bool pole = false)
   {
     n = unit(n);
     tin = unit(tin - n * dot(tin, n));
     tout = unit(tout - n * dot(tout, n));
     const double turn =
       orientation * std::atan2(dot(n, crossprod(tin, tout)), dot(tin, tout));
+    if(pole && std::abs(turn) > 150. * M_PI / 180.) return 1;
     const double limit = kQuadflowCornerTurn * M_PI / 180.;
     return turn > limit ? 1 : (turn < -limit ? -1 : 0);
   }
@@ -755,6 +761,8 @@ namespace {
   {
     seam = false;
     std::vector<LoopCurve> curves;
+    std::vector<char> poleBefore; // a degenerate curve just before curves[k]
+    bool pole = false;
     std::set<GEdge *> seen;
     for(const GEdgeSigned &es : edgeLoop) {
       GEdge *ge = es.getEdge();
@@ -767,8 +775,11 @@ namespace {
         // a pole: a point of the loop, where the curves before and after it
         // meet
         shape.poles++;
+        pole = true;
         continue;
       }
+      poleBefore.push_back(pole);
+      pole = false;
       LoopCurve c{ge, es.getSign(), {}};
       if(!curveNodes(ge, c.nodes)) {
         why = "a curve without a 1D mesh";
@@ -782,6 +793,7 @@ namespace {
       why = "an empty boundary loop";
       return false;
     }
+    if(pole) poleBefore[0] = 1; // the loop ends with a pole
     for(std::size_t k = 0; k < curves.size(); k++) {
       const LoopCurve &c = curves[k], &d = curves[(k + 1) % curves.size()];
       GVertex *end = c.sign > 0 ? c.ge->getEndVertex() : c.ge->getBeginVertex();
@@ -824,6 +836,7 @@ namespace {
       SVector3 n = surfaceNormal(gf, uv[at]);
       // at a pole Su x Sv vanishes: the normals at the neighbouring nodes
       // instead
+      const bool atPole = poleBefore[k] || norm(n) < 1e-14;
       if(norm(n) < 1e-14)
         n = unit(surfaceNormal(gf, uv[(at + total - 1) % total])) +
             unit(surfaceNormal(gf, uv[(at + 1) % total]));
@@ -831,7 +844,7 @@ namespace {
         why = "a corner where the surface or a curve has no tangent";
         return false;
       }
-      const int kind = cornerKind(n, tin, tout, orientation);
+      const int kind = cornerKind(n, tin, tout, orientation, atPole);
       if(kind > 0)
         shape.convex.push_back(at);
       else if(kind < 0)
@@ -1377,6 +1390,8 @@ namespace {
       }
       if(norm(n) < 1e-14 || norm(tin) < 1e-14 || norm(tout) < 1e-14)
         return false;
+      // without the tip rule: a face that is a pattern only with it (a sliver)
+      // stays in the guiding field, whose sizes its neighbours' curves use
       const int kind = cornerKind(n, tin, tout, orientation);
       convex += kind > 0;
       reflex += kind < 0;

@@ -109,6 +109,29 @@ TEST_CASE("complete_pattern: tri3 of the style sketch, chords and w_ij", "[patte
   CHECK(sides_of(p, {2, 3, 4}) == std::vector<int>{5, 6, 7});
 }
 
+TEST_CASE("sliver3: a three-corner sliver whose short side is one segment", "[patterns]")
+{
+  const Pattern &p = named("sliver3");
+  REQUIRE(p.chord_count == 4);
+  CHECK(p.w == std::vector<std::vector<int>>{{1, 0, 0, 0}, {1, 1, 1, 0}, {0, 1, 1, 2}});
+  CHECK(p.irregular == 2);
+  CHECK(p.boundary_irregular.size() == 1);
+  CHECK(named("sliver3~").boundary_irregular.size() == 1);
+  // a sliver of U_Joint_2 (benchmarks/step): sides 1, 7, 8 around its tip; tri3 needs each
+  // side shorter than the two others together, in segments, and at least 2
+  quadflow::PatternCatalogue catalogue = quadflow::builtin_patterns().catalogue;
+  for(const std::vector<int> &N : {std::vector<int>{1, 7, 8}, {8, 1, 7}, {1, 8, 7}}) {
+    const quadflow::PatternMatch match = quadflow::match_pattern(catalogue, N, 3);
+    INFO(N[0] << " " << N[1] << " " << N[2]);
+    REQUIRE(match.pattern >= 0);
+    CHECK(catalogue.patterns[match.pattern].name.rfind("sliver3", 0) == 0);
+  }
+  // where tri3 solves, it is taken (fewer irregular vertices)
+  const quadflow::PatternMatch tri = quadflow::match_pattern(catalogue, {4, 7, 7}, 3);
+  REQUIRE(tri.pattern >= 0);
+  CHECK(catalogue.patterns[tri.pattern].name == "tri3");
+}
+
 TEST_CASE("mirrored: reverses the sides and keeps the layout valid", "[patterns]")
 {
   const Pattern &p = named("quad4-l");
@@ -159,11 +182,12 @@ TEST_CASE("pattern_mesh: every pattern over many side counts", "[patterns]")
       // corners: one quad at each pattern corner, two at every other boundary node; the
       // interior irregular nodes are exactly the pattern's
       const std::vector<int> n = quads_at(m);
-      std::set<int> corner_nodes;
+      std::set<int> corner_nodes, three;
       for(int c : p.corners) corner_nodes.insert(m.layout_node[p.boundary[c]]);
+      for(int v : p.boundary_irregular) three.insert(m.layout_node[v]);
       int irregular = 0;
       for(int v = 0; v < m.node_count; v++) {
-        if(v < total) CHECK(n[v] == (corner_nodes.count(v) ? 1 : 2));
+        if(v < total) CHECK(n[v] == (corner_nodes.count(v) ? 1 : (three.count(v) ? 3 : 2)));
         else if(n[v] != 4) irregular++;
       }
       CHECK(irregular == p.irregular);

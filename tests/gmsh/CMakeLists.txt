@@ -40,10 +40,12 @@ foreach(model
 endforeach()
 
 # all-quad on OpenCASCADE shapes (seams, poles, an apex, holes, fillets) and real models,
-# meshed one after the other in one process
+# meshed one after the other in one process; at 2% of the diagonal, the models that kept
+# triangles before the cone pattern (Cone_1, ellipses) and the sliver pattern (U_Joint_2)
 quadflow_gmsh_test("all quad" test_all_quad.py
   brep/cylinder.brep step/cube_filet.stp statreport/Torus_1.brep step/mambo_s34.step
-  step/part.step brep/test_11551.brep)
+  step/part.step brep/test_11551.brep statreport/Cone_1.brep@0.02 occ/ellipses.brep@0.02
+  step/U_Joint_2.stp@0.02)
 quadflow_gmsh_test("winslow smoothing" test_smoothing.py step/mambo_s34.step)
 quadflow_gmsh_test("time budget" test_time_budget.py step/part.step)
 quadflow_gmsh_test("threads" test_threads.py step/cube_filet.stp brep/cylinder.brep

@@ -80,12 +80,14 @@ def main():
         diag = math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2 + (z1 - z0) ** 2)
         mesh_current(label, 0.04 * diag)
         gmsh.model.remove()
-    for model in sys.argv[1:]:
+    # MODEL or MODEL@FRACTION: the mesh size as a fraction of the diagonal (default 3%)
+    for arg in sys.argv[1:]:
+        model, _, fraction = arg.partition("@")
         path = os.path.join(qftest.BENCHMARKS, model)
         gmsh.open(path)
         x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(-1, -1)
         diag = math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2 + (z1 - z0) ** 2)
-        mesh_current(model, 0.03 * diag)
+        mesh_current(arg, float(fraction or 0.03) * diag)
         gmsh.model.remove()
     gmsh.finalize()
     qftest.finish()

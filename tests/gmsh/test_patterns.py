@@ -12,7 +12,9 @@ from qftest import check, gmsh
 
 # irregular interior vertices each pattern prescribes (patterns/README.md)
 IRREGULAR = {"quad4": 0, "quad4-u": 4, "quad4-l": 2, "quad4-t": 2, "quad4-tu": 6, "tri3": 1,
-             "pent5": 1, "pent5-t": 3, "disk0": 4, "lens2": 2, "drop1": 3}
+             "pent5": 1, "pent5-t": 3, "disk0": 4, "lens2": 2, "drop1": 3,
+             # and one boundary node of 3 quads
+             "sliver3": 2}
 IRREGULAR.update({k + "~": v for k, v in list(IRREGULAR.items())})
 # faces with a seam: the structured grid of a tube or a torus, quad4-u cut open along the seam
 IRREGULAR.update({"periodic grid (tube)": 0, "periodic grid (torus)": 0,
