@@ -58,7 +58,9 @@ struct TriangleRemovalReport {
 /// triangle. A walk never creates a corner whose three nodes are locked and whose sine is
 /// at most 0.1; before the walks, each element with such a corner of sine at most 0.3 (an
 /// angle above about 163 degrees, or reflex: no smoother can move it) is merged with a
-/// neighbour and split again by a new edge from that corner, without adding a triangle.
+/// neighbour and split again by a new edge from that corner, without adding a triangle;
+/// a quad for which no neighbour allows that (each with such a corner of its own) becomes
+/// five quads, a quad inside it and four around, with four new free nodes.
 /// After the walks, an unlocked node left in exactly two quads (which no position of the node
 /// can make both valid) is removed and its two quads merged: the only nodes removed. When the
 /// merged quad would have a corner on three locked nodes of sine at most 0.1, it is split

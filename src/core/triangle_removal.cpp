@@ -533,6 +533,23 @@ namespace {
       replace({{id1, {parts[0], parts[1]}}, {id2, {parts[2], parts[3], parts[4]}}});
     }
 
+    // Quad id as five quads: one inside it, four around, each of its corners shared by two.
+    void five_quads_of(int id)
+    {
+      const Element e = elements_[id];
+      const std::vector<int> q(e.begin(), e.begin() + 4);
+      int inner[4];
+      for(int k = 0; k < 4; k++) {
+        std::vector<double> w(4, 0.125);
+        w[k] = 0.625;
+        inner[k] = add_node(q, w);
+      }
+      std::vector<Element> parts{{inner[0], inner[1], inner[2], inner[3]}};
+      for(int k = 0; k < 4; k++)
+        parts.push_back({q[k], q[(k + 1) % 4], inner[(k + 1) % 4], inner[k]});
+      replace({{id, parts}});
+    }
+
     // Each listed element is replaced by the first of its new elements; the others are
     // appended.
     void replace(const std::vector<std::pair<int, std::vector<Element>>> &replaced)
@@ -661,6 +678,8 @@ namespace {
         double best = -2.;
         int best_other = -1;
         Element best_split[2];
+        // a neighbour sharing two edges (a node of two quads: removed later, not here)
+        bool twice = false;
         for(int j = 0; j < n; j++) {
           const int u = e[j], v = e[(j + 1) % n];
           if(u == b || v == b) continue;
@@ -669,6 +688,7 @@ namespace {
           const std::vector<int> polygon = merge(e, elements_[other], u, v);
           const int m = (int)polygon.size();
           std::unordered_set<int> distinct(polygon.begin(), polygon.end());
+          if((int)distinct.size() != m) twice = true;
           if(m > 6 || (int)distinct.size() != m) continue;
           const Eigen::Vector3d normal = normal_of(polygon);
           int i = 0;
@@ -696,7 +716,16 @@ namespace {
             }
           }
         }
-        if(best_other < 0) continue;
+        if(best_other < 0) {
+          // every neighbour has a frozen corner of its own (a quad on three nodes of a
+          // smooth boundary whose neighbours run along it too): five quads, the corner
+          // shared by two of them
+          if(n == 4 && !twice) {
+            five_quads_of((int)id);
+            repaired++;
+          }
+          continue;
+        }
         edges_.remove(elements_[id]);
         edges_.remove(elements_[best_other]);
         elements_[id] = best_split[0];

@@ -287,6 +287,42 @@ TEST_CASE("remove_triangles: a node of two quads whose merged quad would be flat
   CHECK(smoothed_min_quality(m) > 0.1);
 }
 
+TEST_CASE("repair_frozen_corners: a quad on three boundary nodes in a row, its neighbours along "
+          "the boundary too, becomes five quads",
+          "[triangle_removal]")
+{
+  // p0..p4 on a straight boundary, d free; the quad (p1, p2, p3, d) has a straight corner
+  // at p2, and merging it with either neighbour and splitting again from p2 leaves a
+  // straight corner at p1 or p3 (i01o_m1's flange: min SICN 0.055 there, a quad on three
+  // nodes of a circle)
+  MixedMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0},  // p0..p4
+              {2, 1, 0},                                              // d
+              {0, 2, 0}, {2, 2.6, 0}, {4, 2, 0}};                     // e, g, f
+  for(const auto &x : m.points) m.params.emplace_back(x.x(), x.y());
+  m.normals.assign(m.points.size(), Eigen::Vector3d(0, 0, 1));
+  m.locked = {1, 1, 1, 1, 1, 0, 1, 1, 1};
+  m.elements = {{0, 1, 5, 6}, {1, 2, 3, 5}, {3, 4, 8, 5}, {6, 5, 8, 7}};
+  const auto boundary = fixtures::boundary_edges(m);
+  const double area = fixtures::signed_area(m);
+  CHECK(smoothed_min_quality(m) < 0.01);  // no position of d helps the corner at p2
+  const auto r = quadflow::repair_frozen_corners(m);
+  CHECK(r.error.empty());
+  CHECK(r.corners_repaired == 1);
+  CHECK(r.nodes_added == 4);
+  CHECK(m.elements.size() == 8);
+  CHECK(quadflow::triangle_count(m) == 0);
+  CHECK(fixtures::consistently_oriented(m));
+  CHECK(fixtures::boundary_edges(m) == boundary);
+  CHECK(fixtures::signed_area(m) == Approx(area));
+  // p2 is in two quads now, and the smoother makes every element good
+  int at_p2 = 0;
+  for(const auto &e : m.elements)
+    for(int k = 0; k < 4; k++) at_p2 += e[k] == 2;
+  CHECK(at_p2 == 2);
+  CHECK(smoothed_min_quality(m) > 0.4);
+}
+
 TEST_CASE("remove_triangles: a triangle listed twice at a cone's apex becomes two quads through "
           "the apex",
           "[triangle_removal]")
