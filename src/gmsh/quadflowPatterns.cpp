@@ -116,7 +116,7 @@ namespace {
   // At a pole (pole true: a degenerate curve, or a point where Su x Sv
   // vanishes) the normal is a guess and a tip turns by nearly 180 degrees,
   // where the sign of the turn is lost: a turn of more than 150 degrees either
-  // way is a tip, convex (a reflex cusp is no pole of a parametrization).
+  // way is taken as a tip, convex (a reflex cusp at a pole is not expected).
   int cornerKind(SVector3 n, SVector3 tin, SVector3 tout, double orientation,
                  bool pole = false)
   {
@@ -271,11 +271,12 @@ namespace {
   // The lateral face of a cone: one loop of a rim (closed, any curves), the
   // seam (twice) and the degenerate curve at the apex. Cut by k lines from the
   // rim to the apex (the seam one of them) into sectors, each meshed with tri3:
-  // the apex gets k quads, each sector a node of valence 3. k follows the
-  // developed angle theta at the apex (the rim seen from it), about 85 degrees
-  // per sector and at least 2. Nodes are placed by a harmonic map in the
-  // developed plane (distance to the apex, angle about it), mapped back along
-  // the generatrices, where the parameter plane squeezes the apex into a line.
+  // the apex gets k quads, each sector a node of valence 3. k follows the angle
+  // at the apex (seen from it, on a curve close to it), about 85 degrees per
+  // sector, at least 2, none more than 53% of the way around the axis. Nodes
+  // are placed by a harmonic map in the developed plane (distance to the apex,
+  // angle about it), mapped back along the generatrices, where the parameter
+  // plane squeezes the apex into a line.
   QuadflowPatternAttempt meshCone(GFace *gf)
   {
     QuadflowPatternAttempt a;
