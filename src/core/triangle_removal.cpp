@@ -515,11 +515,11 @@ namespace {
       return true;
     }
 
-    // The quadrilateral q (oriented like the mesh) that elements id1 and id2 cover becomes a
-    // smaller quad inside it and four quads around, with four new free nodes halfway to its
-    // centre. Each corner of q is then shared by two quads, which the smoother can make
-    // valid whatever the corner's angle.
-    void five_quads(const std::vector<int> &q, int id1, int id2)
+    // The quadrilateral q (oriented like the mesh) as a smaller quad inside it and four quads
+    // around, with four new free nodes halfway to its centre: the inner quad first. Each
+    // corner of q is then shared by two quads, which the smoother can make valid whatever
+    // the corner's angle.
+    std::vector<Element> five_quad_split(const std::vector<int> &q)
     {
       int inner[4];
       for(int k = 0; k < 4; k++) {
@@ -530,24 +530,21 @@ namespace {
       std::vector<Element> parts{{inner[0], inner[1], inner[2], inner[3]}};
       for(int k = 0; k < 4; k++)
         parts.push_back({q[k], q[(k + 1) % 4], inner[(k + 1) % 4], inner[k]});
+      return parts;
+    }
+
+    // The quadrilateral q that elements id1 and id2 cover, as five quads.
+    void five_quads(const std::vector<int> &q, int id1, int id2)
+    {
+      const std::vector<Element> parts = five_quad_split(q);
       replace({{id1, {parts[0], parts[1]}}, {id2, {parts[2], parts[3], parts[4]}}});
     }
 
-    // Quad id as five quads: one inside it, four around, each of its corners shared by two.
+    // Quad id as five quads.
     void five_quads_of(int id)
     {
       const Element e = elements_[id];
-      const std::vector<int> q(e.begin(), e.begin() + 4);
-      int inner[4];
-      for(int k = 0; k < 4; k++) {
-        std::vector<double> w(4, 0.125);
-        w[k] = 0.625;
-        inner[k] = add_node(q, w);
-      }
-      std::vector<Element> parts{{inner[0], inner[1], inner[2], inner[3]}};
-      for(int k = 0; k < 4; k++)
-        parts.push_back({q[k], q[(k + 1) % 4], inner[(k + 1) % 4], inner[k]});
-      replace({{id, parts}});
+      replace({{id, five_quad_split({e.begin(), e.begin() + 4})}});
     }
 
     // Each listed element is replaced by the first of its new elements; the others are
