@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -169,6 +170,29 @@ int quadflowPatternCount()
 
 namespace {
 
+  // Adds the interior nodes of a pattern mesh (node v at point(v)) and its
+  // quads to gf; nodes holds its boundary nodes. On failure gf's mesh is
+  // deleted and why says what went wrong.
+  bool addPatternMesh(GFace *gf, const quadflow::PatternMesh &mesh,
+                      std::vector<MVertex *> nodes,
+                      const std::function<GPoint(int)> &point, std::string &why)
+  {
+    nodes.resize(mesh.node_count, nullptr);
+    for(int v = mesh.boundary_nodes; v < mesh.node_count; v++)
+      if(!(nodes[v] = addFaceNode(gf, point(v)))) {
+        gf->deleteMesh();
+        why = "a node off the surface's parametrization";
+        return false;
+      }
+    for(const auto &q : mesh.quads)
+      if(!addQuad(gf, nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]])) {
+        gf->deleteMesh();
+        why = "a quad on a node twice (a side of one segment around a seam)";
+        return false;
+      }
+    return true;
+  }
+
   // Lays a pattern refined by chord counts s on gf: its boundary nodes are the
   // loop's nodes from position start on (loop runs counter-clockwise in the
   // parameter plane, or clockwise: the harmonic map does not care), interior
@@ -209,25 +233,15 @@ namespace {
       z = quadflow::harmonic_positions(mesh, bz);
     }
     if(!append) gf->deleteMesh();
-    for(int v = total; v < mesh.node_count; v++) {
-      GPoint g = gf->point(x[v].x(), x[v].y());
-      if(inSpace) {
+    const bool added = addPatternMesh(
+      gf, mesh, nodes,
+      [&](int v) {
+        if(!inSpace) return gf->point(x[v].x(), x[v].y());
         const double guess[2] = {x[v].x(), x[v].y()};
-        g = gf->closestPoint(SPoint3(xy[v].x(), xy[v].y(), z[v].x()), guess);
-      }
-      if(!(nodes[v] = addFaceNode(gf, g))) {
-        gf->deleteMesh();
-        a.reason = "a node off the surface's parametrization";
-        return a;
-      }
-    }
-    for(const auto &q : mesh.quads)
-      if(!addQuad(gf, nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]])) {
-        gf->deleteMesh();
-        a.reason =
-          "a quad on a node twice (a side of one segment around a seam)";
-        return a;
-      }
+        return gf->closestPoint(SPoint3(xy[v].x(), xy[v].y(), z[v].x()), guess);
+      },
+      a.reason);
+    if(!added) return a;
     gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
     a.pattern = p.name;
@@ -369,19 +383,20 @@ namespace {
     const double qApex = seamUV.back()[Q];
 
     // the developed plane: distance to the apex, angle about it along the rim
-    auto distance = [&](MVertex *v) {
-      return (SVector3(v->x(), v->y(), v->z()) - A).norm();
+    auto fromApex = [&](MVertex *v) {
+      return SVector3(v->x(), v->y(), v->z()) - A;
+    };
+    auto distance = [&](MVertex *v) { return fromApex(v).norm(); };
+    auto angleBetween = [](const SVector3 &d0, const SVector3 &d1) {
+      return std::atan2(norm(crossprod(d0, d1)), dot(d0, d1));
     };
     std::vector<double> psi(n + 1, 0.), rho(n + 1);
     for(int j = 0; j <= n; j++) {
       rho[j] = distance(rim[j]);
       if(!(rho[j] > 0.)) return skip("a rim node at the apex");
-      if(j) {
-        const SVector3 d0 =
-          SVector3(rim[j - 1]->x(), rim[j - 1]->y(), rim[j - 1]->z()) - A;
-        const SVector3 d1 = SVector3(rim[j]->x(), rim[j]->y(), rim[j]->z()) - A;
-        psi[j] = psi[j - 1] + std::atan2(norm(crossprod(d0, d1)), dot(d0, d1));
-      }
+      if(j)
+        psi[j] =
+          psi[j - 1] + angleBetween(fromApex(rim[j - 1]), fromApex(rim[j]));
     }
     const double theta = psi[n];
     if(!(theta > 0.)) return skip("a flat apex");
@@ -399,9 +414,7 @@ namespace {
           apexAngle = theta;
           break;
         }
-        if(j)
-          apexAngle +=
-            std::atan2(norm(crossprod(previous, d)), dot(previous, d));
+        if(j) apexAngle += angleBetween(previous, d);
         previous = d;
       }
     }
@@ -459,7 +472,7 @@ namespace {
     std::vector<std::vector<MVertex *>> line(k + 1);
     std::vector<std::vector<Eigen::Vector2d>> developed(k + 1);
     for(int i = 0; i <= k; i++) {
-      const double angle = psi[cut[i]];
+      const double along = psi[cut[i]];
       for(int m = 0; m <= R; m++) {
         MVertex *v = nullptr;
         if(m == R)
@@ -471,13 +484,13 @@ namespace {
         else {
           // as far down the generatrix as the seam's node m
           const double f = distance(seamNodes[m].first) / rho[0];
-          if(!(v = addFaceNode(gf, onSurface(f * rho[cut[i]], angle)))) {
+          if(!(v = addFaceNode(gf, onSurface(f * rho[cut[i]], along)))) {
             gf->deleteMesh();
             return skip("a node off the surface's parametrization");
           }
         }
         line[i].push_back(v);
-        developed[i].emplace_back(m == R ? 0. : distance(v), angle);
+        developed[i].emplace_back(m == R ? 0. : distance(v), along);
       }
     }
     auto plane = [](const Eigen::Vector2d &polar) {
@@ -536,25 +549,18 @@ namespace {
       }
       const std::vector<Eigen::Vector2d> x =
         quadflow::harmonic_positions(mesh, at);
-      std::vector<MVertex *> all(nodes);
-      all.resize(mesh.node_count, nullptr);
-      for(int v = (int)nodes.size(); v < mesh.node_count; v++) {
-        const double r = x[v].norm(), angle = std::atan2(x[v].y(), x[v].x());
-        // angles run from 0 to theta, beyond pi too
-        const double unwrapped =
-          angle + 2 * M_PI *
-                    std::round((0.5 * (psi[cut[i]] + psi[cut[i + 1]]) - angle) /
-                               (2 * M_PI));
-        if(!(all[v] = addFaceNode(gf, onSurface(r, unwrapped)))) {
-          gf->deleteMesh();
-          return skip("a node off the surface's parametrization");
-        }
-      }
-      for(const auto &q : mesh.quads)
-        if(!addQuad(gf, all[q[0]], all[q[1]], all[q[2]], all[q[3]])) {
-          gf->deleteMesh();
-          return skip("a quad on a node twice");
-        }
+      std::string why;
+      const bool added = addPatternMesh(
+        gf, mesh, nodes,
+        [&](int v) {
+          const double r = x[v].norm(), angle = std::atan2(x[v].y(), x[v].x());
+          // angles run from 0 to theta, beyond pi too
+          const double middle = 0.5 * (psi[cut[i]] + psi[cut[i + 1]]);
+          return onSurface(
+            r, angle + 2 * M_PI * std::round((middle - angle) / (2 * M_PI)));
+        },
+        why);
+      if(!added) return skip(why);
     }
     gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
