@@ -514,10 +514,16 @@ void quadflowBeforeMesh2D(GModel *m)
   if(method == QUADFLOW_PARITY_MIN_COST)
     proof =
       p.optimal ? ", optimal" : ", lower bound " + std::to_string(p.lowerBound);
+  std::string bands;
+  if(p.bands)
+    bands = ", " + std::to_string(p.bands) +
+            " thin bands given as many "
+            "segments on both sides";
   Msg::Info("Quadflow: parity (%s): %d of %d surfaces odd, %d curves flipped "
-            "(cost %.4g%s), %d odd after (%.3g s)",
+            "(cost %.4g%s), %d odd after%s (%.3g s)",
             names[std::max(0, std::min(3, method))], p.oddBefore, p.surfaces,
-            p.flipped, p.cost, proof.c_str(), p.oddAfter, run.paritySeconds);
+            p.flipped, p.cost, proof.c_str(), p.oddAfter, bands.c_str(),
+            run.paritySeconds);
   run.surfacesStart = TimeOfDay();
 }
 

@@ -13,10 +13,14 @@
 #include "ExtrudeParams.h"
 #include "GEdge.h"
 #include "GFace.h"
+#include "GVertex.h"
+#include "SPoint3.h"
 #include "GmshDefines.h"
 #include "GmshMessage.h"
 #include "GModel.h"
 #include "MLine.h"
+#include "Range.h"
+#include "SVector3.h"
 #include "MVertex.h"
 #include "Octree.h"
 #include "meshGEdge.h"
@@ -144,7 +148,249 @@ namespace {
     return true;
   }
 
+  // The curves of one boundary loop of a surface, in order, with their signs.
+  std::vector<GEdgeSigned> loopCurves(const GEdgeLoop &loop)
+  {
+    return std::vector<GEdgeSigned>(loop.begin(), loop.end());
+  }
+
+  // Whether a loop turns by less than kBandCornerDegrees where its curves meet:
+  // the loop of a circle cut in arcs, not that of a polygon
+  bool loopIsSmooth(const std::vector<GEdgeSigned> &loop)
+  {
+    const double kBandCornerDegrees = 30.;
+    for(std::size_t i = 0; i < loop.size(); i++) {
+      const GEdgeSigned &a = loop[i], &b = loop[(i + 1) % loop.size()];
+      const Range<double> ra = a.getEdge()->parBounds(0),
+                          rb = b.getEdge()->parBounds(0);
+      SVector3 ta =
+        a.getEdge()->firstDer(a.getSign() > 0 ? ra.high() : ra.low());
+      SVector3 tb =
+        b.getEdge()->firstDer(b.getSign() > 0 ? rb.low() : rb.high());
+      if(a.getSign() < 0) ta *= -1.;
+      if(b.getSign() < 0) tb *= -1.;
+      if(!(ta.norm() > 0.) || !(tb.norm() > 0.)) return false;
+      const double c = dot(ta, tb) / (ta.norm() * tb.norm());
+      if(c < std::cos(kBandCornerDegrees * M_PI / 180.)) return false;
+    }
+    return true;
+  }
+
+  // The nodes of a set of curves' meshes, and their total length
+  std::vector<MVertex *> meshNodes(const std::vector<GEdge *> &curves,
+                                   double &length)
+  {
+    std::vector<MVertex *> nodes;
+    length = 0.;
+    for(GEdge *ge : curves)
+      for(MLine *l : ge->lines) {
+        nodes.push_back(l->getVertex(0));
+        length += l->getVertex(0)->distance(l->getVertex(1));
+      }
+    return nodes;
+  }
+
+  // The nodes of a loop's mesh in the loop's order, each once
+  std::vector<MVertex *> loopNodes(const std::vector<GEdgeSigned> &loop)
+  {
+    std::vector<MVertex *> nodes;
+    for(const GEdgeSigned &es : loop) {
+      GEdge *ge = es.getEdge();
+      std::vector<MVertex *> c;
+      for(MLine *l : ge->lines) c.push_back(l->getVertex(0));
+      if(!ge->lines.empty()) c.push_back(ge->lines.back()->getVertex(1));
+      if(es.getSign() < 0) std::reverse(c.begin(), c.end());
+      if(!c.empty()) c.pop_back(); // the next curve's first node
+      nodes.insert(nodes.end(), c.begin(), c.end());
+    }
+    return nodes;
+  }
+
+  // Mean distance from the nodes of a to the nearest node of b
+  double meanGap(const std::vector<MVertex *> &a,
+                 const std::vector<MVertex *> &b)
+  {
+    double sum = 0.;
+    for(MVertex *u : a) {
+      double d = 1e300;
+      for(MVertex *v : b) d = std::min(d, u->distance(v));
+      sum += d;
+    }
+    return a.empty() ? 0. : sum / (double)a.size();
+  }
+
 } // namespace
+
+std::set<GEdge *> quadflowEqualizeThinBands(const std::vector<GFace *> &faces,
+                                            int &bands,
+                                            std::map<GEdge *, GEdge *> &tie)
+{
+  std::set<GEdge *> fixed, taken;
+  bands = 0;
+  // curves that are periodic copies, or have copies: left alone
+  std::set<GEdge *> periodic;
+  if(!faces.empty())
+    for(auto it = faces[0]->model()->firstEdge();
+        it != faces[0]->model()->lastEdge(); ++it)
+      if(masterOf(*it) != *it) {
+        periodic.insert(*it);
+        periodic.insert(masterOf(*it));
+      }
+  for(GFace *gf : faces) {
+    // the band's two sides: the loops of a face with one hole, or a tube's two
+    // circles (the loop A, S, B, S^-1 with a seam S)
+    std::vector<GEdge *> side[2];
+    std::vector<GEdgeSigned> loops[2]; // an annulus's loops, in order
+    if(gf->edgeLoops.size() == 2) {
+      bool ok = true;
+      for(int l = 0; l < 2 && ok; l++) {
+        loops[l] = loopCurves(gf->edgeLoops[l]);
+        ok = !loops[l].empty() && loopIsSmooth(loops[l]);
+        for(const GEdgeSigned &es : loops[l]) side[l].push_back(es.getEdge());
+      }
+      if(!ok) continue;
+    }
+    else if(gf->edgeLoops.size() == 1) {
+      const std::vector<GEdgeSigned> loop = loopCurves(gf->edgeLoops[0]);
+      if(loop.size() != 4) continue;
+      bool found = false;
+      for(int r = 0; r < 2 && !found; r++) {
+        GEdge *a = loop[r].getEdge(), *seam = loop[r + 1].getEdge(),
+              *b = loop[r + 2].getEdge();
+        if(seam != loop[(r + 3) % 4].getEdge() || a == b || a == seam ||
+           b == seam)
+          continue;
+        side[0] = {a};
+        side[1] = {b};
+        found = true;
+      }
+      if(!found) continue;
+    }
+    else
+      continue;
+
+    // each curve in one band at most, once
+    bool usable = true;
+    std::set<GEdge *> mine;
+    for(int l = 0; l < 2; l++)
+      for(GEdge *ge : side[l])
+        usable &= !isLocked(ge) && !periodic.count(ge) && !taken.count(ge) &&
+                  mine.insert(ge).second;
+    if(!usable) continue;
+    // thin: the two sides' counts within 20% of each other, and one layer of
+    // quads across (the ring pattern's count of segments across rounds to 1)
+    double length[2];
+    const std::vector<MVertex *> nodes[2] = {meshNodes(side[0], length[0]),
+                                             meshNodes(side[1], length[1])};
+    const int n[2] = {(int)nodes[0].size(), (int)nodes[1].size()};
+    if(!n[0] || !n[1]) continue;
+    if(std::abs(n[0] - n[1]) > std::max(2., 0.2 * 0.5 * (n[0] + n[1])))
+      continue;
+    const double h = (length[0] + length[1]) / (n[0] + n[1]);
+    const double width =
+      std::max(meanGap(nodes[0], nodes[1]), meanGap(nodes[1], nodes[0]));
+    if(!(width < 1.5 * h)) continue;
+
+    // both sides get the count between theirs that deviates least from what
+    // the size field asks for
+    double target[2] = {0., 0.};
+    for(int l = 0; l < 2; l++)
+      for(GEdge *ge : side[l]) target[l] += targetSegments(ge);
+    auto deviation = [&](int N) {
+      return std::abs(N - target[0]) / target[0] +
+             std::abs(N - target[1]) / target[1];
+    };
+    int N = (n[0] + n[1]) / 2;
+    if((n[0] + n[1]) % 2 && deviation(N + 1) < deviation(N)) N++;
+
+    // each side's change spread over its longest curves, one segment each in
+    // turn
+    bool feasible = true;
+    std::vector<std::pair<GEdge *, int>> counts[2];
+    for(int l = 0; l < 2 && feasible; l++) {
+      std::vector<GEdge *> order = side[l];
+      std::stable_sort(order.begin(), order.end(), [](GEdge *a, GEdge *b) {
+        return a->length() > b->length();
+      });
+      std::vector<int> c;
+      for(GEdge *ge : order) c.push_back((int)ge->lines.size());
+      int delta = N - n[l];
+      for(int pass = 0; delta && pass < 2 * N + 2; pass++)
+        for(std::size_t i = 0; i < order.size() && delta; i++) {
+          const int step = delta > 0 ? 1 : -1;
+          if(c[i] + step < std::max(1, order[i]->minimumMeshSegments()))
+            continue;
+          c[i] += step;
+          delta -= step;
+        }
+      feasible = (delta == 0);
+      for(std::size_t i = 0; i < order.size(); i++)
+        counts[l].push_back({order[i], c[i]});
+    }
+    if(!feasible) continue;
+    auto apply = [&](const std::vector<std::pair<GEdge *, int>> &cs) {
+      for(auto &gc : cs) {
+        if((int)gc.first->lines.size() != gc.second) {
+          for(GFace *f : gc.first->faces()) {
+            deMeshGFace dem;
+            dem(f);
+          }
+          remeshCurve(gc.first, gc.second);
+        }
+        taken.insert(gc.first);
+      }
+    };
+    apply(counts[0]);
+    // a side of several curves (a circle cut in arcs) then gets, on each of
+    // its curves, as many segments as the first side has between the nodes
+    // nearest to that curve's ends: facing arcs of 11 and 12 segments had
+    // drifted a whole segment apart, folding the quads between them
+    if(side[1].size() > 1 && !loops[0].empty()) {
+      const std::vector<MVertex *> ref = loopNodes(loops[0]);
+      const int M = (int)ref.size(), K = (int)loops[1].size();
+      auto nearest = [&](const SPoint3 &p) {
+        int best = 0;
+        for(int i = 1; i < M; i++)
+          if(ref[i]->point().distance(p) < ref[best]->point().distance(p))
+            best = i;
+        return best;
+      };
+      std::vector<int> at;
+      for(const GEdgeSigned &es : loops[1])
+        at.push_back(nearest(es.getBeginVertex()->xyz()));
+      // the loops may run either way round: the way the middle node of the
+      // second side's first curve says
+      const std::vector<MVertex *> own = loopNodes(loops[1]);
+      const int middle =
+        std::min((int)own.size() - 1, (int)side[1][0]->lines.size() / 2);
+      const int ahead = ((nearest(own[middle]->point()) - at[0]) % M + M) % M;
+      const int dir = ahead <= M / 2 ? 1 : -1;
+      std::vector<std::pair<GEdge *, int>> facing;
+      int total = 0;
+      for(int i = 0; i < K; i++) {
+        GEdge *ge = loops[1][i].getEdge();
+        const int m = (((at[(i + 1) % K] - at[i]) * dir) % M + M) % M;
+        if(m < std::max(1, ge->minimumMeshSegments())) break;
+        facing.push_back({ge, m});
+        total += m;
+      }
+      if((int)facing.size() == K && total == M) counts[1] = facing;
+    }
+    apply(counts[1]);
+    // two single curves: tied, so that the parity pass may flip both; the
+    // curves of other sides are fixed as they are
+    if(side[0].size() == 1 && side[1].size() == 1)
+      tie[side[1][0]] = side[0][0];
+    else
+      for(int l = 0; l < 2; l++)
+        for(auto &gc : counts[l]) fixed.insert(gc.first);
+    bands++;
+    Msg::Debug("Quadflow: surface %d: a thin band (width %g, segments %g): "
+               "%d and %d segments made %d and %d",
+               gf->tag(), width, h, n[0], n[1], N, N);
+  }
+  return fixed;
+}
 
 bool quadflowCurveLocked(GEdge *ge) { return isLocked(ge); }
 
@@ -172,6 +418,13 @@ quadflowMakeBoundariesEven(const std::vector<GFace *> &faces, int method,
       ge = it->second;
     return ge;
   };
+  // Thin bands (a narrow annulus, a short tube) first get as many segments on
+  // both sides, one layer of quads across instead of transitions where a
+  // side's nodes drift from the other's; those sides then flip together (tied)
+  // or not at all (bandFixed)
+  std::set<GEdge *> bandFixed;
+  if(!splitOnly && method == QUADFLOW_PARITY_MIN_COST)
+    bandFixed = quadflowEqualizeThinBands(faces, report.bands, tie);
   if(!splitOnly && method == QUADFLOW_PARITY_MIN_COST)
     for(GFace *gf : faces) {
       if(gf->edgeLoops.size() != 1) continue;
@@ -239,9 +492,10 @@ quadflowMakeBoundariesEven(const std::vector<GFace *> &faces, int method,
       GEdge *ge = curves[j];
       const int n = (int)ge->lines.size();
       problem.segments.push_back(n);
-      bool locked = isLocked(ge);
+      bool locked = isLocked(ge) || bandFixed.count(ge);
       for(GEdge *s : copies[ge])
         locked |= (s->meshAttributes.method != MESH_UNSTRUCTURED);
+      for(GEdge *t : tied[ge]) locked |= (bool)bandFixed.count(t);
       double cost = quadflow::kLocked;
       better[j] = n;
       if(splitOnly) {
@@ -286,8 +540,10 @@ quadflowMakeBoundariesEven(const std::vector<GFace *> &faces, int method,
         (method == QUADFLOW_PARITY_SEED && !splitOnly) ?
           quadflow::solve_parity_by_elimination(problem) :
           quadflow::solve_parity(problem);
-      if(s.status != quadflow::ParityStatus::Solved && !tie.empty()) {
+      if(s.status != quadflow::ParityStatus::Solved &&
+         (!tie.empty() || !bandFixed.empty())) {
         tie.clear();
+        bandFixed.clear();
         build();
         s = quadflow::solve_parity(problem);
       }

@@ -4,6 +4,8 @@
 #ifndef QUADFLOW_PARITY_H
 #define QUADFLOW_PARITY_H
 
+#include <map>
+#include <set>
 #include <vector>
 
 class GEdge;
@@ -20,6 +22,7 @@ struct QuadflowParityReport {
   bool optimal = false; // cost proven minimal
   double lowerBound = 0.;
   int remeshed = 0; // surfaces meshed already that must be meshed again
+  int bands = 0; // thin bands whose two sides were given as many segments
   int method = 1; // the QuadflowParityMethod used
 };
 
@@ -43,6 +46,18 @@ enum QuadflowParityMethod {
 QuadflowParityReport
 quadflowMakeBoundariesEven(const std::vector<GFace *> &faces, int method,
                            bool splitOnly = false);
+
+// Gives both sides of each thin band among the surfaces as many segments: a
+// face with one hole whose two loops are smooth, or a tube's two circles, less
+// than 1.5 segments apart and with counts within 20% of each other. Re-meshes
+// the sides' curves (the longest first) to the count between theirs closest to
+// the size field's; bands is the number made equal. Sides of one curve each
+// are tied (added to tie, the second following the first); the curves of
+// other sides are returned, to be kept as they are. A curve belongs to one
+// band at most; locked and periodic curves are left alone.
+std::set<GEdge *> quadflowEqualizeThinBands(const std::vector<GFace *> &faces,
+                                            int &bands,
+                                            std::map<GEdge *, GEdge *> &tie);
 
 // Number of boundary segments of a surface (a seam counts twice, embedded
 // curves not at all)

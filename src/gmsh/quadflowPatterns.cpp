@@ -1212,6 +1212,8 @@ namespace {
       }
       if(j == 0)
         ai[0] = best;
+      else if(No == Ni)
+        ai[j] = ai[0] + (bi[j] - bi[0]); // equal arcs: quad4 sectors
       else {
         // ascending from ai[0], at least 3 segments after the previous end
         int at = best;
@@ -1244,7 +1246,8 @@ namespace {
     h /= No + Ni;
     for(int j = 0; j < k; j++)
       dist += outer.nodes[bi[j] % No]->distance(Ar[ai[j] % Ni]);
-    const int Ns = std::max(2, (int)std::lround(dist / k / h));
+    // one layer across only without transitions (quad4-u needs two)
+    const int Ns = std::max(No == Ni ? 1 : 2, (int)std::lround(dist / k / h));
     // Ar's indices run on a doubled range: wrap them
     std::vector<MVertex *> ArLong;
     std::vector<Eigen::Vector2d> ArLongUV;

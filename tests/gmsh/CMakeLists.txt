@@ -68,6 +68,7 @@ quadflow_gmsh_test("bad input" test_bad_input.py)
 quadflow_gmsh_test("parity pass" test_parity.py)
 quadflow_gmsh_test("parity repair" test_parity_repair.py)
 quadflow_gmsh_test("parity periodic" test_parity_periodic.py)
+quadflow_gmsh_test("thin bands" test_thin_bands.py)
 quadflow_gmsh_test("algorithm names" test_algorithm_names.py)
 quadflow_gmsh_test("readme examples" test_examples.py)
 # benchmarks/compare.py: every method on two small models, a corrupt and a missing file, and a
