@@ -517,8 +517,7 @@ void quadflowBeforeMesh2D(GModel *m)
   std::string bands;
   if(p.bands)
     bands = ", " + std::to_string(p.bands) +
-            " thin bands given as many "
-            "segments on both sides";
+            " thin bands given as many segments on both sides";
   Msg::Info("Quadflow: parity (%s): %d of %d surfaces odd, %d curves flipped "
             "(cost %.4g%s), %d odd after%s (%.3g s)",
             names[std::max(0, std::min(3, method))], p.oddBefore, p.surfaces,

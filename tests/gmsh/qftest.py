@@ -63,6 +63,18 @@ def count_cad_surfaces(path):
     return n
 
 
+def mesh_surfaces(size):
+    """Meshes the current model in 2D with quadflow at one target size; returns Gmsh's log."""
+    gmsh.option.setNumber("Mesh.Algorithm", 13)
+    gmsh.option.setNumber("Mesh.MeshSizeMax", size)
+    gmsh.option.setNumber("Mesh.MeshSizeMin", size)
+    gmsh.logger.start()
+    gmsh.model.mesh.generate(2)
+    log = "\n".join(gmsh.logger.get())
+    gmsh.logger.stop()
+    return log
+
+
 def surface_stats():
     """Per-surface element counts and minimum SICN of the current model's mesh."""
     stats = []

@@ -168,13 +168,7 @@ def off_surface(tag):
 
 
 def mesh_and_check(label, size, expected, floor=0.5):
-    gmsh.option.setNumber("Mesh.Algorithm", 13)
-    gmsh.option.setNumber("Mesh.MeshSizeMax", size)
-    gmsh.option.setNumber("Mesh.MeshSizeMin", size)
-    gmsh.logger.start()
-    gmsh.model.mesh.generate(2)
-    log = "\n".join(gmsh.logger.get())
-    gmsh.logger.stop()
+    log = qftest.mesh_surfaces(size)
     stats = qftest.surface_stats()
     qftest.check_stats(stats, len(gmsh.model.getEntities(2)), label)
     counts = face_patterns(log)
