@@ -66,6 +66,8 @@ PatternError complete_pattern(Pattern &p);
 
 /// The mirror image of a completed pattern (x -> -x), completed: the same layout for faces
 /// whose sides come in the other order. Its name gets the suffix "~".
-Pattern mirrored(const Pattern &p);
+/// @param[out] error  when given, why the mirror image is not a valid pattern (empty when
+///                    it is; a drawing at the limit of rounding can be valid one way only)
+Pattern mirrored(const Pattern &p, PatternError *error = nullptr);
 
 }  // namespace quadflow

@@ -3,6 +3,7 @@
 #include "quadflow/pattern.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <set>
@@ -23,14 +24,18 @@ namespace {
 
   PatternError fail(const std::string &message, int quad = -1) { return {message, quad}; }
 
+  // The signed area of a quad in the drawing. Its four terms are summed in ascending
+  // order, so that the mirror image (x -> -x, the quad's nodes reversed), whose terms are
+  // the same, gets exactly the same area.
   double drawn_area(const Pattern &p, const std::array<int, 4> &q)
   {
-    double a = 0.;
+    std::array<double, 4> t;
     for(int k = 0; k < 4; k++) {
       const Eigen::Vector2d &u = p.points[q[k]], &v = p.points[q[(k + 1) % 4]];
-      a += u.x() * v.y() - u.y() * v.x();
+      t[k] = u.x() * v.y() - u.y() * v.x();
     }
-    return a / 2.;
+    std::sort(t.begin(), t.end());
+    return (((t[0] + t[1]) + t[2]) + t[3]) / 2.;
   }
 
 }  // namespace
@@ -41,6 +46,22 @@ PatternError complete_pattern(Pattern &p)
   if(V == 0) return fail("no points");
   if(Q == 0) return fail("no quads");
   if(B < 3) return fail("the boundary loop needs at least 3 vertices");
+
+  // the drawing: distinct points, so that a quad's orientation is never a matter of
+  // rounding (a quad with two points at one place read as counter-clockwise and its
+  // mirror image as flat)
+  Eigen::Vector2d lo = p.points[0], hi = p.points[0];
+  for(const auto &x : p.points) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const double size = (hi - lo).norm();
+  if(!(size > 0.) || !std::isfinite(size)) return fail("the drawing has no extent");
+  for(int a = 0; a < V; a++)
+    for(int b = 0; b < a; b++)
+      if((p.points[a] - p.points[b]).norm() <= 1e-9 * size)
+        return fail("points " + std::to_string(b) + " and " + std::to_string(a) +
+                    " are at the same place in the drawing");
 
   // vertices and quads
   std::vector<int> quads_at(V, 0);
@@ -55,7 +76,7 @@ PatternError complete_pattern(Pattern &p)
         if(quad[l] == quad[k]) return fail("vertex " + std::to_string(quad[k]) + " twice", q);
       quads_at[quad[k]]++;
     }
-    if(!(drawn_area(p, quad) > 0.))
+    if(!(drawn_area(p, quad) > 1e-12 * size * size))
       return fail("not counter-clockwise (or flat) in the drawing", q);
   }
   for(int v = 0; v < V; v++)
@@ -181,7 +202,7 @@ PatternError complete_pattern(Pattern &p)
   return {};
 }
 
-Pattern mirrored(const Pattern &p)
+Pattern mirrored(const Pattern &p, PatternError *error)
 {
   Pattern r;
   r.name = p.name + "~";
@@ -195,7 +216,8 @@ Pattern mirrored(const Pattern &p)
   for(int c : p.corners) r.corners.push_back((B - c) % B);
   std::sort(r.corners.begin(), r.corners.end());
   for(const auto &q : p.quads) r.quads.push_back({q[3], q[2], q[1], q[0]});
-  complete_pattern(r);
+  const PatternError e = complete_pattern(r);
+  if(error) *error = e;
   return r;
 }
 

@@ -232,7 +232,16 @@ namespace {
       c.errors.push_back(origin + ": a pattern named '" + r.pattern.name + "' exists already");
       return;
     }
-    if(r.mirror) c.catalogue.patterns.push_back(mirrored(r.pattern));
+    if(r.mirror) {
+      PatternError e;
+      Pattern m = mirrored(r.pattern, &e);
+      if(!e.message.empty()) {
+        c.errors.push_back(origin + ": pattern '" + r.pattern.name +
+                           "': its mirror image is not valid: " + e.message);
+        return;
+      }
+      c.catalogue.patterns.push_back(std::move(m));
+    }
     c.catalogue.patterns.push_back(std::move(r.pattern));
   }
 

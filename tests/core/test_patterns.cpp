@@ -332,6 +332,7 @@ TEST_CASE("read_pattern: bad files name the file, the line and the fault", "[pat
     {"truncated.pat", "truncated.pat:11: the file ends 1 lines too early"},
     {"flat_corner.pat", "flat_corner.pat:12: boundary vertex 3 is in 1 quads"},
     {"unknown_keyword.pat", "unknown_keyword.pat:2: unknown keyword 'pionts'"},
+    {"same_place.pat", "same_place.pat:12: points 1 and 4 are at the same place"},
   };
   for(const auto &[file, message] : cases) {
     const quadflow::CatalogueReading c = quadflow::read_pattern_files({dir + file});
