@@ -3,7 +3,8 @@
 by side, each run in its own process with a time limit, and prints a Markdown table.
 
   python3 benchmarks/compare.py [--build build] [--size 0.02] [--timeout 600]
-                                [--out build/benchmark] [--methods quadflow,QQS] [MODEL ...]
+                                [--out build/benchmark] [--methods quadflow,QQS]
+                                [--threads 1] [MODEL ...]
 
 Default models: every CAD file (STEP, BREP, IGES; the .gz ones decompressed) of the Gmsh
 source's benchmarks/ folder, plus ../shared/models when it exists. --quick: the 6 benchmark
@@ -214,6 +215,9 @@ def main():
                     help="folder for the CSV, the Markdown tables and the plots")
     ap.add_argument("--methods", default="",
                     help="comma-separated prefixes of the method names to run (default: all)")
+    ap.add_argument("--threads", type=int, default=1,
+                    help="threads of every run (gmsh -nt; quadflow meshes its surfaces in "
+                         "parallel, Gmsh's quad methods mostly on one thread)")
     ap.add_argument("--quick", action="store_true",
                     help="6 models of the Gmsh benchmarks and ../shared/models only")
     ap.add_argument("models", nargs="*")
@@ -273,7 +277,7 @@ def main():
                 os.remove(out)
             size = args.size * diag * mult
             cmd = [gmsh_exe, model, "-2", "-setnumber", "Mesh.MeshSizeMax", str(size),
-                   "-o", out] + margs
+                   "-nt", str(args.threads), "-o", out] + margs
             t0 = time.time()
             status, log, peak = run_timed(cmd, args.timeout)
             seconds = time.time() - t0
@@ -403,7 +407,9 @@ def main():
     text = "\n".join(md) + "\n\n" + "\n".join(summary) + "\n"
     with open(os.path.join(args.out, "benchmark.md"), "w") as f:
         f.write("Target size %g of the diagonal (x2 for QQS and subdivision), timeout %g s, "
-                "%s\n\n" % (args.size, args.timeout, time.strftime("%Y-%m-%d")))
+                "%d thread%s, %s\n\n" % (args.size, args.timeout, args.threads,
+                                        "" if args.threads == 1 else "s",
+                                        time.strftime("%Y-%m-%d")))
         f.write(text)
     print()
     print(text)
