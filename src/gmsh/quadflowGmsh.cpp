@@ -13,6 +13,10 @@
 #include <string>
 #include <vector>
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 #include "GmshConfig.h"
 #include "Context.h"
 #include "GEdge.h"
@@ -44,6 +48,12 @@
 // falls back from does not leave an error (and gmsh's exit code 1) behind.
 void MsgDemoteErrors(bool demote);
 int MsgDemotedErrorCount();
+// in Gmsh's meshGFaceOptimize.cpp (patched): Blossom's topological pass checks
+// the surface it recombines only, not the model's every element
+void RecombineChecksSurfaceOnly(bool only);
+// in Gmsh's meshGFace.cpp (patched): boundary recovery leaves a surface pending
+// instead of splitting curve segments
+void MeshGFaceKeepCurves(bool keep);
 
 namespace {
 
@@ -79,6 +89,11 @@ namespace {
     double paritySeconds = 0.;
     QuadflowParityReport parity;
     int repairs = 0;
+    // surfaces found with an odd boundary in this pass, by tag: their boundary
+    // segment count
+    std::map<int, int> oddBoundaries;
+    // the most threads that meshed surfaces at once (Mesh2D's parallel loop)
+    int threads = 1;
     double surfacesStart = 0.;
     std::map<int, quadflow::SurfaceMeshReport>
       reports; // by surface tag, the last meshing
@@ -354,6 +369,15 @@ namespace {
     return after;
   }
 
+  // One lock for the Gmsh meshers quadflow calls from Mesh2D's parallel loop.
+  // Recursive, should a Gmsh mesher mesh another quadflow surface from inside
+  // (its meshGFace would come back here on the same thread).
+  std::recursive_mutex &gmshMeshers()
+  {
+    static std::recursive_mutex lock;
+    return lock;
+  }
+
   bool isQuadflowFace(GFace *gf)
   {
     return gf->getMeshingAlgo() == ALGO_2D_QUADFLOW &&
@@ -477,11 +501,15 @@ static void renumberNodesOfPointsAndCurves(GModel *m)
 
 void quadflowBeforeMesh2D(GModel *m)
 {
+  // a Mesh2D left by an exception may have kept it set
+  MeshGFaceKeepCurves(false);
   if(!quadflowIsActive(m)) return;
   renumberNodesOfPointsAndCurves(m);
   Run &run = currentRun();
   run.reports.clear();
   run.refineRequests.clear();
+  run.oddBoundaries.clear();
+  run.threads = 1;
   run.finished = Finished();
   run.patternCandidates = run.patternMeshes = run.patternKept = 0;
   run.patternMinSICN = 1.;
@@ -524,6 +552,9 @@ void quadflowBeforeMesh2D(GModel *m)
             p.flipped, p.cost, proof.c_str(), p.oddAfter, bands.c_str(),
             run.paritySeconds);
   run.surfacesStart = TimeOfDay();
+  // the first pass over the surfaces changes no curve (see
+  // quadflowBetweenMesh2DPasses)
+  MeshGFaceKeepCurves(true);
 }
 
 void quadflowMeshGFace(GFace *gf, bool print)
@@ -554,8 +585,14 @@ void quadflowMeshGFace(GFace *gf, bool print)
   Octree_ForgetPreviousElements();
 
   std::vector<Method> chain;
-  if(backgroundMeshAndGuidingFieldExists(gf->model()) &&
-     !quadflowLeftOutOfGuidingField(gf))
+  bool guidingField = false;
+  {
+    // meshWith switches the model's background field off for a moment, on
+    // another thread maybe: read under the same lock
+    std::lock_guard<std::recursive_mutex> guard(gmshMeshers());
+    guidingField = backgroundMeshAndGuidingFieldExists(gf->model());
+  }
+  if(guidingField && !quadflowLeftOutOfGuidingField(gf))
     chain.push_back(popBlossom);
   else
     Msg::Debug("Quadflow: surface %d: no guiding field, skipping Packing of "
@@ -566,16 +603,19 @@ void quadflowMeshGFace(GFace *gf, bool print)
   const int boundary = quadflowBoundarySegments(gf);
   if(boundary % 2 && run.parity.method != QUADFLOW_PARITY_NONE &&
      run.repairs < kMaxParityRepairs) {
-    // boundary recovery split a curve segment since the global pass: solve
-    // again, adding nodes only, and mesh again the surfaces this touches
-    run.repairs++;
-    const QuadflowParityReport p = quadflowMakeBoundariesEven(
-      quadflowSurfaces(gf->model()), run.parity.method, true);
-    Msg::Info(
-      "Quadflow: surface %d had an odd boundary (%d segments) after boundary "
-      "recovery: parity repaired, %d curves split, %d surfaces meshed again",
-      gf->tag(), boundary, p.flipped, p.remeshed);
-    run.parity.flipped += p.flipped;
+    // boundary recovery split a curve segment since the global pass: the
+    // surface waits for the repair between Mesh2D's passes
+    // (quadflowBetweenMesh2DPasses), which changes curves other surfaces read;
+    // so on any number of threads
+    Msg::Debug("Quadflow: surface %d has an odd boundary (%d segments): it "
+               "waits for a parity repair",
+               gf->tag(), boundary);
+    {
+      std::lock_guard<std::mutex> guard(run.lock);
+      run.oddBoundaries[gf->tag()] = boundary;
+    }
+    gf->meshStatistics.status = GFace::PENDING;
+    return;
   }
   if(quadflowBoundarySegments(gf) % 2)
     Msg::Warning(
@@ -647,7 +687,15 @@ void quadflowMeshGFace(GFace *gf, bool print)
     report.attempts++;
     const int errors = MsgDemotedErrorCount();
     if(!last) MsgDemoteErrors(true);
-    meshWith(gf, method, print);
+    {
+      // the Gmsh meshers are not thread-safe (PoP, Blossom, the switch of the
+      // background field): one surface at a time, while the other threads run
+      // quadflow's own stages (patterns, finish, smoothing) on theirs
+      std::lock_guard<std::recursive_mutex> guard(gmshMeshers());
+      RecombineChecksSurfaceOnly(true);
+      meshWith(gf, method, print);
+      RecombineChecksSurfaceOnly(false);
+    }
     if(!last) MsgDemoteErrors(false);
     const bool reportedError = MsgDemotedErrorCount() > errors;
     // Gmsh's periodic mesher asks for every bounding curve to be split and the
@@ -778,6 +826,9 @@ void quadflowMeshGFace(GFace *gf, bool print)
              report.min_sicn, report.seconds);
 
   std::lock_guard<std::mutex> guard(run.lock);
+#if defined(_OPENMP)
+  run.threads = std::max(run.threads, omp_get_num_threads());
+#endif
   run.reports[report.tag] = report;
   run.finished.add(finished);
   if(pattern.candidate) {
@@ -799,8 +850,32 @@ void quadflowMeshGFace(GFace *gf, bool print)
   }
 }
 
+bool quadflowBetweenMesh2DPasses(GModel *m)
+{
+  if(!quadflowIsActive(m)) return false;
+  MeshGFaceKeepCurves(false);
+  Run &run = currentRun();
+  if(run.oddBoundaries.empty()) return true;
+  // one solve for all of them, adding nodes only; the surfaces along split
+  // curves are meshed again in the next pass
+  run.repairs++;
+  const QuadflowParityReport p =
+    quadflowMakeBoundariesEven(quadflowSurfaces(m), run.parity.method, true);
+  for(auto &odd : run.oddBoundaries)
+    Msg::Info("Quadflow: surface %d had an odd boundary (%d segments) after "
+              "boundary recovery",
+              odd.first, odd.second);
+  Msg::Info("Quadflow: parity repaired: %d curves split, %d surfaces meshed "
+            "again",
+            p.flipped, p.remeshed);
+  run.parity.flipped += p.flipped;
+  run.oddBoundaries.clear();
+  return true;
+}
+
 void quadflowAfterMesh2D(GModel *m)
 {
+  MeshGFaceKeepCurves(false);
   if(!quadflowIsActive(m)) return;
   Run &run = currentRun();
   const double surfacesSeconds = TimeOfDay() - run.surfacesStart;
@@ -879,8 +954,9 @@ void quadflowAfterMesh2D(GModel *m)
   }
   Msg::Info(
     "Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
-    "post-pass %.3g s",
-    run.guidingFieldSeconds, run.paritySeconds, surfacesSeconds, postSeconds);
+    "post-pass %.3g s; surfaces on %d thread%s",
+    run.guidingFieldSeconds, run.paritySeconds, surfacesSeconds, postSeconds,
+    run.threads, run.threads == 1 ? "" : "s");
   run.guidingFieldSeconds = 0.;
 }
 

@@ -55,6 +55,15 @@ void quadflowBeforeMesh2D(GModel *m);
 // is quadflow.
 void quadflowMeshGFace(GFace *gf, bool print);
 
+// Between two passes of Mesh2D's loop over surfaces, on one thread: repairs the
+// parity of the surfaces found with an odd boundary (boundary recovery split a
+// curve since the global pass), so that they and the surfaces along the split
+// curves are meshed again in the next pass. Returns true when quadflow is
+// active: the later passes, where Gmsh's boundary recovery may split curves
+// (the first pass leaves such surfaces pending), then run on one thread, which
+// keeps the mesh the same for any number of threads.
+bool quadflowBetweenMesh2DPasses(GModel *m);
+
 // Global post-pass at the end of Mesh2D: statistics of the quadflow surfaces.
 void quadflowAfterMesh2D(GModel *m);
 

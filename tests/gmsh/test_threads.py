@@ -1,5 +1,6 @@
 """The same mesh with 1 and 2 threads (-nt 1, -nt 2), and from one run to the next with one
-thread: byte for byte, or apart by rounding only (reported; see same()).
+thread: byte for byte, or apart by rounding only (reported; see same()). With -nt 2 the
+surfaces are meshed on 2 threads (the log's time line says so).
 
 A model meshed only with patterns, tube grids and sectors has no guiding field. A model with
 Packing of Parallelograms surfaces goes through Gmsh's guiding field (a background
@@ -14,7 +15,11 @@ mends them:
 - curve nodes were numbered in the order threads made them, and Packing of Parallelograms
   starts from boundary nodes in the order of their numbers;
 - where a point is outside the view's triangles, the nearest of two nodes at the same
-  distance came out of the k-d tree either way from run to run.
+  distance came out of the k-d tree either way from run to run;
+- with surfaces meshed in parallel: the initial triangulation's perturbation came from the
+  shared rand(), boundary recovery split curves (and un-meshed other surfaces) while other
+  threads read them, and one thread switched the model's background field off while another
+  looked whether PoP had a guiding field.
 
 usage: test_threads.py MODEL... (relative to the Gmsh source's benchmarks/ folder)
 """
@@ -53,7 +58,10 @@ kinds = set()
 for model in sys.argv[1:]:
     one, log = mesh(model, 1)
     again, _ = mesh(model, 1, "-again")
-    two, _ = mesh(model, 2)
+    two, log2 = mesh(model, 2)
+    # the surfaces are meshed on both threads (Gmsh's own meshers one at a time)
+    check("surfaces on 1 thread" in log and "surfaces on 2 threads" in log2,
+          "%s: the surfaces are meshed on 1 thread with -nt 1 and on 2 with -nt 2" % model)
     kind = "no guiding field" if "no guiding field" in log else "guiding field and PoP"
     if kind != "no guiding field":
         check("Packing of Parallelograms" in log, "%s: some surface is meshed with PoP" % model)
