@@ -109,6 +109,24 @@ namespace {
     ge->meshAttributes = saved;
   }
 
+  // Meshes a curve again with its interior nodes at the parameters ts, which
+  // ascend strictly inside its range
+  void meshCurveThrough(GEdge *ge, const std::vector<double> &ts)
+  {
+    MVertex *first = ge->getBeginVertex()->mesh_vertices[0];
+    MVertex *last = ge->getEndVertex()->mesh_vertices[0];
+    ge->deleteMesh();
+    MVertex *previous = first;
+    for(double t : ts) {
+      const GPoint p = ge->point(t);
+      MEdgeVertex *v = new MEdgeVertex(p.x(), p.y(), p.z(), ge, t);
+      ge->mesh_vertices.push_back(v);
+      ge->lines.push_back(new MLine(previous, v));
+      previous = v;
+    }
+    ge->lines.push_back(new MLine(previous, last));
+  }
+
   // Splits the longest segment of a curve at its parametric middle, keeping
   // ge->lines and ge->mesh_vertices in order along the curve. Returns false if
   // it has no usable segment.
@@ -341,12 +359,17 @@ std::set<GEdge *> quadflowEqualizeThinBands(const std::vector<GFace *> &faces,
       }
     };
     apply(counts[0]);
-    // a side of several curves (a circle cut in arcs) then gets, on each of
-    // its curves, as many segments as the first side has between the nodes
-    // nearest to that curve's ends: facing arcs of 11 and 12 segments had
-    // drifted a whole segment apart, folding the quads between them
-    if(side[1].size() > 1 && !loops[0].empty()) {
-      const std::vector<MVertex *> ref = loopNodes(loops[0]);
+    // an annulus's second side then gets, on each of its curves, as many
+    // segments as the first side has between the nodes nearest to that curve's
+    // ends (facing arcs of 11 and 12 segments had drifted a whole segment
+    // apart, folding the quads between them), and its nodes where the first
+    // side's nodes project onto it: a phase between the two sides' nodes, or
+    // arcs cut at other angles, shear the quads across the band
+    std::vector<int> at;
+    std::vector<MVertex *> ref;
+    int dir = 1;
+    if(!loops[0].empty()) {
+      ref = loopNodes(loops[0]);
       const int M = (int)ref.size(), K = (int)loops[1].size();
       auto nearest = [&](const SPoint3 &p) {
         int best = 0;
@@ -355,7 +378,6 @@ std::set<GEdge *> quadflowEqualizeThinBands(const std::vector<GFace *> &faces,
             best = i;
         return best;
       };
-      std::vector<int> at;
       for(const GEdgeSigned &es : loops[1])
         at.push_back(nearest(es.getBeginVertex()->xyz()));
       // the loops may run either way round: the way the middle node of the
@@ -364,19 +386,43 @@ std::set<GEdge *> quadflowEqualizeThinBands(const std::vector<GFace *> &faces,
       const int middle =
         std::min((int)own.size() - 1, (int)side[1][0]->lines.size() / 2);
       const int ahead = ((nearest(own[middle]->point()) - at[0]) % M + M) % M;
-      const int dir = ahead <= M / 2 ? 1 : -1;
-      std::vector<std::pair<GEdge *, int>> facing;
-      int total = 0;
-      for(int i = 0; i < K; i++) {
-        GEdge *ge = loops[1][i].getEdge();
-        const int m = (((at[(i + 1) % K] - at[i]) * dir) % M + M) % M;
-        if(m < std::max(1, ge->minimumMeshSegments())) break;
-        facing.push_back({ge, m});
-        total += m;
+      dir = ahead <= M / 2 ? 1 : -1;
+      if(K > 1) {
+        std::vector<std::pair<GEdge *, int>> facing;
+        int total = 0;
+        for(int i = 0; i < K; i++) {
+          GEdge *ge = loops[1][i].getEdge();
+          const int m = (((at[(i + 1) % K] - at[i]) * dir) % M + M) % M;
+          if(m < std::max(1, ge->minimumMeshSegments())) break;
+          facing.push_back({ge, m});
+          total += m;
+        }
+        if((int)facing.size() == K && total == M) counts[1] = facing;
       }
-      if((int)facing.size() == K && total == M) counts[1] = facing;
     }
     apply(counts[1]);
+    if(!at.empty()) {
+      const int M = (int)ref.size(), K = (int)loops[1].size();
+      for(int i = 0; i < K; i++) {
+        GEdge *ge = loops[1][i].getEdge();
+        const int m = (int)ge->lines.size();
+        const Range<double> r = ge->parBounds(0);
+        const double margin = 1e-9 * (r.high() - r.low());
+        std::vector<double> ts;
+        for(int j = 1; j < m; j++) {
+          const MVertex *v = ref[((at[i] + dir * j) % M + M) % M];
+          ts.push_back(ge->parFromPoint(v->point()));
+        }
+        // in the curve's own direction, strictly inside its range: else the
+        // size field's nodes stay
+        if(loops[1][i].getSign() < 0) std::reverse(ts.begin(), ts.end());
+        bool ok = true;
+        for(std::size_t j = 0; j < ts.size(); j++)
+          ok &= ts[j] > r.low() + margin && ts[j] < r.high() - margin &&
+                (j == 0 || ts[j] > ts[j - 1] + margin);
+        if(ok && (int)ts.size() == m - 1) meshCurveThrough(ge, ts);
+      }
+    }
     // two single curves: tied, so that the parity pass may flip both; the
     // curves of other sides are fixed as they are
     if(side[0].size() == 1 && side[1].size() == 1)

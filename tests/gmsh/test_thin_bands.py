@@ -86,12 +86,11 @@ def main():
     # facing arcs of 11 and 12 segments folded the quads between them) and a quarter turn
     # apart
     band_case("annulus of arcs", lambda occ: annulus(occ, 15, 14, 0., 0.), 4, 1, 0.4)
-    # arcs cut a quarter turn apart: each inner arc's count matches the outer nodes at its
-    # ends, but the spacing of 180/12 and 180/11 degrees still drifts up to half a segment
-    # between (the curves' nodes stay where the size field put them), which bounds the
-    # shear of the quads there
+    # arcs cut a quarter turn apart: the inner arcs' nodes are put where the outer nodes
+    # project (0.20 with the size field's nodes), but the inner arcs' ends stay where the
+    # CAD has them, up to half a segment from the nearest outer node: two sheared quads
     band_case("annulus of arcs, turned", lambda occ: annulus(occ, 15, 14, 0., math.pi / 2),
-              4, 1, 0.15)
+              4, 1, 0.25)
     # a chamfer: a cone frustum 1 high between radii 15 and 14 (was 0.26)
     band_case("short frustum", lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 15, 14), 4, 1, 0.5)
 
