@@ -153,8 +153,7 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
     else if(!reparamMeshVertexOnFace(v, gf, p))
       p = gf->parFromPoint(SPoint3(v->x(), v->y(), v->z()));
     mesh.params.emplace_back(p.x(), p.y());
-    const SVector3 n = gf->normal(p);
-    mesh.normals.emplace_back(n.x(), n.y(), n.z());
+    mesh.normals.emplace_back(0., 0., 0.); // below, once the elements are known
     // nodes on curves, points and embedded entities stay where they are
     mesh.locked.push_back(!inside);
     return i;
@@ -169,6 +168,27 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
     report.error = mesh.elements.empty() ? "no element" : "polygons";
     return report;
   }
+  // A plane's normal is the same everywhere: taken once, at the centre of an
+  // element. Gmsh's built-in plane surfaces work it out from the boundary's
+  // winding around the point asked about, which is slow and warns ("Could not
+  // orient normal") at a point off the surface, in a hole.
+  bool plane = gf->geomType() == GEntity::Plane;
+  SVector3 planeNormal(0., 0., 0.);
+  if(plane) {
+    const auto &e = mesh.elements[0];
+    const int k = e[3] < 0 ? 3 : 4;
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for(int j = 0; j < k; j++) c += mesh.params[e[j]] / k;
+    planeNormal = gf->normal(SPoint2(c.x(), c.y()));
+    plane = planeNormal.norm() > 0.;
+  }
+  auto normalAt = [gf, plane, planeNormal](const Eigen::Vector2d &uv) {
+    const SVector3 n =
+      plane ? planeNormal : gf->normal(SPoint2(uv.x(), uv.y()));
+    return Eigen::Vector3d(n.x(), n.y(), n.z());
+  };
+  for(std::size_t i = 0; i < mesh.points.size(); i++)
+    mesh.normals[i] = normalAt(mesh.params[i]);
 
   quadflow::TriangleRemovalReport removal;
   removal.triangles_before = removal.triangles_left =
@@ -222,8 +242,7 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
     if(!found) continue;
     mesh.points[i] = closest;
     mesh.params[i] = uv;
-    const SVector3 n = gf->normal(SPoint2(uv.x(), uv.y()));
-    mesh.normals[i] = Eigen::Vector3d(n.x(), n.y(), n.z());
+    mesh.normals[i] = normalAt(uv);
   }
   if(removal.reoriented > 0)
     Msg::Debug("Quadflow: surface %d: %d elements listed backwards reversed",
@@ -250,10 +269,7 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
                            Eigen::Vector3d &closest, Eigen::Vector2d &uv) {
       return project(gf, p, guess, closest, uv);
     };
-    surface.normal = [gf](const Eigen::Vector2d &uv) {
-      const SVector3 n = gf->normal(SPoint2(uv.x(), uv.y()));
-      return Eigen::Vector3d(n.x(), n.y(), n.z());
-    };
+    surface.normal = normalAt;
     quadflow::SurfaceSmoothingOptions smoothing;
     if(timeBudget > 0.) // what the triangle removal left of it
       smoothing.time_budget =

@@ -109,6 +109,38 @@ namespace {
     ge->meshAttributes = saved;
   }
 
+  // The parameter of a curve's point nearest to p, within the curve's range:
+  // the nearest of evenly spaced samples, refined by ternary search on the
+  // distance. Gmsh's own projection (parFromPoint) warned that it did not
+  // converge on built-in circle arcs.
+  double nearestParameter(GEdge *ge, const SPoint3 &p, int samples)
+  {
+    const Range<double> r = ge->parBounds(0);
+    auto distance = [&](double t) {
+      const GPoint q = ge->point(t);
+      return SPoint3(q.x(), q.y(), q.z()).distance(p);
+    };
+    double best = r.low(), d = distance(best);
+    const double step = (r.high() - r.low()) / samples;
+    for(int k = 1; k <= samples; k++) {
+      const double t = r.low() + k * step, e = distance(t);
+      if(e < d) {
+        d = e;
+        best = t;
+      }
+    }
+    double a = std::max(r.low(), best - step),
+           b = std::min(r.high(), best + step);
+    for(int it = 0; it < 60; it++) {
+      const double m1 = a + (b - a) / 3., m2 = b - (b - a) / 3.;
+      if(distance(m1) < distance(m2))
+        b = m2;
+      else
+        a = m1;
+    }
+    return 0.5 * (a + b);
+  }
+
   // Meshes a curve again with its interior nodes at the parameters ts, which
   // ascend strictly inside its range
   void meshCurveThrough(GEdge *ge, const std::vector<double> &ts)
@@ -411,7 +443,7 @@ std::set<GEdge *> quadflowEqualizeThinBands(const std::vector<GFace *> &faces,
         std::vector<double> ts;
         for(int j = 1; j < m; j++) {
           const MVertex *v = ref[((at[i] + dir * j) % M + M) % M];
-          ts.push_back(ge->parFromPoint(v->point()));
+          ts.push_back(nearestParameter(ge, v->point(), 32 * m));
         }
         // in the curve's own direction, strictly inside its range: else the
         // size field's nodes stay

@@ -28,6 +28,19 @@ def annulus(occ, outer, inner, split_outer=None, split_inner=None):
     occ.removeAllDuplicates()
 
 
+def geo_annulus(outer, inner, turn):
+    """The annulus with Gmsh's built-in kernel: the outer circle as four arcs, the inner one
+    as three, turned by turn."""
+    g = gmsh.model.geo
+    c = g.addPoint(0, 0, 0)
+    def circle(radius, n, start):
+        pts = [g.addPoint(radius * math.cos(start + 2 * math.pi * k / n),
+                          radius * math.sin(start + 2 * math.pi * k / n), 0) for k in range(n)]
+        return g.addCurveLoop([g.addCircleArc(pts[k], c, pts[(k + 1) % n]) for k in range(n)])
+    g.addPlaneSurface([circle(outer, 4, 0.), circle(inner, 3, turn)])
+    g.synchronize()
+
+
 def side_counts(surface):
     """Segment counts of each boundary loop of a surface (a seam left out): the loops are
     the curves' connected sets."""
@@ -52,6 +65,8 @@ def mesh(label, build, size):
     log = qftest.mesh_surfaces(size)
     stats = qftest.surface_stats()
     qftest.check_stats(stats, len(gmsh.model.getEntities(2)), label)
+    check("Could not" not in log, "%s: no warning of a failed projection or normal (%s)"
+          % (label, [l for l in log.splitlines() if "Could not" in l][:2]))
     m = re.findall(r"Quadflow: parity .*?(\d+) odd after(?:, (\d+) thin bands)?", log)
     check(bool(m), "%s: the log has the parity line" % label)
     odd_after, bands = (int(m[-1][0]), int(m[-1][1] or 0)) if m else (-1, -1)
@@ -91,6 +106,10 @@ def main():
     # CAD has them, up to half a segment from the nearest outer node: two sheared quads
     band_case("annulus of arcs, turned", lambda occ: annulus(occ, 15, 14, 0., math.pi / 2),
               4, 1, 0.25)
+    # the built-in kernel (a plane surface's normal from the winding of its boundary, which
+    # warned at points in the hole; its curves' own projection, which warned that it did not
+    # converge)
+    band_case("built-in annulus, arcs turned", lambda occ: geo_annulus(15, 14, 0.3), 4, 1, 0.3)
     # a chamfer: a cone frustum 1 high between radii 15 and 14 (was 0.26)
     band_case("short frustum", lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 15, 14), 4, 1, 0.5)
 
