@@ -198,6 +198,26 @@ namespace {
     return true;
   }
 
+  // A tube's two circles: the surface's one loop is A, S, B, S^-1 with S a
+  // seam (the lateral face of a cylinder). False for any other surface.
+  bool tubeCircles(GFace *gf, GEdge *&a, GEdge *&b)
+  {
+    if(gf->edgeLoops.size() != 1) return false;
+    std::vector<GEdge *> l;
+    for(const GEdgeSigned &es : gf->edgeLoops[0]) l.push_back(es.getEdge());
+    if(l.size() != 4) return false;
+    for(int r = 0; r < 2; r++) {
+      GEdge *seam = l[r + 1];
+      if(seam != l[(r + 3) % 4] || l[r] == l[r + 2] || l[r] == seam ||
+         l[r + 2] == seam)
+        continue;
+      a = l[r];
+      b = l[r + 2];
+      return true;
+    }
+    return false;
+  }
+
   // The curves of one boundary loop of a surface, in order, with their signs.
   std::vector<GEdgeSigned> loopCurves(const GEdgeLoop &loop)
   {
@@ -300,24 +320,12 @@ std::set<GEdge *> quadflowEqualizeThinBands(const std::vector<GFace *> &faces,
       }
       if(!ok) continue;
     }
-    else if(gf->edgeLoops.size() == 1) {
-      const std::vector<GEdgeSigned> loop = loopCurves(gf->edgeLoops[0]);
-      if(loop.size() != 4) continue;
-      bool found = false;
-      for(int r = 0; r < 2 && !found; r++) {
-        GEdge *a = loop[r].getEdge(), *seam = loop[r + 1].getEdge(),
-              *b = loop[r + 2].getEdge();
-        if(seam != loop[(r + 3) % 4].getEdge() || a == b || a == seam ||
-           b == seam)
-          continue;
-        side[0] = {a};
-        side[1] = {b};
-        found = true;
-      }
-      if(!found) continue;
+    else {
+      GEdge *a, *b;
+      if(!tubeCircles(gf, a, b)) continue;
+      side[0] = {a};
+      side[1] = {b};
     }
-    else
-      continue;
 
     // each curve in one band at most, once
     bool usable = true;
@@ -501,26 +509,20 @@ quadflowMakeBoundariesEven(const std::vector<GFace *> &faces, int method,
   // side's nodes drift from the other's; those sides then flip together (tied)
   // or not at all (bandFixed)
   std::set<GEdge *> bandFixed;
-  if(!splitOnly && method == QUADFLOW_PARITY_MIN_COST)
+  if(!splitOnly && method == QUADFLOW_PARITY_MIN_COST) {
     bandFixed = quadflowEqualizeThinBands(faces, report.bands, tie);
-  if(!splitOnly && method == QUADFLOW_PARITY_MIN_COST)
     for(GFace *gf : faces) {
-      if(gf->edgeLoops.size() != 1) continue;
-      std::vector<GEdge *> l;
-      for(const GEdgeSigned &es : gf->edgeLoops[0]) l.push_back(es.getEdge());
-      if(l.size() != 4) continue;
-      for(int r = 0; r < 2; r++) {
-        GEdge *a = l[r], *seam = l[r + 1], *b = l[r + 2];
-        if(seam != l[(r + 3) % 4] || a == b || a == seam || b == seam) continue;
-        if(a->degenerate(0) || b->degenerate(0) || masterOf(a) != a ||
-           masterOf(b) != b)
-          continue;
-        if(a->lines.size() != b->lines.size() || isLocked(a) || isLocked(b))
-          continue;
-        GEdge *ra = rootOf(a), *rb = rootOf(b);
-        if(ra != rb) tie[rb] = ra;
-      }
+      GEdge *a, *b;
+      if(!tubeCircles(gf, a, b)) continue;
+      if(a->degenerate(0) || b->degenerate(0) || masterOf(a) != a ||
+         masterOf(b) != b)
+        continue;
+      if(a->lines.size() != b->lines.size() || isLocked(a) || isLocked(b))
+        continue;
+      GEdge *ra = rootOf(a), *rb = rootOf(b);
+      if(ra != rb) tie[rb] = ra;
     }
+  }
 
   // one variable per curve, a periodic master standing for its copies (and a
   // tube's first circle for its second)
