@@ -24,4 +24,18 @@ double scaled_jacobian(const std::vector<Eigen::Vector3d> &points,
 double scaled_jacobian(const std::vector<Eigen::Vector2d> &points,
                        const std::array<int, 4> &element);
 
+/// Gmsh's minSICN of a straight-sided element: the smallest inverse condition number of its
+/// Jacobian, signed against a normal. Unlike scaled_jacobian it also falls with stretching.
+/// A quad corner with edges a and b measures 2 (a x b).normal / (|a|^2 + |b|^2), a 4 x 1
+/// rectangle 8/17; a triangle measures 4 sqrt(3) (signed area) / (sum of its squared edges).
+/// A square and an equilateral triangle measure 1; a flat, inverted or degenerate element 0 or
+/// less.
+/// @param[in] points  node positions
+/// @param[in] element four node indices, or three and -1 for a triangle
+/// @param[in] normal  the surface's unit normal at the element (the side it must face)
+/// @return a value in [-1, 1]
+double inverse_condition_number(const std::vector<Eigen::Vector3d> &points,
+                                const std::array<int, 4> &element,
+                                const Eigen::Vector3d &normal);
+
 }  // namespace quadflow

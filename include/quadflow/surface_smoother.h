@@ -21,6 +21,14 @@ struct SurfaceGeometry {
   std::function<Eigen::Vector3d(const Eigen::Vector2d &uv)> normal;
 };
 
+/// The surface's unit normal at every node of mesh (from its params), all turned to the side
+/// the elements face: the side their summed Newell normals point to.
+std::vector<Eigen::Vector3d> facing_normals(const MixedMesh &mesh, const SurfaceGeometry &surface);
+
+/// The unit mean of the normals at an element's nodes (zero if they cancel).
+Eigen::Vector3d element_normal(const std::array<int, 4> &element,
+                               const std::vector<Eigen::Vector3d> &normals);
+
 /// Settings of smooth_on_surface.
 struct SurfaceSmoothingOptions {
   double max_normal_angle = 25.;  ///< degrees: a patch grows while its nodes' normals stay

@@ -49,4 +49,28 @@ double scaled_jacobian(const std::vector<Eigen::Vector2d> &points,
   });
 }
 
+double inverse_condition_number(const std::vector<Eigen::Vector3d> &points,
+                                const std::array<int, 4> &element,
+                                const Eigen::Vector3d &normal)
+{
+  if(element[3] < 0) {
+    const Eigen::Vector3d &a = points[element[0]], &b = points[element[1]],
+                          &c = points[element[2]];
+    const double edges = (b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm();
+    if(!(edges > 0.)) return -1.;
+    const double area = 0.5 * (b - a).cross(c - a).dot(normal);
+    return std::max(-1., std::min(1., 4. * std::sqrt(3.) * area / edges));
+  }
+  double q = 1.;
+  for(int k = 0; k < 4; k++) {
+    const Eigen::Vector3d &at = points[element[k]];
+    const Eigen::Vector3d a = points[element[(k + 1) % 4]] - at,
+                          b = points[element[(k + 3) % 4]] - at;
+    const double den = a.squaredNorm() + b.squaredNorm();
+    if(!(den > 0.)) return -1.;
+    q = std::min(q, 2. * a.cross(b).dot(normal) / den);
+  }
+  return std::max(-1., q);
+}
+
 }  // namespace quadflow

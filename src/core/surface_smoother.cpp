@@ -31,13 +31,7 @@ namespace {
       for(std::size_t i = 0; i < mesh_.elements.size(); i++)
         for(int k = 0; k < corners(mesh_.elements[i]); k++)
           around_[mesh_.elements[i][k]].push_back((int)i);
-      for(std::size_t i = 0; i < normals_.size(); i++)
-        normals_[i] = surface_.normal(mesh_.params[i]);
-      // the elements' orientation decides which side of the surface is "up"
-      double side = 0.;
-      for(const auto &e : mesh_.elements) side += newell(e).dot(normal_of(e));
-      if(side < 0.)
-        for(auto &n : normals_) n = -n;
+      normals_ = facing_normals(mesh_, surface_);
       double length = 0.;
       int edges = 0;
       for(const auto &e : mesh_.elements)
@@ -68,26 +62,10 @@ namespace {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     }
 
-    Eigen::Vector3d newell(const std::array<int, 4> &e) const
-    {
-      Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      const int c = corners(e);
-      for(int k = 0; k < c; k++) n += mesh_.points[e[k]].cross(mesh_.points[e[(k + 1) % c]]);
-      return n;
-    }
-
-    Eigen::Vector3d normal_of(const std::array<int, 4> &e) const
-    {
-      Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      for(int k = 0; k < corners(e); k++) n += normals_[e[k]];
-      const double len = n.norm();
-      return len > 0. ? Eigen::Vector3d(n / len) : n;
-    }
-
     double quality(int element) const
     {
       const auto &e = mesh_.elements[element];
-      return scaled_jacobian(mesh_.points, e, normal_of(e));
+      return scaled_jacobian(mesh_.points, e, element_normal(e, normals_));
     }
 
     void quality_of_all(double &min, double &mean) const
@@ -268,6 +246,31 @@ namespace {
   };
 
 }  // namespace
+
+std::vector<Eigen::Vector3d> facing_normals(const MixedMesh &mesh, const SurfaceGeometry &surface)
+{
+  std::vector<Eigen::Vector3d> normals(mesh.points.size());
+  for(std::size_t i = 0; i < normals.size(); i++) normals[i] = surface.normal(mesh.params[i]);
+  double side = 0.;
+  for(const auto &e : mesh.elements) {
+    Eigen::Vector3d newell = Eigen::Vector3d::Zero();
+    const int c = corners(e);
+    for(int k = 0; k < c; k++) newell += mesh.points[e[k]].cross(mesh.points[e[(k + 1) % c]]);
+    side += newell.dot(element_normal(e, normals));
+  }
+  if(side < 0.)
+    for(auto &n : normals) n = -n;
+  return normals;
+}
+
+Eigen::Vector3d element_normal(const std::array<int, 4> &element,
+                               const std::vector<Eigen::Vector3d> &normals)
+{
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  for(int k = 0; k < corners(element); k++) n += normals[element[k]];
+  const double len = n.norm();
+  return len > 0. ? Eigen::Vector3d(n / len) : n;
+}
 
 SurfaceSmoothingReport smooth_on_surface(MixedMesh &mesh, const SurfaceGeometry &surface,
                                          const SurfaceSmoothingOptions &options)

@@ -141,63 +141,6 @@ TEST_CASE("remove_triangles then winslow_smooth: a triangulated square ends all-
 
 namespace {
 
-  // analytic surfaces: (u, v) -> point, normal, and the closest point by Newton from a guess
-  struct Analytic {
-    std::function<Eigen::Vector3d(const Eigen::Vector2d &)> at;
-
-    Eigen::Vector3d du(const Eigen::Vector2d &uv) const
-    {
-      const double h = 1e-6;
-      return (at(uv + Eigen::Vector2d(h, 0)) - at(uv - Eigen::Vector2d(h, 0))) / (2 * h);
-    }
-    Eigen::Vector3d dv(const Eigen::Vector2d &uv) const
-    {
-      const double h = 1e-6;
-      return (at(uv + Eigen::Vector2d(0, h)) - at(uv - Eigen::Vector2d(0, h))) / (2 * h);
-    }
-
-    quadflow::SurfaceGeometry geometry() const
-    {
-      quadflow::SurfaceGeometry g;
-      g.normal = [this](const Eigen::Vector2d &uv) {
-        return Eigen::Vector3d(du(uv).cross(dv(uv)).normalized());
-      };
-      g.project = [this](const Eigen::Vector3d &p, const Eigen::Vector2d &guess,
-                         Eigen::Vector3d &closest, Eigen::Vector2d &uv) {
-        uv = guess;
-        for(int it = 0; it < 30; it++) {
-          const Eigen::Vector3d r = at(uv) - p, a = du(uv), b = dv(uv);
-          Eigen::Matrix2d jtj;
-          jtj << a.dot(a), a.dot(b), a.dot(b), b.dot(b);
-          const Eigen::Vector2d step = jtj.ldlt().solve(Eigen::Vector2d(a.dot(r), b.dot(r)));
-          uv -= step;
-          if(step.norm() < 1e-13) break;
-        }
-        closest = at(uv);
-        return true;
-      };
-      return g;
-    }
-  };
-
-  // an nu x nv grid of quads over [u0,u1] x [v0,v1] of a surface, interior parameters
-  // perturbed; the boundary locked
-  MixedMesh surface_grid(const Analytic &s, int nu, int nv, double u0, double u1, double v0,
-                         double v1, double noise, unsigned seed)
-  {
-    MixedMesh m = fixtures::quad_grid(nu, nv);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> d(-noise, noise);
-    for(std::size_t i = 0; i < m.points.size(); i++) {
-      Eigen::Vector2d g = m.params[i];
-      if(!m.locked[i]) g += Eigen::Vector2d(d(rng), d(rng));
-      const Eigen::Vector2d uv(u0 + (u1 - u0) * g.x() / nu, v0 + (v1 - v0) * g.y() / nv);
-      m.params[i] = uv;
-      m.points[i] = s.at(uv);
-    }
-    return m;
-  }
-
   double min_quality(const MixedMesh &m, const quadflow::SurfaceGeometry &g, double &mean)
   {
     double q = 1.;
@@ -213,7 +156,7 @@ namespace {
     return q;
   }
 
-  void check_surface(const char *name, const Analytic &s, const MixedMesh &input)
+  void check_surface(const char *name, const fixtures::Analytic &s, const MixedMesh &input)
   {
     MixedMesh m = input;
     const auto g = s.geometry();
@@ -239,41 +182,41 @@ namespace {
 TEST_CASE("smooth_on_surface: quads on a cylinder, a sphere, a cone and a torus",
           "[surface_smoother]")
 {
-  const Analytic cylinder{[](const Eigen::Vector2d &uv) {
+  const fixtures::Analytic cylinder{[](const Eigen::Vector2d &uv) {
     return Eigen::Vector3d(std::cos(uv.x()), std::sin(uv.x()), uv.y());
   }};
   check_surface("cylinder", cylinder,
-                surface_grid(cylinder, 24, 8, 0., 1.5 * kPi, 0., 2., 0.3, 1));
+                fixtures::surface_grid(cylinder, 24, 8, 0., 1.5 * kPi, 0., 2., 0.3, 1));
 
   // latitude from pole to pole: the first and last rows of nodes sit on the poles, where
   // the parametrization is singular
-  const Analytic sphere{[](const Eigen::Vector2d &uv) {
+  const fixtures::Analytic sphere{[](const Eigen::Vector2d &uv) {
     return Eigen::Vector3d(std::cos(uv.y()) * std::cos(uv.x()),
                            std::cos(uv.y()) * std::sin(uv.x()), std::sin(uv.y()));
   }};
   check_surface("sphere", sphere,
-                surface_grid(sphere, 20, 12, 0., kPi, -0.45 * kPi, 0.45 * kPi, 0.3, 2));
+                fixtures::surface_grid(sphere, 20, 12, 0., kPi, -0.45 * kPi, 0.45 * kPi, 0.3, 2));
 
   // a cone near its apex (v small)
-  const Analytic cone{[](const Eigen::Vector2d &uv) {
+  const fixtures::Analytic cone{[](const Eigen::Vector2d &uv) {
     return Eigen::Vector3d(uv.y() * std::cos(uv.x()), uv.y() * std::sin(uv.x()), uv.y());
   }};
-  check_surface("cone", cone, surface_grid(cone, 16, 10, 0., kPi, 0.05, 1., 0.3, 3));
+  check_surface("cone", cone, fixtures::surface_grid(cone, 16, 10, 0., kPi, 0.05, 1., 0.3, 3));
 
-  const Analytic torus{[](const Eigen::Vector2d &uv) {
+  const fixtures::Analytic torus{[](const Eigen::Vector2d &uv) {
     const double r = 2. + 0.7 * std::cos(uv.y());
     return Eigen::Vector3d(r * std::cos(uv.x()), r * std::sin(uv.x()), 0.7 * std::sin(uv.y()));
   }};
   check_surface("torus", torus,
-                surface_grid(torus, 30, 16, 0., kPi, 0., 2. * kPi * 15 / 16, 0.3, 4));
+                fixtures::surface_grid(torus, 30, 16, 0., kPi, 0., 2. * kPi * 15 / 16, 0.3, 4));
 }
 
 TEST_CASE("smooth_on_surface: a tangled patch on a cylinder is untangled", "[surface_smoother]")
 {
-  const Analytic cylinder{[](const Eigen::Vector2d &uv) {
+  const fixtures::Analytic cylinder{[](const Eigen::Vector2d &uv) {
     return Eigen::Vector3d(std::cos(uv.x()), std::sin(uv.x()), uv.y());
   }};
-  MixedMesh m = surface_grid(cylinder, 12, 8, 0., kPi, 0., 2., 0.8, 9);
+  MixedMesh m = fixtures::surface_grid(cylinder, 12, 8, 0., kPi, 0., 2., 0.8, 9);
   const auto g = cylinder.geometry();
   double mean;
   const double before = min_quality(m, g, mean);
@@ -285,10 +228,10 @@ TEST_CASE("smooth_on_surface: a tangled patch on a cylinder is untangled", "[sur
 TEST_CASE("smooth_on_surface and remove_triangles: a spent time budget stops them cleanly",
           "[surface_smoother][triangle_removal]")
 {
-  const Analytic cylinder{[](const Eigen::Vector2d &uv) {
+  const fixtures::Analytic cylinder{[](const Eigen::Vector2d &uv) {
     return Eigen::Vector3d(std::cos(uv.x()), std::sin(uv.x()), uv.y());
   }};
-  const MixedMesh input = surface_grid(cylinder, 24, 8, 0., 1.5 * kPi, 0., 2., 0.3, 1);
+  const MixedMesh input = fixtures::surface_grid(cylinder, 24, 8, 0., 1.5 * kPi, 0., 2., 0.3, 1);
   const auto g = cylinder.geometry();
   quadflow::SurfaceSmoothingOptions spent;
   spent.time_budget = 1e-12;
