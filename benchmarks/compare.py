@@ -218,6 +218,11 @@ def main():
     ap.add_argument("--threads", type=int, default=1,
                     help="threads of every run (gmsh -nt; quadflow meshes its surfaces in "
                          "parallel, Gmsh's quad methods mostly on one thread)")
+    ap.add_argument("--quadflow-set", nargs=2, action="append", default=[],
+                    metavar=("OPTION", "VALUE"),
+                    help="a Gmsh number option for the quadflow runs only, e.g. "
+                         "--quadflow-set Mesh.QuadflowPolish 0 (repeatable): to measure what "
+                         "one stage does")
     ap.add_argument("--quick", action="store_true",
                     help="6 models of the Gmsh benchmarks and ../shared/models only")
     ap.add_argument("models", nargs="*")
@@ -257,6 +262,9 @@ def main():
     os.makedirs(work, exist_ok=True)
     methods = [m for m in METHODS if not args.methods or any(
         m[0].lower().startswith(x.strip().lower()) for x in args.methods.split(","))]
+    quadflow_set = [a for name, value in args.quadflow_set for a in ("-setnumber", name, value)]
+    methods = [(name, margs + quadflow_set if name == "quadflow" else margs, mult)
+               for name, margs, mult in methods]
 
     rows, sicn = [], {}
     for k, model in enumerate(models):

@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
 """quadflow's Winslow smoother side by side with Gmsh's own smoothing of quad meshes, on the
-same input meshes: each model is meshed once with quadflow without smoothing
-(Mesh.QuadflowSmoothing = 0), then every method starts from that mesh (written to a .msh and
+same input meshes: each model is meshed once with quadflow without smoothing or polish
+(Mesh.QuadflowSmoothing = 0, Mesh.QuadflowPolish = 0), then every method starts from that mesh (written to a .msh and
 merged back onto the CAD model in between) and the result is measured.
 
   python3 benchmarks/smoothing_compare.py [--build build] [--size 0.02] [--out DIR] [MODEL ...]
 
 Methods: optimize("QuadQuasiStructured") first (right after meshing: it needs the guiding
 field's background mesh; it may change the topology), then gmsh.model.mesh.optimize(
-"QuadflowWinslow") and optimize("Laplace2D") with 1 and 10 iterations (what Mesh.Smoothing
+"QuadflowWinslow") without and with the polish of the worst elements, and optimize("Laplace2D") with 1 and 10 iterations (what Mesh.Smoothing
 does). Prints, per model and method: min / mean SICN, inverted elements,
 seconds and surface nodes per second.
 """
@@ -51,8 +51,11 @@ def main():
 
     # the QQS optimizer first: it needs the background mesh of the guiding field that meshing
     # built, which reading the mesh back (for the others) does not restore
-    methods = [("QQS optimizer", "QuadQuasiStructured", 1), ("quadflow Winslow", "QuadflowWinslow", 1),
-               ("Laplace2D x1", "Laplace2D", 1), ("Laplace2D x10", "Laplace2D", 10)]
+    # label, method, iterations, Mesh.QuadflowPolish
+    methods = [("QQS optimizer", "QuadQuasiStructured", 1, 0),
+               ("quadflow Winslow", "QuadflowWinslow", 1, 0),
+               ("quadflow Winslow + polish", "QuadflowWinslow", 1, 1),
+               ("Laplace2D x1", "Laplace2D", 1, 0), ("Laplace2D x10", "Laplace2D", 10, 0)]
     print("| model | surface nodes | method | min SICN | mean SICN | inverted | s | nodes/s |")
     print("|---|---|---|---|---|---|---|---|")
     for model in models:
@@ -64,6 +67,7 @@ def main():
         diag = math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2 + (z1 - z0) ** 2)
         gmsh.option.setNumber("Mesh.Algorithm", 13)
         gmsh.option.setNumber("Mesh.QuadflowSmoothing", 0)
+        gmsh.option.setNumber("Mesh.QuadflowPolish", 0)
         gmsh.option.setNumber("Mesh.MeshSizeMax", args.size * diag)
         gmsh.logger.start()
         gmsh.model.mesh.generate(2)
@@ -83,7 +87,7 @@ def main():
         q = quality()
         print("| %s | %d | input | %.3f | %.3f | %d | - | - |" % (name, nodes, q[0], q[1], q[2]),
               flush=True)
-        for k, (label, method, niter) in enumerate(methods):
+        for k, (label, method, niter, polish) in enumerate(methods):
             if method == "QuadQuasiStructured" and not guided:
                 print("| %s | %d | %s | - | - | - | - | - (no guiding field) |"
                       % (name, nodes, label), flush=True)
@@ -92,6 +96,7 @@ def main():
                 gmsh.clear()
                 gmsh.open(model)
                 gmsh.merge(saved)
+            gmsh.option.setNumber("Mesh.QuadflowPolish", polish)
             t0 = time.time()
             gmsh.model.mesh.optimize(method, niter=niter)
             seconds = time.time() - t0

@@ -17,6 +17,7 @@
 #include "MVertex.h"
 #include "GmshMessage.h"
 #include "OS.h"
+#include "quadflow/quality_polisher.h"
 #include "quadflow/surface_smoother.h"
 #include "quadflow/triangle_removal.h"
 
@@ -125,7 +126,7 @@ void quadflowUndoFinish(GFace *gf, QuadflowFinishUndo &undo)
 }
 
 QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
-                                           bool smooth,
+                                           bool smooth, bool polish,
                                            QuadflowFinishUndo &undo,
                                            double timeBudget)
 {
@@ -262,14 +263,13 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
     removal.triangles_left, removal.corners_repaired,
     removal.nodes_removed.size());
 
+  quadflow::SurfaceGeometry surface;
+  surface.project = [gf](const Eigen::Vector3d &p, const Eigen::Vector2d &guess,
+                         Eigen::Vector3d &closest, Eigen::Vector2d &uv) {
+    return project(gf, p, guess, closest, uv);
+  };
+  surface.normal = normalAt;
   if(smooth) {
-    quadflow::SurfaceGeometry surface;
-    surface.project = [gf](const Eigen::Vector3d &p,
-                           const Eigen::Vector2d &guess,
-                           Eigen::Vector3d &closest, Eigen::Vector2d &uv) {
-      return project(gf, p, guess, closest, uv);
-    };
-    surface.normal = normalAt;
     quadflow::SurfaceSmoothingOptions smoothing;
     if(timeBudget > 0.) // what the triangle removal left of it
       smoothing.time_budget =
@@ -286,6 +286,20 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
                gf->tag(), s.sweeps, s.patches, s.patches_rejected,
                s.nodes_moved, s.min_quality_before, s.min_quality_after,
                TimeOfDay() - start);
+  }
+  if(polish) {
+    quadflow::PolishOptions polishing;
+    if(timeBudget > 0.)
+      polishing.time_budget =
+        std::max(1e-12, timeBudget - (TimeOfDay() - start));
+    const quadflow::PolishReport p =
+      quadflow::polish_worst_elements(mesh, surface, polishing);
+    report.outOfTime = report.outOfTime || p.out_of_time;
+    report.polishedNodes = p.nodes_moved;
+    Msg::Debug("Quadflow: surface %d: polish: %d sweeps, %d moves of %d "
+               "nodes, min SICN %g -> %g (%.3g s)",
+               gf->tag(), p.sweeps, p.moves, p.nodes_moved, p.min_before,
+               p.min_after, TimeOfDay() - start);
   }
 
   // back into Gmsh: the interior nodes' positions and parameters, then the

@@ -34,6 +34,7 @@ struct QuadflowFinishReport {
   int nodesRemoved = 0; // interior nodes of two quads only, removed
   int patches = 0; // patches the smoother smoothed
   int patchesRejected = 0; // and undid because they made the patch worse
+  int polishedNodes = 0; // nodes the polish moved
   double minBefore = 0., minAfter = 0.; // smallest corner scaled Jacobian
   double seconds = 0.;
   bool outOfTime = false; // the time budget ran out before the finish was done
@@ -43,13 +44,14 @@ struct QuadflowFinishReport {
 // Turns the triangles of the surface's mesh into quads (pairs joined along dual
 // paths, keeping every node and the boundary, or where no walk gets through, by
 // a chord of new nodes), then smooths the mesh with
-// quadflow's Winslow smoother on the CAD surface. Nodes on curves and points
-// stay. Changes gf's elements and the positions and parameters of its interior
-// nodes in place.
-// timeBudget: seconds (0: no limit); once spent, no further triangle pair is
-// joined and no further patch smoothed (outOfTime in the report).
+// quadflow's Winslow smoother on the CAD surface, then (polish) raises its
+// worst elements node by node (quadflow::polish_worst_elements). Nodes on
+// curves and points stay. Changes gf's elements and the positions and
+// parameters of its interior nodes in place. timeBudget: seconds (0: no limit);
+// once spent, no further triangle pair is joined and no further patch smoothed
+// (outOfTime in the report).
 QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
-                                           bool smooth,
+                                           bool smooth, bool polish,
                                            QuadflowFinishUndo &undo,
                                            double timeBudget = 0.);
 

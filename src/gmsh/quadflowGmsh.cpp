@@ -62,7 +62,7 @@ namespace {
     int surfaces = 0, trianglesBefore = 0, mergedPairs = 0, undone = 0;
     int cornersRepaired = 0, nodesRemoved = 0, chords = 0, nodesAdded = 0;
     int outOfTime = 0; // time-budget warnings given (per surface, not summed)
-    int patches = 0, patchesRejected = 0;
+    int patches = 0, patchesRejected = 0, polishedNodes = 0;
     double seconds = 0.;
     void add(const Finished &o)
     {
@@ -76,6 +76,7 @@ namespace {
       nodesAdded += o.nodesAdded;
       patches += o.patches;
       patchesRejected += o.patchesRejected;
+      polishedNodes += o.polishedNodes;
       seconds += o.seconds;
     }
   };
@@ -324,7 +325,7 @@ namespace {
     if(!removeTriangles && !settings.smoothing) return q;
     QuadflowFinishUndo undo;
     const QuadflowFinishReport r = quadflowFinishSurface(
-      gf, removeTriangles, settings.smoothing, undo,
+      gf, removeTriangles, settings.smoothing, false, undo,
       deadline > 0. ? std::max(1e-12, deadline - TimeOfDay()) : 0.);
     if(r.outOfTime) {
       warnTimeBudget(gf, "in the triangle-free finish and smoothing");
@@ -366,6 +367,35 @@ namespace {
     done.nodesRemoved += r.nodesRemoved;
     done.chords += r.chords;
     done.nodesAdded += r.nodesAdded;
+    return after;
+  }
+
+  // The polish (quadflow::polish_worst_elements) on the mesh a surface keeps
+  // (quality q), once every choice between methods is made, so that it changes
+  // none of them: a pattern mesh lifted just over Mesh.QuadflowPatternQuality
+  // would skip a PoP mesh that is better. Kept only if Gmsh's measure agrees
+  // that it is no worse. Not started once the time budget is spent.
+  FaceQuality polish(GFace *gf, const FaceQuality &q, Finished &done,
+                     double deadline)
+  {
+    if(!quadflowSettings().polish || q.quads + q.triangles == 0) return q;
+    if(deadline > 0. && TimeOfDay() > deadline) return q;
+    QuadflowFinishUndo undo;
+    const QuadflowFinishReport r = quadflowFinishSurface(
+      gf, false, false, true, undo,
+      deadline > 0. ? std::max(1e-12, deadline - TimeOfDay()) : 0.);
+    done.seconds += r.seconds;
+    if(!r.error.empty()) return q; // the finish has warned about it already
+    const FaceQuality after = measure(gf);
+    if(after.minSICN < q.minSICN || after.triangles != q.triangles ||
+       after.quads != q.quads) {
+      quadflowUndoFinish(gf, undo);
+      Msg::Debug("Quadflow: surface %d: polish undone (SICN %g -> %g)",
+                 gf->tag(), q.minSICN, after.minSICN);
+      return q;
+    }
+    quadflowKeepFinish(undo);
+    done.polishedNodes += r.polishedNodes;
     return after;
   }
 
@@ -814,6 +844,16 @@ void quadflowMeshGFace(GFace *gf, bool print)
        (!best.held || better(q, best.quality)))
       best.take(gf, q, method.name);
   }
+  if(report.quads + report.triangles > 0) {
+    FaceQuality kept;
+    kept.quads = report.quads;
+    kept.triangles = report.triangles;
+    kept.minSICN = report.min_sicn;
+    kept.sumSICN = report.sum_sicn;
+    const FaceQuality q = polish(gf, kept, finished, deadline);
+    report.min_sicn = q.minSICN;
+    report.sum_sicn = q.sumSICN;
+  }
   report.seconds = TimeOfDay() - start;
   if(deadline > 0. && TimeOfDay() > deadline && !finished.outOfTime) {
     char took[32];
@@ -933,10 +973,11 @@ void quadflowAfterMesh2D(GModel *m)
       "triangles), %d more joined by a chord (%d nodes added), "
       "%d flat boundary corners split, %d nodes of two quads removed; "
       "smoothing: "
-      "%d patches (%d undone); %d of %d surfaces kept as they were (%.3g s)",
+      "%d patches (%d undone); polish: %d nodes moved; %d of %d surfaces kept "
+      "as they were (%.3g s)",
       f.mergedPairs, f.trianglesBefore, f.chords, f.nodesAdded,
-      f.cornersRepaired, f.nodesRemoved, f.patches, f.patchesRejected, f.undone,
-      f.surfaces, f.seconds);
+      f.cornersRepaired, f.nodesRemoved, f.patches, f.patchesRejected,
+      f.polishedNodes, f.undone, f.surfaces, f.seconds);
   if(quadflowSettings().patterns) {
     std::string misses;
     for(const auto &[why, n] : run.patternMisses)
@@ -963,14 +1004,15 @@ void quadflowAfterMesh2D(GModel *m)
 void quadflowOptimizeMesh(GModel *m)
 {
   const double start = TimeOfDay();
-  int smoothed = 0, kept = 0, patches = 0;
+  int smoothed = 0, kept = 0, patches = 0, polished = 0;
   double minBefore = 1., minAfter = 1., sumBefore = 0., sumAfter = 0.;
   std::size_t elements = 0;
   for(GFace *gf : m->getFaces()) {
     if(gf->getNumMeshElements() == 0 || !gf->polygons.empty()) continue;
     const FaceQuality before = measure(gf);
     QuadflowFinishUndo undo;
-    const QuadflowFinishReport r = quadflowFinishSurface(gf, false, true, undo);
+    const QuadflowFinishReport r =
+      quadflowFinishSurface(gf, false, true, quadflowSettings().polish, undo);
     FaceQuality after = before;
     if(r.error.empty()) {
       after = measure(gf);
@@ -985,6 +1027,7 @@ void quadflowOptimizeMesh(GModel *m)
         quadflowKeepFinish(undo);
         smoothed++;
         patches += r.patches;
+        polished += r.polishedNodes;
       }
     }
     else
@@ -996,10 +1039,10 @@ void quadflowOptimizeMesh(GModel *m)
     sumAfter += after.sumSICN;
     elements += gf->getNumMeshElements();
   }
-  Msg::Info("Quadflow: Winslow smoothing: %d surfaces smoothed (%d patches), "
-            "%d left as "
+  Msg::Info("Quadflow: Winslow smoothing: %d surfaces smoothed (%d patches, "
+            "%d nodes polished), %d left as "
             "they were; SICN min %.4g -> %.4g, mean %.4g -> %.4g (%.3g s)",
-            smoothed, patches, kept, minBefore, minAfter,
+            smoothed, patches, polished, kept, minBefore, minAfter,
             elements ? sumBefore / elements : 0.,
             elements ? sumAfter / elements : 0., TimeOfDay() - start);
 }

@@ -48,6 +48,12 @@ double opt_mesh_quadflow_smoothing(int num, int action, double val)
   return settings().smoothing ? 1. : 0.;
 }
 
+double opt_mesh_quadflow_polish(int num, int action, double val)
+{
+  if(action & GMSH_SET) settings().polish = val != 0.;
+  return settings().polish ? 1. : 0.;
+}
+
 double opt_mesh_quadflow_patterns(int num, int action, double val)
 {
   if(action & GMSH_SET) settings().patterns = val != 0.;

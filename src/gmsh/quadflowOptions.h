@@ -15,6 +15,7 @@ struct QuadflowSettings {
   double parity = 1.; // a QuadflowParityMethod
   bool allQuad = true; // the triangle-free finish
   bool smoothing = true; // the Winslow smoother
+  bool polish = true; // then the worst elements raised, node by node
   bool patterns = true; // quad patterns for disk-like surfaces
   double patternQuality = 0.5; // a pattern mesh this good is kept without PoP
   double timeBudget = 300.; // seconds per surface, 0: none
@@ -26,6 +27,7 @@ double opt_mesh_quadflow_min_quality(int num, int action, double val);
 double opt_mesh_quadflow_parity(int num, int action, double val);
 double opt_mesh_quadflow_all_quad(int num, int action, double val);
 double opt_mesh_quadflow_smoothing(int num, int action, double val);
+double opt_mesh_quadflow_polish(int num, int action, double val);
 double opt_mesh_quadflow_patterns(int num, int action, double val);
 double opt_mesh_quadflow_pattern_quality(int num, int action, double val);
 double opt_mesh_quadflow_time_budget(int num, int action, double val);

@@ -16,6 +16,11 @@
   { F|O, "QuadflowSmoothing" , opt_mesh_quadflow_smoothing , 1. ,
     "QuadFlow: smooth each surface mesh with quadflow's foldover-free Winslow smoother, "
     "on near-planar patches of the CAD surface (0: off)" },
+  { F|O, "QuadflowPolish" , opt_mesh_quadflow_polish , 1. ,
+    "QuadFlow: after smoothing, move the interior nodes of each element of SICN below 0.5, "
+    "worst first and one node at a time, to where the smallest SICN around the node is "
+    "largest; a move is kept only if it raises that smallest SICN, so the minimum never "
+    "falls (0: off)" },
   { F|O, "QuadflowPatterns" , opt_mesh_quadflow_patterns , 1. ,
     "QuadFlow: mesh disk-like surfaces with at most 5 convex corners by a quad pattern of "
     "quadflow's catalogue when their side counts allow one (0: never, every surface goes to "

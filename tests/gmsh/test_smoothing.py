@@ -33,6 +33,7 @@ x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(-1, -1)
 diag = math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2 + (z1 - z0) ** 2)
 gmsh.option.setNumber("Mesh.Algorithm", 13)
 gmsh.option.setNumber("Mesh.QuadflowSmoothing", 0)
+gmsh.option.setNumber("Mesh.QuadflowPolish", 0)
 gmsh.option.setNumber("Mesh.MeshSizeMax", 0.03 * diag)
 gmsh.model.mesh.generate(2)
 
