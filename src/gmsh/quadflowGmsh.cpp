@@ -25,6 +25,7 @@
 #include "GModel.h"
 #include "GmshDefines.h"
 #include "GmshMessage.h"
+#include "MLine.h"
 #include "MQuadrangle.h"
 #include "MTriangle.h"
 #include "OS.h"
@@ -368,6 +369,41 @@ namespace {
     done.chords += r.chords;
     done.nodesAdded += r.nodesAdded;
     return after;
+  }
+
+  // Why no method could shape a surface well, when its boundary tells: a curve
+  // far shorter than the boundary's segments, a defect of the CAD model (no
+  // element with that curve as a side has a good shape). Empty otherwise.
+  std::string tinyCurveNote(GFace *gf)
+  {
+    std::vector<double> segments;
+    GEdge *shortest = nullptr;
+    double shortestLength = 0.;
+    for(GEdge *ge : gf->edges()) {
+      if(ge->degenerate(0) || ge->lines.empty()) continue;
+      double length = 0.;
+      for(MLine *l : ge->lines) {
+        const double s = l->getVertex(0)->distance(l->getVertex(1));
+        length += s;
+        segments.push_back(s);
+      }
+      if(length > 0. && (!shortest || length < shortestLength)) {
+        shortest = ge;
+        shortestLength = length;
+      }
+    }
+    if(!shortest || segments.size() < 3) return "";
+    std::nth_element(segments.begin(), segments.begin() + segments.size() / 2,
+                     segments.end());
+    const double median = segments[segments.size() / 2];
+    if(!(shortestLength < 1e-3 * median)) return "";
+    char text[256];
+    snprintf(text, sizeof(text),
+             "; its curve %d is %g long, %.2g times the median segment of its "
+             "boundary (%g): a defect of the CAD model (an element with that "
+             "curve as a side cannot have a good shape)",
+             shortest->tag(), shortestLength, shortestLength / median, median);
+    return text;
   }
 
   // The polish (quadflow::polish_worst_elements) on the mesh a surface keeps
@@ -853,6 +889,13 @@ void quadflowMeshGFace(GFace *gf, bool print)
     const FaceQuality q = polish(gf, kept, finished, deadline);
     report.min_sicn = q.minSICN;
     report.sum_sicn = q.sumSICN;
+    // a nearly flat element the boundary explains: the user is told where
+    if(report.min_sicn < 0.01) {
+      const std::string note = tinyCurveNote(gf);
+      if(!note.empty())
+        Msg::Warning("Quadflow: surface %d: min SICN %g%s", gf->tag(),
+                     report.min_sicn, note.c_str());
+    }
   }
   report.seconds = TimeOfDay() - start;
   if(deadline > 0. && TimeOfDay() > deadline && !finished.outOfTime) {
