@@ -23,6 +23,7 @@ import argparse
 import csv
 import glob
 import gzip
+import math
 import shutil
 import os
 import re
@@ -64,6 +65,47 @@ def diagonal(gmsh, path):
     return ((x1 - x0) ** 2 + (y1 - y0) ** 2 + (z1 - z0) ** 2) ** 0.5, n, c
 
 
+def boundary_bound(elements, xyz):
+    """An upper bound on the min SICN of any quad mesh of a surface with this boundary
+    discretization (a mesh with triangles can do better: a triangle at a corner of angle t
+    reaches about sqrt(3) t). Where two boundary segments a and b meet at an angle t below 180 degrees
+    (the sum of the elements' angles at the node), either one quad covers the corner, and its
+    SICN there is 2 |a| |b| sin t / (|a|^2 + |b|^2), fixed by the boundary alone, or two quads
+    or more share it, each with an angle of at most t / 2 there, so a SICN of at most sin(t / 2).
+    The bound is the smaller over the corners of the larger of the two. A CAD corner of 0
+    degrees (a cusp) gives a value near the angle between its two first segments.
+    elements: lists of node tags (3 or 4); xyz: node tag -> position. 1 if no such corner."""
+    edges = Counter()
+    angle = Counter()
+    for e in elements:
+        n = len(e)
+        for k in range(n):
+            a, b = e[k], e[(k + 1) % n]
+            edges[(min(a, b), max(a, b))] += 1
+            p, u, v = xyz[e[k]], xyz[e[(k + 1) % n]], xyz[e[(k - 1) % n]]
+            du = [u[i] - p[i] for i in range(3)]
+            dv = [v[i] - p[i] for i in range(3)]
+            lu = math.sqrt(sum(x * x for x in du))
+            lv = math.sqrt(sum(x * x for x in dv))
+            if lu > 0 and lv > 0:
+                c = sum(du[i] * dv[i] for i in range(3)) / (lu * lv)
+                angle[e[k]] += math.acos(max(-1., min(1., c)))
+    ends = {}
+    for (a, b), n in edges.items():
+        if n == 1:
+            ends.setdefault(a, []).append(b)
+            ends.setdefault(b, []).append(a)
+    bound = 1.
+    for v, (a, b) in ((v, w) for v, w in ends.items() if len(w) == 2):
+        t = angle[v]
+        if t >= math.pi:
+            continue
+        la, lb = math.dist(xyz[a], xyz[v]), math.dist(xyz[b], xyz[v])
+        one = 2 * la * lb * math.sin(t) / (la * la + lb * lb) if la + lb > 0 else 0.
+        bound = min(bound, max(one, math.sin(t / 2)))
+    return bound
+
+
 def measure(gmsh, msh):
     """Counts and qualities of a written mesh; names as QQS's statistics where they apply."""
     gmsh.initialize(readConfigFiles=False)
@@ -73,12 +115,16 @@ def measure(gmsh, msh):
     sicn = []
     valence = Counter()
     interior = set()
+    tags, coords, _ = gmsh.model.mesh.getNodes()
+    xyz = {int(t): coords[3 * i:3 * i + 3] for i, t in enumerate(tags)}
+    bound = 1.
     for _, tag in gmsh.model.getEntities(2):
         node_tags, _, _ = gmsh.model.mesh.getNodes(2, tag)
         interior.update(int(t) for t in node_tags)
         types, elements, nodes = gmsh.model.mesh.getElements(2, tag)
         if sum(len(e) for e in elements) == 0:
             empty += 1
+        surface = []
         for t, tags, en in zip(types, elements, nodes):
             if t == 3:
                 quads += len(tags)
@@ -86,10 +132,14 @@ def measure(gmsh, msh):
                 tris += len(tags)
             for v in en:
                 valence[int(v)] += 1
+            if t in (2, 3):
+                k = 3 if t == 2 else 4
+                surface += [[int(x) for x in en[i:i + k]] for i in range(0, len(en), k)]
             if len(tags):
                 q = gmsh.model.mesh.getElementQualities(list(tags), "minSICN")
                 sicn.extend(q)
                 invalid += sum(1 for v in q if v <= 0)
+        bound = min(bound, boundary_bound(surface, xyz))
     gmsh.finalize()
     sicn.sort()
     val = Counter(valence[v] for v in interior)
@@ -98,6 +148,7 @@ def measure(gmsh, msh):
             "sicn_avg": sum(sicn) / len(sicn) if sicn else float("nan"),
             "sicn_p5": sicn[len(sicn) // 20] if sicn else float("nan"),
             "sicn_med": sicn[len(sicn) // 2] if sicn else float("nan"),
+            "sicn_bound": bound if sicn else float("nan"),
             "n_irregular": sum(n for k, n in val.items() if k != 4),
             "n_val3": val.get(3, 0), "n_val5": val.get(5, 0),
             "n_val_other": sum(n for k, n in val.items() if k not in (3, 4, 5))}, sicn
@@ -122,6 +173,9 @@ def quadflow_log(log):
         if int(pat[-1][0]):
             row["pattern_sicn_min"], row["pattern_sicn_avg"] = float(pat[-1][2]), float(pat[-1][3])
             row["pattern_faces_below_target"] = int(pat[-1][4])
+    polished = re.findall(r"Quadflow: finish: .*polish: (\d+) nodes moved", log)
+    if polished:
+        row["polished_nodes"] = int(polished[-1])
     fin = re.findall(r"Quadflow: finish: .*\(([\d.e+-]+) s\)", log)
     if fin:
         row["t_finish"] = float(fin[-1])
@@ -310,14 +364,14 @@ def main():
 
     keys = ["model", "surfaces", "curves", "method", "status", "seconds", "peak_mb", "quads",
             "triangles", "invalid", "unmeshed", "sicn_min", "sicn_avg", "sicn_p5",
-            "n_irregular", "n_val3", "n_val5", "n_val_other", "parity_flips",
-            "faces_by_method", "faces_pattern", "pattern_candidates", "pattern_sicn_min",
+            "sicn_bound", "n_irregular", "n_val3", "n_val5", "n_val_other", "parity_flips",
+            "polished_nodes", "faces_by_method", "faces_pattern", "pattern_candidates", "pattern_sicn_min",
             "pattern_sicn_avg", "pattern_faces_below_target", "t_mesh_1D", "t_mesh_2D",
             "t_guiding_field", "t_parity", "t_surfaces", "t_finish", "t_post"]
     # QQS's statistics names where they apply
     names = {"quads": "n_quads", "triangles": "n_triangles", "invalid": "n_invalid",
              "sicn_min": "SICN_min", "sicn_avg": "SICN_avg", "sicn_med": "SICN_med",
-             "sicn_p5": "SICN_p5"}
+             "sicn_p5": "SICN_p5", "sicn_bound": "SICN_bound"}
     keys.insert(keys.index("sicn_p5"), "sicn_med")
     with open(os.path.join(args.out, "benchmark.csv"), "w", newline="") as f:
         w = csv.writer(f)
@@ -328,9 +382,9 @@ def main():
     md = []
     md.append("| model | surfaces / curves | method | status | time (s) | peak MB | quads "
               "| triangles | invalid "
-              "| SICN min | SICN avg | SICN 5% | irregular (3 / 5 / other) | flips "
-              "| faces by pattern | stages (s) |")
-    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+              "| SICN min | SICN avg | SICN 5% | boundary's bound | irregular (3 / 5 / other) "
+              "| flips | faces by pattern | stages (s) |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         f = lambda k, fmt="%s": (fmt % r[k]) if r.get(k, "") not in ("", None) and \
             r[k] == r[k] else "-"
@@ -344,12 +398,13 @@ def main():
             r["n_irregular"], r["n_val3"], r["n_val5"], r["n_val_other"])
         pat = "-" if r.get("faces_pattern", "") == "" else "%d of %s (%d candidates)" % (
             r["faces_pattern"], r.get("surfaces", "?"), r["pattern_candidates"])
-        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |"
+        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s "
+                  "| %s |"
                   % (r["model"], "%s / %s" % (f("surfaces"), f("curves")), r["method"],
                      r["status"], f("seconds", "%.1f"), f("peak_mb"),
                      f("quads"), f("triangles"), f("invalid"), f("sicn_min", "%.3f"),
-                     f("sicn_avg", "%.3f"), f("sicn_p5", "%.3f"), irr, f("parity_flips"), pat,
-                     stages))
+                     f("sicn_avg", "%.3f"), f("sicn_p5", "%.3f"), f("sicn_bound", "%.3f"), irr,
+                     f("parity_flips"), pat, stages))
 
     summary = ["| method | models | failed | with unmeshed surfaces | with triangles "
                "| with inverted elements | median min SICN | median mean SICN "
@@ -367,6 +422,17 @@ def main():
             "%.0f" % median([r["n_irregular"] for r in rs if "n_irregular" in r]),
             median([r["seconds"] for r in rs]),
             "%.0f" % median([float(r["peak_mb"]) for r in rs if r["peak_mb"]])))
+    summary.append("")
+    for method, _, _ in methods:
+        rs = [r for r in rows if r["method"] == method and "sicn_bound" in r]
+        low = [r for r in rs if r["sicn_min"] < 0.3]
+        if rs:
+            summary.append(
+                "%s: min SICN below 0.3 on %d of %d models, %d of which have a boundary "
+                "discretization that no mesh can bring to 0.3 (bound below 0.3); min / bound: %s"
+                % (method, len(low), len(rs), sum(1 for r in low if r["sicn_bound"] < 0.3),
+                   ", ".join("%s %.3f / %.3f" % (r["model"], r["sicn_min"], r["sicn_bound"])
+                             for r in low) or "-"))
     summary.append("")
     pr = [r for r in rows if r["method"] == "quadflow" and r.get("faces_pattern", "") != ""]
     if pr:

@@ -66,7 +66,8 @@ check(len(rows) == 4 * (len(models) + 2),
 header = set(rows[0].keys()) if rows else set()
 for key in ["model", "surfaces", "curves", "method", "status", "seconds", "peak_mb", "n_quads",
             "n_triangles", "n_invalid", "SICN_min", "SICN_avg", "SICN_med", "SICN_p5",
-            "n_irregular", "n_val3", "n_val5", "n_val_other", "parity_flips",
+            "SICN_bound", "polished_nodes", "n_irregular", "n_val3", "n_val5", "n_val_other",
+            "parity_flips",
             "faces_by_method", "faces_pattern", "t_mesh_1D", "t_mesh_2D", "t_guiding_field",
             "t_parity", "t_surfaces", "t_finish"]:
     check(key in header, "benchmark.csv has the column " + key)
@@ -95,6 +96,11 @@ for model, name in zip(models, names):
         check(-1 <= lo <= float(r["SICN_p5"]) <= float(r["SICN_med"]) <= 1 and lo <= mean,
               "%s: SICN min %s <= 5%% %s <= median %s" % (what, r["SICN_min"], r["SICN_p5"],
                                                          r["SICN_med"]))
+        # the boundary's bound is an upper bound for every all-quad mesh of that boundary
+        if r["n_triangles"] == "0":
+            check(lo <= float(r["SICN_bound"] or "nan") + 1e-9,
+                  "%s: min SICN %s <= the bound of its boundary %s"
+                  % (what, r["SICN_min"], r["SICN_bound"]))
     q = by.get((name, "quadflow"), {})
     check(q.get("n_triangles") == "0" and q.get("n_invalid") == "0" and
           float(q.get("SICN_min") or 0) > 0.3,
@@ -117,6 +123,9 @@ for method in METHODS:
     if method != "quadflow":
         check(("quadflow / %s: time ratio median" % method) in md and "summed times" in md,
               "benchmark.md: the time and quality ratios of quadflow / %s" % method)
+    check(("%s: min SICN below 0.3 on " % method) in md,
+          "benchmark.md: how many %s meshes are below 0.3, against their boundary's bound"
+          % method)
 check("Failures (crash, timeout, non-zero exit, unmeshed surfaces): " in md and
       "quadflow: corrupt_input unreadable" in md and "quadflow: missing_input unreadable" in md,
       "benchmark.md: the failures name the two unreadable files")
@@ -134,4 +143,13 @@ check([r["method"] for r in rows] == ["QQS (11)", "PoP + Blossom (9)"],
       "--methods QQS,PoP runs those two methods only")
 check(rows and all(r["status"] == "timeout" for r in rows),
       "a run over the limit is a timeout row (%s)" % [r["status"] for r in rows])
+
+# --quadflow-set: an option for the quadflow runs only
+out = os.path.join(work, "no-polish")
+rc, log = compare(out, ["--methods", "quadflow", "--quadflow-set", "Mesh.QuadflowPolish", "0",
+                        models[0]])
+rows = read_csv(out) if os.path.exists(os.path.join(out, "benchmark.csv")) else []
+check(rc == 0 and len(rows) == 1 and rows[0]["polished_nodes"] == "0",
+      "--quadflow-set Mesh.QuadflowPolish 0: quadflow's run polished no node (%s)"
+      % [r.get("polished_nodes") for r in rows])
 qftest.finish()
