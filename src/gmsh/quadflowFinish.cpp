@@ -204,7 +204,9 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
       return report;
     }
   }
-  else {
+  else if(smooth) {
+    // a polish alone keeps the elements as they are: it runs on a mesh that was
+    // finished already, and the repairs there would make it another mesh
     removal = quadflow::repair_frozen_corners(mesh);
     if(!removal.error.empty()) {
       report.error = removal.error;

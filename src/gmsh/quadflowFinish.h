@@ -43,13 +43,15 @@ struct QuadflowFinishReport {
 
 // Turns the triangles of the surface's mesh into quads (pairs joined along dual
 // paths, keeping every node and the boundary, or where no walk gets through, by
-// a chord of new nodes), then smooths the mesh with
-// quadflow's Winslow smoother on the CAD surface, then (polish) raises its
-// worst elements node by node (quadflow::polish_worst_elements). Nodes on
-// curves and points stay. Changes gf's elements and the positions and
-// parameters of its interior nodes in place. timeBudget: seconds (0: no limit);
-// once spent, no further triangle pair is joined and no further patch smoothed
-// (outOfTime in the report).
+// a chord of new nodes), then smooths the mesh with quadflow's Winslow smoother
+// on the CAD surface (smooth, which also repairs flat boundary corners and
+// nodes of two quads), then raises its worst elements node by node (polish,
+// quadflow::polish_worst_elements). With neither removeTriangles nor smooth,
+// the elements stay as they are. Nodes on curves and points stay. Changes gf's
+// elements and the positions and parameters of its interior nodes in place.
+// timeBudget: seconds (0: no limit); once spent, no further triangle pair is
+// joined, no further patch smoothed and no further node polished (outOfTime in
+// the report).
 QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
                                            bool smooth, bool polish,
                                            QuadflowFinishUndo &undo,
