@@ -162,20 +162,24 @@ private:
   void search(int source, double radius, const Visit &visit) {
     reset();
     settled_terminals.clear();
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    // a binary heap of (distance, node), smallest first, kept between runs for its memory
+    auto later = [](const Item &x, const Item &y) { return x > y; };
+    std::vector<Item> &heap = heap_;
+    heap.clear();
     set(source, 0., -1, -1);
-    heap.push({0., source});
+    heap.push_back({0., source});
     while (!heap.empty()) {
-      auto [d, u] = heap.top();
-      heap.pop();
+      std::pop_heap(heap.begin(), heap.end(), later);
+      const auto [d, u] = heap.back();
+      heap.pop_back();
       if (d > dist_[u]) continue;
       if (d > radius || visit(u, d)) return;
       for (auto [v, j] : g_.adj[u]) {
         const double nd = d + w_[j];
         if (nd < dist_[v] && nd <= radius) {
           set(v, nd, u, j);
-          heap.push({nd, v});
+          heap.push_back({nd, v});
+          std::push_heap(heap.begin(), heap.end(), later);
         }
       }
     }
@@ -201,6 +205,8 @@ private:
   std::vector<int> pred_node_, pred_curve_;
   std::vector<char> is_terminal_;
   std::vector<int> touched_;
+  using Item = std::pair<double, int>;
+  std::vector<Item> heap_;
 };
 
 // Each terminal is first paired with its options.nearest_terminals nearest terminals only,
@@ -258,19 +264,25 @@ bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
   std::vector<double> out(k, kLocked);
   std::vector<int> exit(k, -1);
   // candidate pairs (a < c) and their cost in the closure: a path, or both leaving the model
-  std::unordered_map<uint64_t, double> candidates;
-  std::vector<std::pair<int, int>> pairs;
+  struct Pair {
+    int a, c;
+    double cost;
+  };
+  std::vector<Pair> pairs;
+  std::unordered_map<uint64_t, int> candidates;  // key -> index in pairs
   auto add_pair = [&](int a, int c, double path) {
     const double d = std::min(path, out[a] + out[c]);
     if (!std::isfinite(d)) return false;
-    auto [it, fresh] = candidates.emplace(key(a, c), d);
-    if (fresh) pairs.push_back({std::min(a, c), std::max(a, c)});
-    else it->second = std::min(it->second, d);
+    auto [it, fresh] = candidates.emplace(key(a, c), int(pairs.size()));
+    if (fresh) pairs.push_back({std::min(a, c), std::max(a, c), d});
+    else pairs[it->second].cost = std::min(pairs[it->second].cost, d);
     return fresh;
   };
-  auto nearest_pairs = [&](int nearest) {
+  // the candidates of the terminals `which` (all when empty) among their `nearest` nearest
+  auto nearest_pairs = [&](int nearest, const std::vector<int> &which) {
     std::vector<std::vector<std::pair<int, double>>> near(k);
-    for (int a = 0; a < k; ++a) {
+    for (int i = 0; i < (which.empty() ? k : int(which.size())); ++i) {
+      const int a = which.empty() ? i : which[i];
       search.run(local[terminals[a]], nearest, g.has_boundary);
       out[a] = search.exit_cost;
       exit[a] = search.exit_node;
@@ -279,8 +291,39 @@ bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
     for (int a = 0; a < k; ++a)
       for (auto [c, d] : near[a]) add_pair(a, c, d);
   };
+  // Pairs that make a perfect matching among the candidates certain: the terminals in
+  // depth-first order over the dual graph (connected), paired one after the other, each
+  // pair at its true distance; with an odd count, one that can leave the model is left to
+  // the outside.
+  auto chain_pairs = [&]() {
+    std::vector<int> order, stack = {0};
+    std::vector<char> seen(g.n, 0);
+    seen[0] = 1;
+    while (!stack.empty()) {
+      const int u = stack.back();
+      stack.pop_back();
+      if (term_of[u] >= 0) order.push_back(term_of[u]);
+      for (auto [v, j] : g.adj[u])
+        if (!seen[v]) {
+          seen[v] = 1;
+          stack.push_back(v);
+        }
+    }
+    if (outside)
+      for (std::size_t i = 0; i < order.size(); ++i)
+        if (std::isfinite(out[order[i]])) {
+          order.erase(order.begin() + i);
+          break;
+        }
+    for (std::size_t i = 0; i + 1 < order.size(); i += 2) {
+      const int a = order[i], c = order[i + 1];
+      search.run(local[terminals[a]], 0, false, local[terminals[c]]);
+      add_pair(a, c, search.dist(local[terminals[c]]));
+    }
+  };
   int nearest = std::min(std::max(1, k - 1), std::max(1, nearest_terminals));
-  nearest_pairs(nearest);
+  nearest_pairs(nearest, {});
+  bool chained = false;
 
   // each terminal's search radius so far in the pricing, and the terminals found within it
   std::vector<double> searched(k, -1.);
@@ -293,16 +336,23 @@ bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
     lemon::SmartGraph::Node o = lemon::INVALID;
     if (outside) o = mg.addNode();
     lemon::SmartGraph::EdgeMap<double> weight(mg);
-    for (auto [a, c] : pairs) weight[mg.addEdge(node[a], node[c])] = -candidates[key(a, c)];
+    for (const Pair &q : pairs) weight[mg.addEdge(node[q.a], node[q.c])] = -q.cost;
     if (outside)
       for (int a = 0; a < k; ++a)
         if (std::isfinite(out[a])) weight[mg.addEdge(node[a], o)] = -out[a];
     lemon::MaxWeightedPerfectMatching<lemon::SmartGraph, lemon::SmartGraph::EdgeMap<double>> m(
         mg, weight);
     if (!m.run()) {
+      // too few candidates: first the chain, which completes a matching whenever one
+      // exists, then (should that fail) wider searches for every terminal
+      if (!chained) {
+        chained = true;
+        chain_pairs();
+        continue;
+      }
       if (nearest >= k - 1) return false;
-      nearest = std::min(k - 1, 2 * nearest);  // too few candidates: search wider
-      nearest_pairs(nearest);
+      nearest = std::min(k - 1, 2 * nearest);
+      nearest_pairs(nearest, {});
       continue;
     }
 

@@ -269,3 +269,24 @@ TEST_CASE("solve_parity: large components are proven optimal, whatever the first
     CHECK(odd_surfaces(p, a.flipped) == a.odd_surfaces);
   }
 }
+
+TEST_CASE("solve_parity: a hub every nearest candidate points to still gets its optimum",
+          "[parity_solver]") {
+  // four odd surfaces: a hub H (curves 0, 1, 2) and three arms, arm i sharing curve i with H
+  // only. With one nearest candidate each, every candidate pair holds H: no perfect matching
+  // among them. The optimum flips all three curves (H then has three flipped curves, each
+  // arm one): cost 3.
+  ParityProblem p;
+  p.surface_curves = {{0, 1, 2}, {0}, {1}, {2}};
+  p.segments = {1, 1, 1};
+  p.flip_cost = {1., 1., 1.};
+  ParityOptions one;
+  one.nearest_terminals = 1;
+  const ParitySolution s = solve_parity(p, one);
+  CHECK(s.status == ParityStatus::Solved);
+  CHECK(s.odd_before == 4);
+  CHECK(s.flipped == std::vector<int>{0, 1, 2});
+  CHECK(s.cost == Approx(3.));
+  CHECK(s.optimal);
+  CHECK(s.odd_surfaces.empty());
+}
