@@ -429,7 +429,8 @@ def main():
         if rs:
             summary.append(
                 "%s: min SICN below 0.3 on %d of %d models, %d of which have a boundary "
-                "discretization that no mesh can bring to 0.3 (bound below 0.3); min / bound: %s"
+                "discretization that no quad mesh can bring to 0.3 (bound below 0.3); "
+                "min / bound: %s"
                 % (method, len(low), len(rs), sum(1 for r in low if r["sicn_bound"] < 0.3),
                    ", ".join("%s %.3f / %.3f" % (r["model"], r["sicn_min"], r["sicn_bound"])
                              for r in low) or "-"))
