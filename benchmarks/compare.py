@@ -68,41 +68,65 @@ def diagonal(gmsh, path):
 def boundary_bound(elements, xyz):
     """An upper bound on the min SICN of any quad mesh of a surface with this boundary
     discretization (a mesh with triangles can do better: a triangle at a corner of angle t
-    reaches about sqrt(3) t). Where two boundary segments a and b meet at an angle t below 180 degrees
-    (the sum of the elements' angles at the node), either one quad covers the corner, and its
-    SICN there is 2 |a| |b| sin t / (|a|^2 + |b|^2), fixed by the boundary alone, or two quads
-    or more share it, each with an angle of at most t / 2 there, so a SICN of at most sin(t / 2).
-    The bound is the smaller over the corners of the larger of the two. A CAD corner of 0
+    reaches about sqrt(3) t). Where two boundary segments a and b meet at an angle t below
+    180 degrees, either one quad covers the corner, and its SICN there is
+    2 |a| |b| sin t / (|a|^2 + |b|^2), fixed by the boundary alone, or two quads or more share
+    it, each with an angle of at most t / 2 there, so a SICN of at most sin(t / 2). The bound
+    is the smaller over the corners of the larger of the two. A corner is a fan of elements
+    around a boundary node from one boundary edge to the next, t the sum of their angles: a
+    node where the boundary touches itself (a pinch point) has several. A CAD corner of 0
     degrees (a cusp) gives a value near the angle between its two first segments.
     elements: lists of node tags (3 or 4); xyz: node tag -> position. 1 if no such corner."""
+    def angle(p, u, v):
+        du = [u[i] - p[i] for i in range(3)]
+        dv = [v[i] - p[i] for i in range(3)]
+        lu = math.sqrt(sum(x * x for x in du))
+        lv = math.sqrt(sum(x * x for x in dv))
+        if lu == 0 or lv == 0:
+            return 0.
+        return math.acos(max(-1., min(1., sum(du[i] * dv[i] for i in range(3)) / (lu * lv))))
+
     edges = Counter()
-    angle = Counter()
+    corners = {}  # node -> [(previous node, next node, angle)] of the elements at it
     for e in elements:
         n = len(e)
         for k in range(n):
             a, b = e[k], e[(k + 1) % n]
             edges[(min(a, b), max(a, b))] += 1
-            p, u, v = xyz[e[k]], xyz[e[(k + 1) % n]], xyz[e[(k - 1) % n]]
-            du = [u[i] - p[i] for i in range(3)]
-            dv = [v[i] - p[i] for i in range(3)]
-            lu = math.sqrt(sum(x * x for x in du))
-            lv = math.sqrt(sum(x * x for x in dv))
-            if lu > 0 and lv > 0:
-                c = sum(du[i] * dv[i] for i in range(3)) / (lu * lv)
-                angle[e[k]] += math.acos(max(-1., min(1., c)))
-    ends = {}
-    for (a, b), n in edges.items():
-        if n == 1:
-            ends.setdefault(a, []).append(b)
-            ends.setdefault(b, []).append(a)
+            prev, nxt = e[(k - 1) % n], e[(k + 1) % n]
+            corners.setdefault(e[k], []).append(
+                (prev, nxt, angle(xyz[e[k]], xyz[nxt], xyz[prev])))
+    on_boundary = lambda v, w: edges[(min(v, w), max(v, w))] == 1
     bound = 1.
-    for v, (a, b) in ((v, w) for v, w in ends.items() if len(w) == 2):
-        t = angle[v]
-        if t >= math.pi:
+    for v, cs in corners.items():
+        if not any(on_boundary(v, w) for c in cs for w in c[:2]):
             continue
-        la, lb = math.dist(xyz[a], xyz[v]), math.dist(xyz[b], xyz[v])
-        one = 2 * la * lb * math.sin(t) / (la * la + lb * lb) if la + lb > 0 else 0.
-        bound = min(bound, max(one, math.sin(t / 2)))
+        # the fans: corners chained by the edges they share, each from a boundary edge
+        by_edge = {}
+        for i, (prev, nxt, _) in enumerate(cs):
+            by_edge.setdefault(prev, []).append(i)
+            by_edge.setdefault(nxt, []).append(i)
+        seen = [False] * len(cs)
+        for start, (prev, nxt, _) in enumerate(cs):
+            if seen[start] or not (on_boundary(v, prev) or on_boundary(v, nxt)):
+                continue
+            ends, t, stack = [], 0., [start]
+            seen[start] = True
+            while stack:
+                i = stack.pop()
+                t += cs[i][2]
+                for w in cs[i][:2]:
+                    if on_boundary(v, w):
+                        ends.append(w)
+                    for j in by_edge[w]:
+                        if not seen[j]:
+                            seen[j] = True
+                            stack.append(j)
+            if len(ends) != 2 or t >= math.pi:
+                continue
+            la, lb = math.dist(xyz[ends[0]], xyz[v]), math.dist(xyz[ends[1]], xyz[v])
+            one = 2 * la * lb * math.sin(t) / (la * la + lb * lb) if la + lb > 0 else 0.
+            bound = min(bound, max(one, math.sin(t / 2)))
     return bound
 
 
