@@ -162,6 +162,13 @@ namespace {
     explicit Remover(MixedMesh &mesh) : mesh_(mesh), elements_(mesh.elements)
     {
       for(std::size_t i = 0; i < elements_.size(); i++) edges_.add(elements_[i], (int)i);
+      // the boundary's edges, which nothing here changes
+      for(const Element &e : elements_) {
+        const int n = corner_count(e);
+        for(int k = 0; k < n; k++)
+          if(edges_.across(e[k], e[(k + 1) % n]) < 0)
+            boundary_.insert(key(std::min(e[k], e[(k + 1) % n]), std::max(e[k], e[(k + 1) % n])));
+      }
       // the surface's normals, turned to the side the elements face
       if(mesh_.normals.size() == mesh_.points.size()) {
         normals_ = mesh_.normals;
@@ -638,17 +645,30 @@ namespace {
       return den > 0. ? a.cross(b).dot(normal) / den : -1.;
     }
 
+    bool on_boundary(int a, int b) const
+    {
+      return boundary_.count(key(std::min(a, b), std::max(a, b))) > 0;
+    }
+
     // the position in e of a corner whose three nodes are locked and whose sine is at most
     // limit: no smoother can ever fix it (three nodes in a row on a straight boundary,
-    // typically); -1 if there is none
-    int frozen_corner(const Element &e, const Eigen::Vector3d &normal, double limit) const
+    // typically); -1 if there is none. With keep_sharp, a sharp corner between two edges of
+    // the boundary is not one: it is the boundary's own corner (a cusp of the CAD, say),
+    // which one element covers best; shared between two, each would get half its angle.
+    int frozen_corner(const Element &e, const Eigen::Vector3d &normal, double limit,
+                      bool keep_sharp = false) const
     {
       if(mesh_.locked.size() != mesh_.points.size()) return -1;
       const int n = corner_count(e);
       for(int k = 0; k < n; k++) {
         const int prev = e[(k + n - 1) % n], at = e[k], next = e[(k + 1) % n];
         if(!mesh_.locked[prev] || !mesh_.locked[at] || !mesh_.locked[next]) continue;
-        if(corner_sine(prev, at, next, normal) <= limit) return k;
+        const double sine = corner_sine(prev, at, next, normal);
+        if(keep_sharp && sine > 0. && (mesh_.points[prev] - mesh_.points[at])
+                              .dot(mesh_.points[next] - mesh_.points[at]) > 0. &&
+           on_boundary(prev, at) && on_boundary(at, next))
+          continue;
+        if(sine <= limit) return k;
       }
       return -1;
     }
@@ -669,7 +689,7 @@ namespace {
         const Element e = elements_[id];
         const int n = corner_count(e);
         std::vector<int> ring(e.begin(), e.begin() + n);
-        const int k = frozen_corner(e, normal_of(ring), kRepairCorner);
+        const int k = frozen_corner(e, normal_of(ring), kRepairCorner, true);
         if(k < 0) continue;
         const int b = e[k];
         double best = -2.;
@@ -819,6 +839,7 @@ namespace {
     MixedMesh &mesh_;
     std::vector<Element> elements_;
     EdgeMap edges_;
+    std::unordered_set<std::uint64_t> boundary_;  // undirected edges used by one element
     std::vector<Eigen::Vector3d> normals_;  // empty when the mesh has none
   };
 

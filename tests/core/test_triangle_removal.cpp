@@ -384,3 +384,33 @@ TEST_CASE("remove_triangles: a triangle listed twice at a cone's apex becomes tw
   CHECK(rb.pillows == 0);
   CHECK(bad.elements == before);
 }
+
+TEST_CASE("repair_frozen_corners: a sharp corner of the boundary stays in one quad",
+          "[triangle_removal]")
+{
+  // a wedge of 10 degrees at p0 (a cusp-like CAD corner), boundary p0 .. p5 around the free
+  // nodes d and e: the quad (p0, p1, d, p5) covers the whole corner. Split between two
+  // quads, each would get 5 degrees there; the repair must leave it (part.step's plane
+  // surface 20 had its 2.4 degree corner split that way: min SICN 0.021, 0.041 in one quad).
+  // The corner at p3, on three locked nodes too, is not sharp enough to matter (78 degrees).
+  const double t = 10. * 3.14159265358979323846 / 180.;
+  MixedMesh m;
+  m.points = {{0, 0, 0},                                    // p0, the corner
+              {2, 0, 0},         {4, 0, 0},                 // p1, p2 on one side
+              {4.4, 0.35, 0},                               // p3, closing the wedge
+              {4 * std::cos(t), 4 * std::sin(t), 0},        // p4, p5 on the other side
+              {2 * std::cos(t), 2 * std::sin(t), 0},
+              {3, 0.28, 0},      {3.6, 0.3, 0}};            // d, e, free
+  for(const auto &x : m.points) m.params.emplace_back(x.x(), x.y());
+  m.normals.assign(m.points.size(), Eigen::Vector3d(0, 0, 1));
+  m.locked = {1, 1, 1, 1, 1, 1, 0, 0};
+  m.elements = {{0, 1, 6, 5}, {1, 2, 7, 6}, {7, 2, 3, 4}, {6, 7, 4, 5}};
+  REQUIRE(fixtures::consistently_oriented(m));
+  REQUIRE(fixtures::boundary_edges(m).size() == 6);
+  const auto before = m.elements;
+  const auto r = quadflow::repair_frozen_corners(m);
+  CHECK(r.error.empty());
+  CHECK(r.corners_repaired == 0);
+  CHECK(m.elements == before);
+  CHECK(m.points.size() == 8);
+}
