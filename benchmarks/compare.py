@@ -377,9 +377,20 @@ def main():
             if method == "quadflow":
                 row.update(quadflow_log(log))
             if os.path.exists(out):
-                stats, values = measure(gmsh, out)
-                row.update(stats)
-                sicn.setdefault(method, []).extend(values)
+                try:
+                    stats, values = measure(gmsh, out)
+                    row.update(stats)
+                    sicn.setdefault(method, []).extend(values)
+                except Exception as e:
+                    # a file the run left half written (killed, crashed) or wrong: Gmsh
+                    # cannot read it back
+                    row["status"] = "unreadable mesh" if status == "ok" else \
+                        status + ", unreadable mesh"
+                    print("%s: %s" % (out, e), flush=True)
+                    try:
+                        gmsh.finalize()
+                    except Exception:
+                        pass
             rows.append(row)
             print("[%d/%d] %-24s %-32s %-8s %6.1fs quads %s tris %s invalid %s min SICN %s"
                   % (k + 1, len(models), name, method, status, seconds, row.get("quads"),

@@ -152,4 +152,33 @@ rows = read_csv(out) if os.path.exists(os.path.join(out, "benchmark.csv")) else 
 check(rc == 0 and len(rows) == 1 and rows[0]["polished_nodes"] == "0",
       "--quadflow-set Mesh.QuadflowPolish 0: quadflow's run polished no node (%s)"
       % [r.get("polished_nodes") for r in rows])
+# a method that exits 0 but leaves a mesh file Gmsh cannot read: a row that says so, the run
+# goes on (QQS left one on Top.stp that stopped a full run with a traceback)
+fake = os.path.join(work, "fake-build")
+if os.path.isdir(fake):
+    shutil.rmtree(fake)
+os.makedirs(os.path.join(fake, "gmsh-build"))
+for name in os.listdir(os.path.join(BUILD, "gmsh-build")):
+    if name == "gmsh.py" or name.startswith("libgmsh"):
+        os.symlink(os.path.join(BUILD, "gmsh-build", name),
+                   os.path.join(fake, "gmsh-build", name))
+os.symlink(os.path.join(BUILD, "gmsh-4.13.1"), os.path.join(fake, "gmsh-4.13.1"))
+with open(os.path.join(fake, "gmsh-build", "gmsh"), "w") as f:
+    f.write('#!/bin/sh\n# writes a mesh file that names a node it does not have\n'
+            'while [ $# -gt 0 ]; do [ "$1" = "-o" ] && out="$2"; shift; done\n'
+            'printf \'$MeshFormat\\n4.1 0 8\\n$EndMeshFormat\\n$Elements\\n1 1 1 1\\n'
+            '2 1 3 1\\n1 7 8 9 10\\n$EndElements\\n\' > "$out"\n')
+os.chmod(os.path.join(fake, "gmsh-build", "gmsh"), 0o755)
+out = os.path.join(work, "bad-output")
+if os.path.isdir(out):
+    shutil.rmtree(out)
+p = subprocess.run([sys.executable, COMPARE, "--build", fake, "--out", out, "--methods",
+                    "quadflow", models[0]], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                   text=True, errors="replace", timeout=300, stdin=subprocess.DEVNULL)
+print(p.stdout[-2000:])
+rows = read_csv(out) if os.path.exists(os.path.join(out, "benchmark.csv")) else []
+check(p.returncode == 0 and "Traceback" not in p.stdout,
+      "an unreadable mesh file: compare.py exits with 0, no traceback")
+check(len(rows) == 1 and rows[0]["status"] == "unreadable mesh",
+      "its row says unreadable mesh (%s)" % [r.get("status") for r in rows])
 qftest.finish()
