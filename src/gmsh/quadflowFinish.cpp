@@ -133,6 +133,12 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
   QuadflowFinishReport report;
   undo = QuadflowFinishUndo();
   const double start = TimeOfDay();
+  // what is left of the time budget for the next stage (0: no limit)
+  auto remaining = [&]() {
+    return timeBudget > 0. ?
+             std::max(1e-12, timeBudget - (TimeOfDay() - start)) :
+             0.;
+  };
 
   // the mesh as quadflow's core sees it
   quadflow::MixedMesh mesh;
@@ -273,9 +279,7 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
   surface.normal = normalAt;
   if(smooth) {
     quadflow::SurfaceSmoothingOptions smoothing;
-    if(timeBudget > 0.) // what the triangle removal left of it
-      smoothing.time_budget =
-        std::max(1e-12, timeBudget - (TimeOfDay() - start));
+    smoothing.time_budget = remaining(); // what the triangle removal left of it
     const quadflow::SurfaceSmoothingReport s =
       quadflow::smooth_on_surface(mesh, surface, smoothing);
     report.outOfTime = report.outOfTime || s.out_of_time;
@@ -291,9 +295,7 @@ QuadflowFinishReport quadflowFinishSurface(GFace *gf, bool removeTriangles,
   }
   if(polish) {
     quadflow::PolishOptions polishing;
-    if(timeBudget > 0.)
-      polishing.time_budget =
-        std::max(1e-12, timeBudget - (TimeOfDay() - start));
+    polishing.time_budget = remaining();
     const quadflow::PolishReport p =
       quadflow::polish_worst_elements(mesh, surface, polishing);
     report.outOfTime = report.outOfTime || p.out_of_time;
