@@ -29,6 +29,8 @@ namespace {
   const int kMaxAttempts = 64;
 
   std::uint64_t key(int a, int b) { return (std::uint64_t)(std::uint32_t)a << 32 | (std::uint32_t)b; }
+  // the key of the edge a-b whichever way it runs
+  std::uint64_t undirected(int a, int b) { return key(std::min(a, b), std::max(a, b)); }
 
   // The elements around each directed edge, kept up to date as elements change.
   class EdgeMap {
@@ -98,7 +100,7 @@ namespace {
       const int n = corner_count(e);
       for(int k = 0; k < n; k++) {
         const int a = e[k], b = e[(k + 1) % n];
-        sides[key(std::min(a, b), std::max(a, b))].push_back({(int)i, a < b ? 1 : -1});
+        sides[undirected(a, b)].push_back({(int)i, a < b ? 1 : -1});
       }
     }
     bool consistent = true;
@@ -124,7 +126,7 @@ namespace {
         const int n = corner_count(e);
         for(int k = 0; k < n; k++) {
           const int a = e[k], b = e[(k + 1) % n];
-          for(auto [other, dir] : sides[key(std::min(a, b), std::max(a, b))]) {
+          for(auto [other, dir] : sides[undirected(a, b)]) {
             if(other == at) continue;
             const int mine = (a < b ? 1 : -1) * (flip[at] ? -1 : 1);
             // the neighbour must run the edge the other way once its flip is applied
@@ -167,7 +169,7 @@ namespace {
         const int n = corner_count(e);
         for(int k = 0; k < n; k++)
           if(edges_.across(e[k], e[(k + 1) % n]) < 0)
-            boundary_.insert(key(std::min(e[k], e[(k + 1) % n]), std::max(e[k], e[(k + 1) % n])));
+            boundary_.insert(undirected(e[k], e[(k + 1) % n]));
       }
       // the surface's normals, turned to the side the elements face
       if(mesh_.normals.size() == mesh_.points.size()) {
@@ -647,7 +649,7 @@ namespace {
 
     bool on_boundary(int a, int b) const
     {
-      return boundary_.count(key(std::min(a, b), std::max(a, b))) > 0;
+      return boundary_.count(undirected(a, b)) > 0;
     }
 
     // the position in e of a corner whose three nodes are locked and whose sine is at most

@@ -315,6 +315,12 @@ namespace {
       gf->tag(), quadflowSettings().timeBudget, what.c_str());
   }
 
+  // What is left until a surface's deadline (0: none), for a stage's own budget
+  double secondsLeft(double deadline)
+  {
+    return deadline > 0. ? std::max(1e-12, deadline - TimeOfDay()) : 0.;
+  }
+
   // The triangle-free finish and the smoother on the mesh a method made
   // (quality q), kept only if the result is valid or the input was not; returns
   // the quality of what is kept.
@@ -325,9 +331,9 @@ namespace {
     const bool removeTriangles = settings.allQuad && q.triangles > 0;
     if(!removeTriangles && !settings.smoothing) return q;
     QuadflowFinishUndo undo;
-    const QuadflowFinishReport r = quadflowFinishSurface(
-      gf, removeTriangles, settings.smoothing, false, undo,
-      deadline > 0. ? std::max(1e-12, deadline - TimeOfDay()) : 0.);
+    const QuadflowFinishReport r =
+      quadflowFinishSurface(gf, removeTriangles, settings.smoothing, false,
+                            undo, secondsLeft(deadline));
     if(r.outOfTime) {
       warnTimeBudget(gf, "in the triangle-free finish and smoothing");
       done.outOfTime++;
@@ -418,8 +424,7 @@ namespace {
     if(deadline > 0. && TimeOfDay() > deadline) return q;
     QuadflowFinishUndo undo;
     const QuadflowFinishReport r = quadflowFinishSurface(
-      gf, false, false, true, undo,
-      deadline > 0. ? std::max(1e-12, deadline - TimeOfDay()) : 0.);
+      gf, false, false, true, undo, secondsLeft(deadline));
     done.seconds += r.seconds;
     if(!r.error.empty()) return q; // the finish has warned about it already
     const FaceQuality after = measure(gf);
