@@ -4,7 +4,7 @@
 // issue #3 asks) and random planar ones (the same grid with random curves merged away, so that
 // surfaces have 3 to 8 neighbours), with random segment counts and costs.
 //
-//   build/benchmarks/parity_bench [max_surfaces]      (default 100000)
+//   build/benchmarks/parity_bench [max_surfaces [nearest_terminals]]   (default 100000, 5)
 //
 // Prints one line per instance: surfaces, curves, odd surfaces, flips, cost, optimal, seconds,
 // and the seed's elimination baseline where its dense system is small enough.
@@ -77,6 +77,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 int main(int argc, char **argv) {
   const int max_surfaces = argc > 1 ? std::atoi(argv[1]) : 100000;
+  ParityOptions options;
+  if (argc > 2) options.nearest_terminals = std::atoi(argv[2]);
   std::mt19937 rng(12345);
   std::printf("| kind | surfaces | curves | odd | flips | cost | optimal | solve_parity (s) "
               "| elimination (s) | elimination cost |\n|---|---|---|---|---|---|---|---|---|---|\n");
@@ -86,7 +88,7 @@ int main(int argc, char **argv) {
       const ParityProblem p =
           grid(n, kind == "random planar" ? 0.35 : 0., kind == "grid with diagonals", rng);
       auto t0 = std::chrono::steady_clock::now();
-      const ParitySolution s = solve_parity(p);
+      const ParitySolution s = solve_parity(p, options);
       const double t = seconds_since(t0);
       char elim[64] = "-", elim_cost[64] = "-";
       if (p.surface_curves.size() * p.segments.size() <= 4e7) {  // dense bits: <= 5 MB
