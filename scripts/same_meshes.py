@@ -6,9 +6,9 @@ one gmsh executable into a folder, then compares two such folders file by file.
                                        [--timeout 600] [MODEL ...]
   python3 scripts/same_meshes.py compare DIR_BEFORE DIR_AFTER
 
-Default models: every CAD file of the Gmsh source's benchmarks/ folder next to the build (the
-.gz ones decompressed, as test_sweep.py does) and, when it exists, ../shared/models (with
-failing/). Each model is meshed twice, each time in its own process with a time limit: at
+Default models: every CAD file of the Gmsh source's benchmarks/ folder (--benchmarks; the
+.gz ones decompressed, as test_sweep.py does) and, when it exists, ../shared/models (not its
+failing/ folder, whose runs do not end). Each model is meshed twice, each time in its own process with a time limit: at
 Gmsh's default size (what the sweep test does) and at 2% of its bounding-box diagonal (what
 benchmarks/compare.py does), so that patterns, Packing of Parallelograms and the finish all
 run. DIR gets <model>-default.msh, <model>-2pct.msh and, per run, a .log and the exit code
@@ -39,13 +39,12 @@ SIZE_FRACTION = 0.02
 ROUNDING = 1e-8
 
 
-def default_models(gmsh_exe):
-    bench = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(gmsh_exe))),
-                         "gmsh-4.13.1", "benchmarks")
+def default_models(bench):
     models = sorted(p for p in glob.glob(os.path.join(bench, "**", "*"), recursive=True)
                     if CAD.search(p) and os.path.isfile(p))
+    # not failing/: those files are there because runs on them do not end
     shared = os.path.join(ROOT, "..", "shared", "models")
-    models += sorted(p for p in glob.glob(os.path.join(shared, "**", "*"), recursive=True)
+    models += sorted(p for p in glob.glob(os.path.join(shared, "*"))
                      if CAD.search(p) and os.path.isfile(p))
     return models
 
@@ -118,7 +117,7 @@ def mesh_one(gmsh_exe, model, out, timeout):
 
 def mesh(args):
     os.makedirs(args.out, exist_ok=True)
-    models = args.models or default_models(args.gmsh)
+    models = args.models or default_models(args.benchmarks)
     rows = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         futures = [pool.submit(mesh_one, args.gmsh, m, args.out, args.timeout) for m in models]
@@ -187,6 +186,8 @@ def main():
     m = sub.add_parser("mesh", help="mesh every model into a folder")
     m.add_argument("--gmsh", default=os.path.join(ROOT, "build", "gmsh-build", "gmsh"))
     m.add_argument("--out", required=True)
+    m.add_argument("--benchmarks", default=os.path.join(ROOT, "build", "gmsh-4.13.1", "benchmarks"),
+                   help="the Gmsh source's benchmarks folder")
     m.add_argument("--jobs", type=int, default=2)
     m.add_argument("--timeout", type=float, default=600)
     m.add_argument("models", nargs="*")
