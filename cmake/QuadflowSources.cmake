@@ -3,6 +3,7 @@
 set(QUADFLOW_CORE_SOURCES
   src/core/gf2_system.cpp
   src/core/mesh_statistics.cpp
+  src/core/method_choice.cpp
   src/core/parity_solver.cpp
   src/core/element_quality.cpp
   src/core/triangle_removal.cpp

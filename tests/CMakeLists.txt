@@ -6,6 +6,7 @@ add_executable(test_core
   core/main.cpp
   core/test_gf2_system.cpp
   core/test_mesh_statistics.cpp
+  core/test_method_choice.cpp
   core/test_parity_solver.cpp
   core/test_patterns.cpp
   core/test_quality_polisher.cpp

@@ -1,0 +1,110 @@
+// include/quadflow/method_choice.h: which of a surface's candidate meshes quadflow keeps.
+// SPDX-License-Identifier: GPL-2.0-or-later
+#pragma once
+#include <optional>
+#include <string>
+
+namespace quadflow {
+
+/// Below this minSICN an element is degenerate: the sign of its SICN is rounding noise, and
+/// the written mesh can read back inverted (a quad with two corners of Jacobian 1e-16 did).
+constexpr double kDegenerateSICN = 1e-6;
+
+/// A mesh made all-quad by chords of new nodes is kept without trying the next method only
+/// from this minSICN up: the next method might need no chord.
+constexpr double kChordQuality = 0.5;
+
+/// A candidate mesh of one surface, as measured for the choice (Gmsh's minSICN per element).
+struct CandidateQuality {
+  int quads = 0;
+  int triangles = 0;
+  double min_sicn = 1.;  ///< smallest over the elements; 1 when there is none
+  double sum_sicn = 0.;  ///< sum over the elements, for the mean
+
+  int elements() const { return quads + triangles; }
+};
+
+/// The order between two meshes of one surface: valid (min SICN > 0) before invalid, then
+/// fewer triangles, then a higher minimum SICN.
+bool better(const CandidateQuality &a, const CandidateQuality &b);
+
+/// The thresholds of a surface's choice.
+struct ChoiceRules {
+  double min_quality = kDegenerateSICN;  ///< a candidate must measure above this
+                                         ///< (Mesh.QuadflowMinQuality, at least degenerate)
+  double pattern_quality = 0.5;  ///< a pattern mesh is kept at once from this minSICN up
+                                 ///< (Mesh.QuadflowPatternQuality)
+  double chord_quality = kChordQuality;
+  int triangle_floor = 0;        ///< triangles no mesh of the boundary avoids: 1 when its
+                                 ///< segment count is odd
+  bool all_quad = true;          ///< Mesh.QuadflowAllQuad: a mesh with triangles is held
+                                 ///< while a later method may do without them
+};
+
+/// What becomes of a candidate.
+enum class Verdict {
+  keep,       ///< commit this candidate; no further method
+  keep_held,  ///< commit the held candidate instead; no further method
+  hold,       ///< this candidate replaces the held one; the next method is tried
+  try_next,   ///< this candidate is dropped (a held one stays); the next method is tried
+};
+
+/// Which rule gave the verdict, for the log and the tests.
+enum class ChoiceRule {
+  good,           ///< valid, and nothing asks for another method
+  held_better,    ///< the held candidate is better, or this one failed at the end
+  last_method,    ///< failed, but no method is left: kept all the same
+  triangles,      ///< valid with triangles beyond the floor, and all-quad is asked for
+  chords,         ///< all-quad thanks to chords only, below chord_quality
+  failed,         ///< the method failed, or its mesh is not valid
+  pattern_weak,   ///< a valid pattern mesh below pattern_quality or with triangles
+};
+
+/// A candidate made by a method of the fallback chain, after its finish.
+struct ChainCandidate {
+  CandidateQuality quality;
+  std::string failure;        ///< why the method itself failed (empty: it made a mesh)
+  bool meshed = false;        ///< Gmsh reported the surface meshed, whatever its quality: such
+                              ///< a mesh is held as a last resort when it has elements
+  bool needed_chords = false; ///< the finish joined triangles by chords of new nodes
+  bool last = false;          ///< no method comes after this one
+  bool past_deadline = false; ///< the surface's time budget is spent
+};
+
+/// The verdict on a candidate and why.
+struct Choice {
+  Verdict verdict = Verdict::try_next;
+  ChoiceRule rule = ChoiceRule::failed;
+  std::string reason;        ///< why the candidate is not good: its failure, or "left an
+                             ///< element of SICN x (at most y)"; empty when it is
+  bool out_of_time = false;  ///< the chain ends here because the time budget is spent
+};
+
+/// The verdict on a whole-face pattern mesh after its finish (nothing is held before it):
+/// keep when valid, all-quad and at least rules.pattern_quality; hold when valid (a later
+/// method may do better); try_next otherwise.
+Choice choose_pattern(const CandidateQuality &pattern, const ChoiceRules &rules);
+
+/// The verdict on a candidate of the fallback chain, held the best candidate so far if any.
+/// A failed or invalid candidate is dropped unless it is the last; with the time budget
+/// spent, the chain ends at the first candidate that is good or when one is held. A valid
+/// candidate with triangles (all-quad asked for) or needing chords below chord_quality is
+/// held while a later method tries, unless the held one is better. At the end, the held
+/// candidate wins when it is better, and always over a failed one.
+Choice choose_method(const ChainCandidate &candidate,
+                     const std::optional<CandidateQuality> &held, const ChoiceRules &rules);
+
+/// Whether the finish's result replaces the mesh it started from: when it is valid and has
+/// fewer triangles, or is no worse, or its input was not valid; otherwise only when it has
+/// no more triangles and is no worse.
+bool keep_finish(const CandidateQuality &before, const CandidateQuality &after,
+                 double min_quality);
+
+/// Whether the polish's result replaces its input: the same elements, no lower minimum.
+bool keep_polish(const CandidateQuality &before, const CandidateQuality &after);
+
+/// Whether a smoothing of a finished mesh (Gmsh's optimize "QuadflowWinslow") replaces it:
+/// valid, as many triangles, no lower minimum.
+bool keep_smoothing(const CandidateQuality &before, const CandidateQuality &after);
+
+}  // namespace quadflow

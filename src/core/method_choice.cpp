@@ -1,0 +1,101 @@
+// src/core/method_choice.cpp: see include/quadflow/method_choice.h
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "quadflow/method_choice.h"
+
+#include <cstdio>
+
+namespace quadflow {
+
+namespace {
+
+  std::string invalid_reason(double min_sicn, double min_quality)
+  {
+    char text[128];
+    std::snprintf(text, sizeof(text), "left an element of SICN %g (at most %g)", min_sicn,
+                  min_quality);
+    return text;
+  }
+
+  Choice verdict(Verdict v, ChoiceRule rule, Choice choice)
+  {
+    choice.verdict = v;
+    choice.rule = rule;
+    return choice;
+  }
+
+}  // namespace
+
+bool better(const CandidateQuality &a, const CandidateQuality &b)
+{
+  if((a.min_sicn > 0.) != (b.min_sicn > 0.)) return a.min_sicn > 0.;
+  if(a.triangles != b.triangles) return a.triangles < b.triangles;
+  return a.min_sicn > b.min_sicn;
+}
+
+Choice choose_pattern(const CandidateQuality &pattern, const ChoiceRules &rules)
+{
+  Choice choice;
+  if(!(pattern.min_sicn > rules.min_quality)) {
+    choice.reason = invalid_reason(pattern.min_sicn, rules.min_quality);
+    return verdict(Verdict::try_next, ChoiceRule::failed, choice);
+  }
+  if(pattern.triangles == 0 && pattern.min_sicn >= rules.pattern_quality)
+    return verdict(Verdict::keep, ChoiceRule::good, choice);
+  return verdict(Verdict::hold, ChoiceRule::pattern_weak, choice);
+}
+
+Choice choose_method(const ChainCandidate &candidate,
+                     const std::optional<CandidateQuality> &held, const ChoiceRules &rules)
+{
+  const CandidateQuality &q = candidate.quality;
+  Choice choice;
+  choice.reason = candidate.failure;
+  if(choice.reason.empty() && q.min_sicn <= rules.min_quality)
+    choice.reason = invalid_reason(q.min_sicn, rules.min_quality);
+  const bool good = choice.reason.empty();
+  // with the budget spent, the chain stops where there is something to keep
+  choice.out_of_time = !candidate.last && candidate.past_deadline && (good || held);
+  const bool final = candidate.last || choice.out_of_time;
+  const Verdict hold_if_better = !held || better(q, *held) ? Verdict::hold : Verdict::try_next;
+
+  if(good && !final && rules.all_quad && q.triangles > rules.triangle_floor)
+    return verdict(hold_if_better, ChoiceRule::triangles, choice);
+  if(good && !final && candidate.needed_chords && q.min_sicn < rules.chord_quality)
+    return verdict(hold_if_better, ChoiceRule::chords, choice);
+  // a mesh with triangles never beats an all-quad valid one, a held pattern mesh can
+  if(held && (final || good) && (!good || better(*held, q)))
+    return verdict(Verdict::keep_held, ChoiceRule::held_better, choice);
+  if(good) return verdict(Verdict::keep, ChoiceRule::good, choice);
+  if(final) return verdict(Verdict::keep, ChoiceRule::last_method, choice);
+  // a complete but invalid mesh is still better than none, should every later method fail
+  // to mesh the surface at all (a cone's apex face did): held as a last resort
+  const bool last_resort = candidate.meshed && q.elements() > 0 && hold_if_better == Verdict::hold;
+  return verdict(last_resort ? Verdict::hold : Verdict::try_next, ChoiceRule::failed, choice);
+}
+
+bool keep_finish(const CandidateQuality &before, const CandidateQuality &after,
+                 double min_quality)
+{
+  // all-quad and valid beats mixed and valid, whatever the minimum; otherwise the smoother
+  // must not have made the mesh worse. A mesh no better than degenerate is still replaced
+  // by one with fewer triangles that is no worse.
+  const bool valid = after.min_sicn > min_quality;
+  const bool no_worse = after.min_sicn >= before.min_sicn;
+  return (valid && (after.triangles < before.triangles || no_worse ||
+                    before.min_sicn <= min_quality)) ||
+         (after.triangles <= before.triangles && no_worse);
+}
+
+bool keep_polish(const CandidateQuality &before, const CandidateQuality &after)
+{
+  return after.min_sicn >= before.min_sicn && after.triangles == before.triangles &&
+         after.quads == before.quads;
+}
+
+bool keep_smoothing(const CandidateQuality &before, const CandidateQuality &after)
+{
+  return after.min_sicn >= before.min_sicn && after.min_sicn > 0. &&
+         after.triangles == before.triangles;
+}
+
+}  // namespace quadflow

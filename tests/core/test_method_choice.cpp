@@ -1,0 +1,211 @@
+// Tests of include/quadflow/method_choice.h: the choice between a surface's candidate meshes,
+// rule by rule.
+#include <catch2/catch.hpp>
+
+#include "quadflow/method_choice.h"
+
+using quadflow::CandidateQuality;
+using quadflow::ChainCandidate;
+using quadflow::ChoiceRule;
+using quadflow::ChoiceRules;
+using quadflow::Verdict;
+
+namespace {
+
+  CandidateQuality quality(int quads, int triangles, double min_sicn)
+  {
+    CandidateQuality q;
+    q.quads = quads;
+    q.triangles = triangles;
+    q.min_sicn = min_sicn;
+    q.sum_sicn = (quads + triangles) * 0.9;
+    return q;
+  }
+
+  ChainCandidate made(const CandidateQuality &q, bool last = false)
+  {
+    ChainCandidate c;
+    c.quality = q;
+    c.meshed = true;
+    c.last = last;
+    return c;
+  }
+
+  ChainCandidate failed(const char *why, const CandidateQuality &q, bool last = false)
+  {
+    ChainCandidate c = made(q, last);
+    c.failure = why;
+    c.meshed = false;
+    return c;
+  }
+
+  const std::optional<CandidateQuality> none;
+
+}  // namespace
+
+TEST_CASE("better: valid first, then fewer triangles, then a higher minimum",
+          "[method_choice]")
+{
+  CHECK(better(quality(10, 4, 0.1), quality(10, 0, -0.2)));
+  CHECK_FALSE(better(quality(10, 0, -0.2), quality(10, 4, 0.1)));
+  CHECK(better(quality(10, 0, 0.1), quality(10, 2, 0.9)));
+  CHECK(better(quality(10, 0, 0.6), quality(12, 0, 0.5)));
+  CHECK_FALSE(better(quality(10, 0, 0.5), quality(10, 0, 0.5)));
+}
+
+TEST_CASE("choose_pattern: kept from the pattern quality up, held below, dropped invalid",
+          "[method_choice]")
+{
+  const ChoiceRules rules;
+  CHECK(choose_pattern(quality(40, 0, 0.5), rules).verdict == Verdict::keep);
+  const auto weak = choose_pattern(quality(40, 0, 0.49), rules);
+  CHECK(weak.verdict == Verdict::hold);
+  CHECK(weak.rule == ChoiceRule::pattern_weak);
+  CHECK(choose_pattern(quality(40, 2, 0.9), rules).verdict == Verdict::hold);
+  const auto invalid = choose_pattern(quality(40, 0, 1e-7), rules);
+  CHECK(invalid.verdict == Verdict::try_next);
+  CHECK(invalid.reason == "left an element of SICN 1e-07 (at most 1e-06)");
+  ChoiceRules lenient;
+  lenient.pattern_quality = 0.2;
+  CHECK(choose_pattern(quality(40, 0, 0.3), lenient).verdict == Verdict::keep);
+}
+
+TEST_CASE("choose_method: a valid all-quad mesh is kept", "[method_choice]")
+{
+  const auto c = choose_method(made(quality(100, 0, 0.3)), none, ChoiceRules());
+  CHECK(c.verdict == Verdict::keep);
+  CHECK(c.rule == ChoiceRule::good);
+  CHECK(c.reason.empty());
+  CHECK_FALSE(c.out_of_time);
+}
+
+TEST_CASE("choose_method: triangles are held while a later method may do without",
+          "[method_choice]")
+{
+  ChoiceRules rules;
+  const auto mixed = quality(100, 3, 0.6);
+  const auto first = choose_method(made(mixed), none, rules);
+  CHECK(first.verdict == Verdict::hold);
+  CHECK(first.rule == ChoiceRule::triangles);
+  // a held mesh with fewer triangles stays held
+  CHECK(choose_method(made(mixed), quality(90, 1, 0.2), rules).verdict == Verdict::try_next);
+  // the last method: the better of the two is kept
+  CHECK(choose_method(made(mixed, true), none, rules).verdict == Verdict::keep);
+  CHECK(choose_method(made(mixed, true), quality(90, 1, 0.2), rules).verdict ==
+        Verdict::keep_held);
+  SECTION("one triangle on an odd boundary is no reason to go on")
+  {
+    rules.triangle_floor = 1;
+    CHECK(choose_method(made(quality(100, 1, 0.6)), none, rules).verdict == Verdict::keep);
+  }
+  SECTION("nor any triangle when all-quad is not asked for")
+  {
+    rules.all_quad = false;
+    CHECK(choose_method(made(mixed), none, rules).verdict == Verdict::keep);
+  }
+}
+
+TEST_CASE("choose_method: all-quad by chords only is held below the chord quality",
+          "[method_choice]")
+{
+  ChainCandidate c = made(quality(100, 0, 0.45));
+  c.needed_chords = true;
+  const auto weak = choose_method(c, none, ChoiceRules());
+  CHECK(weak.verdict == Verdict::hold);
+  CHECK(weak.rule == ChoiceRule::chords);
+  c.quality.min_sicn = 0.5;
+  CHECK(choose_method(c, none, ChoiceRules()).verdict == Verdict::keep);
+  c.quality.min_sicn = 0.45;
+  c.last = true;
+  CHECK(choose_method(c, none, ChoiceRules()).verdict == Verdict::keep);
+}
+
+TEST_CASE("choose_method: a better held mesh wins over a good one", "[method_choice]")
+{
+  // a pattern mesh held below the pattern quality, against a worse all-quad PoP mesh
+  const auto c = choose_method(made(quality(120, 0, 0.3)), quality(80, 0, 0.45), ChoiceRules());
+  CHECK(c.verdict == Verdict::keep_held);
+  CHECK(c.rule == ChoiceRule::held_better);
+  CHECK(choose_method(made(quality(120, 0, 0.5)), quality(80, 0, 0.45), ChoiceRules()).verdict ==
+        Verdict::keep);
+}
+
+TEST_CASE("choose_method: a failed method is dropped, or held as a last resort",
+          "[method_choice]")
+{
+  const auto gone = choose_method(failed("failed", quality(0, 0, 1.)), none, ChoiceRules());
+  CHECK(gone.verdict == Verdict::try_next);
+  CHECK(gone.rule == ChoiceRule::failed);
+  CHECK(gone.reason == "failed");
+  // meshed, with elements, but one of them inverted: held, should nothing else mesh it
+  const auto inverted = choose_method(made(quality(50, 0, -0.1)), none, ChoiceRules());
+  CHECK(inverted.verdict == Verdict::hold);
+  CHECK(inverted.reason == "left an element of SICN -0.1 (at most 1e-06)");
+  CHECK(choose_method(made(quality(50, 0, -0.1)), quality(40, 6, 0.3), ChoiceRules()).verdict ==
+        Verdict::try_next);
+  // an error reported while meshing: not held unless Gmsh says the surface is meshed
+  CHECK(choose_method(failed("reported an error", quality(50, 0, 0.7)), none, ChoiceRules())
+          .verdict == Verdict::try_next);
+}
+
+TEST_CASE("choose_method: the last method is kept whatever happens, unless a mesh is held",
+          "[method_choice]")
+{
+  const auto alone = choose_method(failed("produced no element", quality(0, 0, 1.), true), none,
+                                   ChoiceRules());
+  CHECK(alone.verdict == Verdict::keep);
+  CHECK(alone.rule == ChoiceRule::last_method);
+  CHECK(alone.reason == "produced no element");
+  const auto held = choose_method(failed("failed", quality(0, 0, 1.), true),
+                                  quality(30, 2, 0.4), ChoiceRules());
+  CHECK(held.verdict == Verdict::keep_held);
+  // even a held mesh that is not valid beats a failure at the end
+  CHECK(choose_method(failed("failed", quality(0, 0, 1.), true), quality(30, 0, -0.3),
+                      ChoiceRules())
+          .verdict == Verdict::keep_held);
+}
+
+TEST_CASE("choose_method: a spent time budget ends the chain where there is a mesh to keep",
+          "[method_choice]")
+{
+  ChainCandidate c = made(quality(100, 4, 0.6));
+  c.past_deadline = true;
+  const auto mixed = choose_method(c, none, ChoiceRules());
+  CHECK(mixed.out_of_time);
+  CHECK(mixed.verdict == Verdict::keep);
+  CHECK(choose_method(c, quality(100, 0, 0.2), ChoiceRules()).verdict == Verdict::keep_held);
+  // nothing to keep yet: the chain goes on, so that the surface is not left empty
+  ChainCandidate f = failed("failed", quality(0, 0, 1.));
+  f.past_deadline = true;
+  const auto empty = choose_method(f, none, ChoiceRules());
+  CHECK_FALSE(empty.out_of_time);
+  CHECK(empty.verdict == Verdict::try_next);
+  // the last method never reports the budget: it ends the chain anyway
+  c.last = true;
+  CHECK_FALSE(choose_method(c, none, ChoiceRules()).out_of_time);
+}
+
+TEST_CASE("keep_finish: fewer triangles or no worse, and never a valid mesh made invalid",
+          "[method_choice]")
+{
+  const double min_quality = quadflow::kDegenerateSICN;
+  CHECK(keep_finish(quality(90, 20, 0.4), quality(100, 0, 0.2), min_quality));
+  CHECK(keep_finish(quality(100, 0, 0.4), quality(100, 0, 0.45), min_quality));
+  CHECK_FALSE(keep_finish(quality(100, 0, 0.4), quality(100, 0, 0.35), min_quality));
+  CHECK_FALSE(keep_finish(quality(90, 20, 0.4), quality(100, 0, -0.1), min_quality));
+  // an invalid input: any valid result, or one no worse with no more triangles
+  CHECK(keep_finish(quality(90, 20, -0.5), quality(90, 30, 0.1), min_quality));
+  CHECK(keep_finish(quality(90, 20, -0.5), quality(90, 10, -0.4), min_quality));
+  CHECK_FALSE(keep_finish(quality(90, 20, -0.5), quality(90, 30, -0.4), min_quality));
+}
+
+TEST_CASE("keep_polish and keep_smoothing: the same elements, no lower minimum",
+          "[method_choice]")
+{
+  CHECK(keep_polish(quality(100, 0, 0.3), quality(100, 0, 0.3)));
+  CHECK_FALSE(keep_polish(quality(100, 0, 0.3), quality(100, 0, 0.29)));
+  CHECK_FALSE(keep_polish(quality(100, 0, 0.3), quality(99, 0, 0.5)));
+  CHECK(keep_smoothing(quality(100, 2, 0.3), quality(100, 2, 0.4)));
+  CHECK_FALSE(keep_smoothing(quality(100, 2, 0.3), quality(100, 1, 0.4)));
+  CHECK_FALSE(keep_smoothing(quality(100, 2, -0.3), quality(100, 2, -0.2)));
+}
