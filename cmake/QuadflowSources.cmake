@@ -10,6 +10,7 @@ set(QUADFLOW_CORE_SOURCES
   src/core/winslow_smoother.cpp
   src/core/surface_smoother.cpp
   src/core/quality_polisher.cpp
+  src/core/surface_finish.cpp
   src/core/pattern.cpp
   src/core/pattern_catalogue.cpp
   src/core/chord_quantizer.cpp

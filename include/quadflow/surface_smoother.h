@@ -19,6 +19,10 @@ struct SurfaceGeometry {
     project;
   /// The unit normal at parameters uv, on the side the mesh must face.
   std::function<Eigen::Vector3d(const Eigen::Vector2d &uv)> normal;
+  /// The point of the surface closest to p, searched over the whole surface without a guess
+  /// (may be empty): for nodes a stage makes, whose guess can be far off.
+  std::function<bool(const Eigen::Vector3d &p, Eigen::Vector3d &closest, Eigen::Vector2d &uv)>
+    closest;
 };
 
 /// The surface's unit normal at every node of mesh (from its params), all turned to the side
