@@ -6,13 +6,15 @@
 #   GMSH_SOURCE=<dir>     a Gmsh 4.13.1 source tree (copied; the original is not modified)
 #   GMSH_SOURCE=<tarball> a Gmsh 4.13.1 source tarball (.tar.xz, .tgz, ...)
 #
-# The tree is extracted once. patches/gmsh-4.13.1-quadflow.patch is then applied; when the patch
-# changes, the old one is reversed and the new one applied, so that only the files it touches
-# are rebuilt.
+# The tree is extracted once. The series patches/NNNN-*.patch is then applied in order; when the
+# series changes, the old one is reversed (last patch first) and the new one applied, so that
+# only the files they touch are rebuilt.
 
-set(QUADFLOW_GMSH_PATCH ${CMAKE_SOURCE_DIR}/patches/gmsh-4.13.1-quadflow.patch)
+file(GLOB QUADFLOW_GMSH_PATCHES ${CMAKE_SOURCE_DIR}/patches/[0-9][0-9][0-9][0-9]-*.patch)
+list(SORT QUADFLOW_GMSH_PATCHES)
 set(QUADFLOW_GMSH_SOURCE_DIR ${CMAKE_BINARY_DIR}/gmsh-4.13.1)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${QUADFLOW_GMSH_PATCH})
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${QUADFLOW_GMSH_PATCHES}
+  ${CMAKE_SOURCE_DIR}/patches)
 
 function(quadflow_fail what)
   message(FATAL_ERROR "quadflow: ${what}\n"
@@ -77,37 +79,64 @@ if(NOT have_tree)
   endif()
   file(WRITE ${origin_stamp} "${origin}")
   file(REMOVE ${QUADFLOW_GMSH_SOURCE_DIR}/.quadflow-applied.patch)
+  file(REMOVE_RECURSE ${QUADFLOW_GMSH_SOURCE_DIR}/.quadflow-applied)
 endif()
 
-# 2. The patch
+# 2. The patch series
 find_program(PATCH_PROGRAM patch)
 if(NOT PATCH_PROGRAM)
   quadflow_fail("the program 'patch' is needed (apt-get install patch)")
 endif()
-set(applied ${QUADFLOW_GMSH_SOURCE_DIR}/.quadflow-applied.patch)
-file(READ ${QUADFLOW_GMSH_PATCH} new_patch)
-set(old_patch "")
-if(EXISTS ${applied})
-  file(READ ${applied} old_patch)
+if(NOT QUADFLOW_GMSH_PATCHES)
+  quadflow_fail("no patch in ${CMAKE_SOURCE_DIR}/patches")
 endif()
-if(NOT old_patch STREQUAL new_patch)
-  if(EXISTS ${applied})
-    message(STATUS "quadflow: reversing the previously applied Gmsh patch")
-    execute_process(COMMAND ${PATCH_PROGRAM} -R -p1 -s -i ${applied}
-      WORKING_DIRECTORY ${QUADFLOW_GMSH_SOURCE_DIR} RESULT_VARIABLE rc)
-    if(NOT rc EQUAL 0)
-      file(REMOVE ${origin_stamp})
-      quadflow_fail("could not reverse the old patch; the tree will be extracted anew "
-        "at the next configure")
-    endif()
-    file(REMOVE ${applied})
-  endif()
-  message(STATUS "quadflow: applying ${QUADFLOW_GMSH_PATCH}")
-  execute_process(COMMAND ${PATCH_PROGRAM} -p1 -s -N -i ${QUADFLOW_GMSH_PATCH}
+
+# what a series is, to compare: each patch's name and text
+function(quadflow_series_text out)
+  set(text "")
+  foreach(p ${ARGN})
+    get_filename_component(name ${p} NAME)
+    file(READ ${p} body)
+    string(APPEND text "${name}\n${body}")
+  endforeach()
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+
+function(quadflow_patch direction patch)
+  execute_process(COMMAND ${PATCH_PROGRAM} ${direction} -p1 -s -i ${patch}
     WORKING_DIRECTORY ${QUADFLOW_GMSH_SOURCE_DIR} RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     file(REMOVE ${origin_stamp})
-    quadflow_fail("patches/gmsh-4.13.1-quadflow.patch does not apply to ${origin}")
+    get_filename_component(name ${patch} NAME)
+    quadflow_fail("${name} does not apply to ${origin} (${direction}); the tree will be "
+      "extracted anew at the next configure")
   endif()
-  file(COPY_FILE ${QUADFLOW_GMSH_PATCH} ${applied})
+endfunction()
+
+set(applied_dir ${QUADFLOW_GMSH_SOURCE_DIR}/.quadflow-applied)
+file(GLOB applied ${applied_dir}/*.patch)
+list(SORT applied)
+quadflow_series_text(old_series ${applied})
+quadflow_series_text(new_series ${QUADFLOW_GMSH_PATCHES})
+if(NOT old_series STREQUAL new_series)
+  # a tree from before the series held one patch
+  if(EXISTS ${QUADFLOW_GMSH_SOURCE_DIR}/.quadflow-applied.patch)
+    quadflow_patch(-R ${QUADFLOW_GMSH_SOURCE_DIR}/.quadflow-applied.patch)
+    file(REMOVE ${QUADFLOW_GMSH_SOURCE_DIR}/.quadflow-applied.patch)
+  endif()
+  if(applied)
+    message(STATUS "quadflow: reversing the previously applied Gmsh patches")
+    list(REVERSE applied)
+    foreach(p ${applied})
+      quadflow_patch(-R ${p})
+    endforeach()
+  endif()
+  file(REMOVE_RECURSE ${applied_dir})
+  file(MAKE_DIRECTORY ${applied_dir})
+  foreach(p ${QUADFLOW_GMSH_PATCHES})
+    get_filename_component(name ${p} NAME)
+    message(STATUS "quadflow: applying patches/${name}")
+    quadflow_patch(-N ${p})
+    file(COPY_FILE ${p} ${applied_dir}/${name})
+  endforeach()
 endif()

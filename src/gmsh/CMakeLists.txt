@@ -1,4 +1,4 @@
-# Added by Gmsh's own CMakeLists.txt (see patches/gmsh-4.13.1-quadflow.patch) with
+# Added by Gmsh's own CMakeLists.txt (see patches/0007-quadflow-registration-*.patch) with
 # add_subdirectory(${QUADFLOW_DIR}/src/gmsh ...): compiles quadflow's core and its Gmsh adapter
 # into Gmsh's library and executable.
 
