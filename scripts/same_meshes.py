@@ -163,8 +163,17 @@ def compare(args):
             verdict, detail = "no mesh on either side", "exit %s" % a["exit"]
         else:
             pa, pb = os.path.join(args.before, a["msh"]), os.path.join(args.after, b["msh"])
-            d = None if same_bytes(pa, pb) else qftest.mesh_difference(pa, pb)
-            if same_bytes(pa, pb):
+            try:
+                d = None if same_bytes(pa, pb) else qftest.mesh_difference(pa, pb)
+            except Exception as e:  # a mesh Gmsh cannot read back
+                d = "unreadable: %s" % e
+                try:
+                    qftest.gmsh.finalize()
+                except Exception:
+                    pass
+            if isinstance(d, str):
+                verdict, detail = "DIFFERENT", d
+            elif same_bytes(pa, pb):
                 verdict, detail = "identical", ""
             elif d == 0.:
                 verdict, detail = "reordered", "the same nodes and counts, listed in another order"

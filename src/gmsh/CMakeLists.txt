@@ -6,7 +6,8 @@ set(QUADFLOW_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 get_filename_component(QUADFLOW_ROOT ${QUADFLOW_ROOT} ABSOLUTE)
 include(${QUADFLOW_ROOT}/cmake/QuadflowSources.cmake)
 
-set(ADAPTER_SRC quadflowGmsh.cpp quadflowFinish.cpp quadflowOptions.cpp quadflowParity.cpp
+set(ADAPTER_SRC quadflowGmsh.cpp quadflowSurface.cpp quadflowSurfaceMesh.cpp
+  quadflowOptions.cpp quadflowParity.cpp
   quadflowPatterns.cpp)
 file(GLOB ADAPTER_HDR ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 
