@@ -5,6 +5,7 @@ set(QUADFLOW_CORE_SOURCES
   src/core/mesh_statistics.cpp
   src/core/method_choice.cpp
   src/core/parity_solver.cpp
+  src/core/parity_groups.cpp
   src/core/element_quality.cpp
   src/core/triangle_removal.cpp
   src/core/winslow_smoother.cpp

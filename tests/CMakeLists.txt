@@ -8,6 +8,7 @@ add_executable(test_core
   core/test_mesh_statistics.cpp
   core/test_method_choice.cpp
   core/test_parity_solver.cpp
+  core/test_parity_groups.cpp
   core/test_patterns.cpp
   core/test_quality_polisher.cpp
   core/test_surface_finish.cpp

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -25,6 +26,7 @@
 #include "Octree.h"
 #include "meshGEdge.h"
 #include "meshGFace.h"
+#include "quadflow/parity_groups.h"
 #include "quadflow/parity_solver.h"
 
 namespace {
@@ -78,22 +80,6 @@ namespace {
     // Gmsh's own floor on the segment count (Mesh.MinimumCurveNodes,
     // MinimumCircleNodes)
     return std::max(n, (double)ge->minimumMeshSegments());
-  }
-
-  // Cost of changing n segments by one, for a target of nstar: the added
-  // relative deviation from the target of the better of n + 1 and n - 1 (never
-  // below 1 segment, nor below Gmsh's minimum for the curve). Returns the new
-  // count in better.
-  double flipCost(int n, double nstar, int minimum, int &better)
-  {
-    auto dev = [&](int k) { return std::abs(k - nstar) / nstar; };
-    better = n + 1;
-    double added = dev(n + 1) - dev(n);
-    if(n - 1 >= std::max(1, minimum) && dev(n - 1) - dev(n) < added) {
-      better = n - 1;
-      added = dev(n - 1) - dev(n);
-    }
-    return std::max(added, 1e-6);
   }
 
   // Re-meshes a curve with exactly segments segments, nodes placed by the size
@@ -487,30 +473,193 @@ int quadflowBoundarySegments(GFace *gf)
   return n;
 }
 
-QuadflowParityReport
-quadflowMakeBoundariesEven(const std::vector<GFace *> &faces, int method,
-                           bool splitOnly)
-{
-  QuadflowParityReport report;
-  report.surfaces = (int)faces.size();
+namespace {
+
+  // The parity problem of a set of surfaces as the core sees it (curves with
+  // ids, grouped into variables), the Gmsh curves behind the ids, and the
+  // prices of the variables' flips.
+  struct GroupedParity {
+    std::vector<GEdge *> curve; // by id
+    quadflow::ParityCurves curves;
+    quadflow::ParityGroups groups;
+    std::vector<quadflow::FlipPrice> prices;
+    quadflow::ParityProblem problem;
+  };
+
+  int curveId(GEdge *ge, GroupedParity &p, std::map<GEdge *, int> &id)
+  {
+    auto it = id.find(ge);
+    if(it != id.end()) return it->second;
+    const int i = (int)p.curve.size();
+    id[ge] = i;
+    p.curve.push_back(ge);
+    return i;
+  }
+
+  // The curves of the faces (and their masters, and the curves of the ties)
+  // with what the core needs of each: segments, master, tie, locked, held
+  quadflow::ParityCurves parityCurves(const std::vector<GFace *> &faces,
+                                      const std::map<GEdge *, GEdge *> &tie,
+                                      const std::set<GEdge *> &bandFixed,
+                                      GroupedParity &p)
+  {
+    std::map<GEdge *, int> id;
+    quadflow::ParityCurves c;
+    for(GFace *gf : faces) {
+      c.surface_curves.emplace_back();
+      for(GEdge *ge : gf->edges())
+        c.surface_curves.back().push_back(curveId(ge, p, id));
+    }
+    for(std::size_t i = 0; i < p.curve.size(); i++)
+      curveId(masterOf(p.curve[i]), p, id);
+    for(const auto &t : tie) {
+      curveId(t.first, p, id);
+      curveId(t.second, p, id);
+    }
+    for(GEdge *ge : p.curve) {
+      const bool copy = masterOf(ge) != ge;
+      c.segments.push_back((int)ge->lines.size());
+      c.master.push_back(copy ? id[masterOf(ge)] : -1);
+      auto t = tie.find(ge);
+      c.follows.push_back(t != tie.end() ? id[t->second] : -1);
+      // a copy is made anew from its master's mesh unless the user fixed it
+      c.locked.push_back(copy ? ge->meshAttributes.method != MESH_UNSTRUCTURED :
+                                isLocked(ge));
+      c.held.push_back(bandFixed.count(ge) > 0);
+    }
+    return c;
+  }
+
+  quadflow::FlipPricing pricingOf(int method, bool splitOnly)
+  {
+    if(splitOnly) return quadflow::FlipPricing::split_only;
+    return method == QUADFLOW_PARITY_SEED ? quadflow::FlipPricing::seed :
+                                            quadflow::FlipPricing::deviation;
+  }
+
+  // Groups the curves and prices each group's flip from the size field (the
+  // target is looked up only for the groups that may flip)
+  void priceGroups(GroupedParity &p, bool withTies, int method, bool splitOnly)
+  {
+    p.groups = quadflow::group_parity_curves(p.curves, withTies);
+    p.prices.clear();
+    const quadflow::FlipPricing pricing = pricingOf(method, splitOnly);
+    for(std::size_t v = 0; v < p.groups.root.size(); v++) {
+      GEdge *ge = p.curve[p.groups.root[v]];
+      const int n = (int)ge->lines.size();
+      if(!quadflow::flip_needs_target(p.groups, (int)v, pricing)) {
+        p.prices.push_back(
+          quadflow::price_flip(p.groups, (int)v, n, 1., 1, pricing));
+        continue;
+      }
+      int meshed = 0;
+      if(splitOnly)
+        for(GFace *f : ge->faces())
+          meshed += f->meshStatistics.status == GFace::DONE;
+      p.prices.push_back(
+        quadflow::price_flip(p.groups, (int)v, n, targetSegments(ge),
+                             ge->minimumMeshSegments(), pricing, meshed));
+    }
+    p.problem = quadflow::grouped_problem(p.groups, p.curves, p.prices);
+  }
+
+  // The flips of the method; report's counts set
+  std::vector<int> solveGrouped(GroupedParity &p, int method, bool splitOnly,
+                                bool softConstraints,
+                                QuadflowParityReport &report)
+  {
+    if(method == QUADFLOW_PARITY_NONE) {
+      report.oddBefore = (int)quadflow::odd_surfaces(p.problem, {}).size();
+      return {};
+    }
+    if(method == QUADFLOW_PARITY_ALL_EVEN) {
+      std::vector<int> flipped;
+      for(std::size_t j = 0; j < p.problem.segments.size(); j++)
+        if(p.problem.segments[j] % 2 && std::isfinite(p.problem.flip_cost[j]))
+          flipped.push_back((int)j);
+      report.oddBefore = (int)quadflow::odd_surfaces(p.problem, {}).size();
+      return flipped;
+    }
+    quadflow::ParitySolution s =
+      (method == QUADFLOW_PARITY_SEED && !splitOnly) ?
+        quadflow::solve_parity_by_elimination(p.problem) :
+        quadflow::solve_parity(p.problem);
+    // the ties and the bands' equal sides dropped when they leave no solution
+    if(s.status != quadflow::ParityStatus::Solved && softConstraints) {
+      priceGroups(p, false, method, splitOnly);
+      s = quadflow::solve_parity(p.problem);
+    }
+    report.oddBefore = s.odd_before;
+    report.optimal = s.optimal;
+    report.lowerBound = s.lower_bound;
+    return s.flipped;
+  }
+
+  // The surfaces along a curve lose their mesh: Mesh2D meshes them again
+  // (deMeshGFace sets them back to PENDING)
+  void unmeshSurfacesAlong(GEdge *ge, QuadflowParityReport &report)
+  {
+    for(GFace *gf : ge->faces()) {
+      if(gf->meshStatistics.status == GFace::DONE) report.remeshed++;
+      deMeshGFace dem;
+      dem(gf);
+    }
+  }
+
+  // The curves of ids, in the order the adapter has always re-meshed them: by
+  // address. Gmsh numbers the nodes as the curves are meshed, and its surface
+  // meshers depend on the numbers' values: another order changed a surface of
+  // tough_second_order. (Addresses are the same from run to run: the parity
+  // pass runs on one thread.)
+  std::vector<GEdge *> inMeshingOrder(const GroupedParity &p,
+                                      const std::vector<int> &ids)
+  {
+    std::vector<GEdge *> curves;
+    for(int c : ids) curves.push_back(p.curve[c]);
+    std::sort(curves.begin(), curves.end(), std::less<GEdge *>());
+    return curves;
+  }
+
+  // Re-meshes (or splits) the curves of a flipped variable
+  void applyFlip(const GroupedParity &p, int v, bool splitOnly,
+                 QuadflowParityReport &report)
+  {
+    GEdge *ge = p.curve[p.groups.root[v]];
+    const int segments = p.prices[v].segments;
+    const std::vector<GEdge *> copies = inMeshingOrder(p, p.groups.copies[v]);
+    for(GEdge *c : copies) unmeshSurfacesAlong(c, report);
+    unmeshSurfacesAlong(ge, report);
+    report.cost += p.prices[v].deviation;
+    if(splitOnly) {
+      splitLongestSegment(ge);
+      return;
+    }
+    remeshCurve(ge, segments);
+    for(GEdge *c : copies) {
+      meshGEdge mesher;
+      mesher(c);
+    }
+    for(GEdge *t : inMeshingOrder(p, p.groups.tied[v])) {
+      unmeshSurfacesAlong(t, report);
+      remeshCurve(t, segments);
+    }
+    if((int)ge->lines.size() != segments)
+      Msg::Warning("Quadflow: parity: curve %d has %d segments instead of %d",
+                   ge->tag(), (int)ge->lines.size(), segments);
+  }
 
   // The two circles of a tube (a face whose loop is A, S, B, S^-1, S a seam:
-  // the lateral face of a cylinder) with as many segments are one variable,
-  // flipped together, so that the tube keeps its structured grid
-  // (quadflowPatterns.cpp). Dropped if that leaves no solution.
-  std::map<GEdge *, GEdge *> tie; // a curve -> the curve it follows
-  auto rootOf = [&](GEdge *ge) {
-    for(auto it = tie.find(ge); it != tie.end(); it = tie.find(ge))
-      ge = it->second;
-    return ge;
-  };
-  // Thin bands (a narrow annulus, a short tube) first get as many segments on
-  // both sides, one layer of quads across instead of transitions where a
-  // side's nodes drift from the other's; those sides then flip together (tied)
-  // or not at all (bandFixed)
-  std::set<GEdge *> bandFixed;
-  if(!splitOnly && method == QUADFLOW_PARITY_MIN_COST) {
-    bandFixed = quadflowEqualizeThinBands(faces, report.bands, tie);
+  // the lateral face of a cylinder) with as many segments are tied: they flip
+  // together, so that the tube keeps its structured grid
+  // (quadflowPatterns.cpp)
+  void tieTubeCircles(const std::vector<GFace *> &faces,
+                      std::map<GEdge *, GEdge *> &tie)
+  {
+    auto rootOf = [&](GEdge *ge) {
+      for(auto it = tie.find(ge); it != tie.end(); it = tie.find(ge))
+        ge = it->second;
+      return ge;
+    };
     for(GFace *gf : faces) {
       GEdge *a, *b;
       if(!tubeCircles(gf, a, b)) continue;
@@ -524,153 +673,37 @@ quadflowMakeBoundariesEven(const std::vector<GFace *> &faces, int method,
     }
   }
 
-  // one variable per curve, a periodic master standing for its copies (and a
-  // tube's first circle for its second)
-  std::map<GEdge *, int> column;
-  std::vector<GEdge *> curves;
-  quadflow::ParityProblem problem;
-  // copies of each master in the model (slaves have the master's segment
-  // count), and the curves tied to it
-  std::map<GEdge *, std::vector<GEdge *>> copies, tied;
-  std::vector<int> better;
-  std::vector<double> deviation;
-  auto build = [&]() {
-    column.clear();
-    curves.clear();
-    copies.clear();
-    tied.clear();
-    problem = quadflow::ParityProblem();
-    problem.surface_curves.resize(faces.size());
-    for(std::size_t i = 0; i < faces.size(); i++) {
-      for(GEdge *ge : faces[i]->edges()) {
-        GEdge *master = rootOf(masterOf(ge));
-        auto it = column.find(master);
-        if(it == column.end()) {
-          it = column.insert({master, (int)curves.size()}).first;
-          curves.push_back(master);
-        }
-        problem.surface_curves[i].push_back(it->second);
-      }
-    }
-    for(GFace *gf : faces)
-      for(GEdge *ge : gf->edges()) {
-        if(masterOf(ge) != ge) copies[masterOf(ge)].push_back(ge);
-        if(rootOf(ge) != ge) tied[rootOf(ge)].push_back(ge);
-      }
-    for(auto *m : {&copies, &tied})
-      for(auto &c : *m) {
-        std::set<GEdge *> unique(c.second.begin(), c.second.end());
-        c.second.assign(unique.begin(), unique.end());
-      }
+} // namespace
 
-    // the solver's cost of each curve, and the added relative deviation from
-    // the size field's target that its flip causes (the same measure for every
-    // method, for the report)
-    better.assign(curves.size(), 0);
-    deviation.assign(curves.size(), 0.);
-    for(std::size_t j = 0; j < curves.size(); j++) {
-      GEdge *ge = curves[j];
-      const int n = (int)ge->lines.size();
-      problem.segments.push_back(n);
-      bool locked = isLocked(ge) || bandFixed.count(ge);
-      for(GEdge *s : copies[ge])
-        locked |= (s->meshAttributes.method != MESH_UNSTRUCTURED);
-      for(GEdge *t : tied[ge]) locked |= (bool)bandFixed.count(t);
-      double cost = quadflow::kLocked;
-      better[j] = n;
-      if(splitOnly) {
-        // one more segment, by a split that keeps every node (those of boundary
-        // recovery too); a curve along a surface meshed already costs that
-        // surface's new mesh
-        if(!locked && copies[ge].empty() && tied[ge].empty()) {
-          const double nstar = targetSegments(ge);
-          better[j] = n + 1;
-          cost = std::max(std::abs(n + 1 - nstar) - std::abs(n - nstar), 1e-6) /
-                 nstar;
-          deviation[j] = cost;
-          for(GFace *f : ge->faces())
-            if(f->meshStatistics.status == GFace::DONE) cost += 1.;
-        }
-      }
-      else if(!locked) {
-        const double nstar = targetSegments(ge);
-        cost = flipCost(n, nstar, ge->minimumMeshSegments(), better[j]) *
-               (1 + copies[ge].size() + tied[ge].size());
-        deviation[j] = cost;
-        if(method == QUADFLOW_PARITY_SEED) cost = 1. / n; // the seed's weight
-      }
-      problem.flip_cost.push_back(cost);
-    }
-  };
-  build();
-
+QuadflowParityReport
+quadflowMakeBoundariesEven(const std::vector<GFace *> &faces, int method,
+                           bool splitOnly)
+{
+  QuadflowParityReport report;
+  report.surfaces = (int)faces.size();
+  // Thin bands (a narrow annulus, a short tube) first get as many segments on
+  // both sides, one layer of quads across instead of transitions where a
+  // side's nodes drift from the other's; those sides then flip together (tied)
+  // or not at all (held). Tube circles are tied too. Both are dropped if that
+  // leaves no solution.
+  std::map<GEdge *, GEdge *> tie; // a curve -> the curve it follows
+  std::set<GEdge *> bandFixed;
+  if(!splitOnly && method == QUADFLOW_PARITY_MIN_COST) {
+    bandFixed = quadflowEqualizeThinBands(faces, report.bands, tie);
+    tieTubeCircles(faces, tie);
+  }
+  GroupedParity p;
   std::vector<int> flipped;
   try {
-    if(method == QUADFLOW_PARITY_NONE) {
-      report.oddBefore = (int)quadflow::odd_surfaces(problem, {}).size();
-    }
-    else if(method == QUADFLOW_PARITY_ALL_EVEN) {
-      for(std::size_t j = 0; j < curves.size(); j++)
-        if(problem.segments[j] % 2 && std::isfinite(problem.flip_cost[j]))
-          flipped.push_back((int)j);
-      report.oddBefore = (int)quadflow::odd_surfaces(problem, {}).size();
-    }
-    else {
-      quadflow::ParitySolution s =
-        (method == QUADFLOW_PARITY_SEED && !splitOnly) ?
-          quadflow::solve_parity_by_elimination(problem) :
-          quadflow::solve_parity(problem);
-      if(s.status != quadflow::ParityStatus::Solved &&
-         (!tie.empty() || !bandFixed.empty())) {
-        tie.clear();
-        bandFixed.clear();
-        build();
-        s = quadflow::solve_parity(problem);
-      }
-      flipped = s.flipped;
-      report.oddBefore = s.odd_before;
-      report.optimal = s.optimal;
-      report.lowerBound = s.lower_bound;
-    }
+    p.curves = parityCurves(faces, tie, bandFixed, p);
+    priceGroups(p, true, method, splitOnly);
+    flipped = solveGrouped(p, method, splitOnly,
+                           !tie.empty() || !bandFixed.empty(), report);
   } catch(const std::exception &e) {
     Msg::Error("Quadflow: parity: %s", e.what());
     return report;
   }
-
-  // re-mesh (or split) the flipped curves; the surfaces along them are meshed
-  // again by Mesh2D (deMeshGFace sets them back to PENDING)
-  for(int j : flipped) {
-    GEdge *ge = curves[j];
-    std::vector<GEdge *> all = copies[ge];
-    all.push_back(ge);
-    for(GEdge *c : all)
-      for(GFace *gf : c->faces()) {
-        if(gf->meshStatistics.status == GFace::DONE) report.remeshed++;
-        deMeshGFace dem;
-        dem(gf);
-      }
-    report.cost += deviation[j];
-    if(splitOnly) {
-      splitLongestSegment(ge);
-      continue;
-    }
-    remeshCurve(ge, better[j]);
-    for(GEdge *s : copies[ge]) {
-      meshGEdge mesher;
-      mesher(s);
-    }
-    for(GEdge *t : tied[ge]) {
-      for(GFace *gf : t->faces()) {
-        if(gf->meshStatistics.status == GFace::DONE) report.remeshed++;
-        deMeshGFace dem;
-        dem(gf);
-      }
-      remeshCurve(t, better[j]);
-    }
-    if((int)ge->lines.size() != better[j])
-      Msg::Warning("Quadflow: parity: curve %d has %d segments instead of %d",
-                   ge->tag(), (int)ge->lines.size(), better[j]);
-  }
+  for(int v : flipped) applyFlip(p, v, splitOnly, report);
   report.flipped = (int)flipped.size();
   for(GFace *gf : faces)
     if(quadflowBoundarySegments(gf) % 2) report.oddAfter++;
