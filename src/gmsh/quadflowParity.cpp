@@ -651,7 +651,7 @@ namespace {
   // The two circles of a tube (a face whose loop is A, S, B, S^-1, S a seam:
   // the lateral face of a cylinder) with as many segments are tied: they flip
   // together, so that the tube keeps its structured grid
-  // (quadflowPatterns.cpp)
+  // (quadflowPatternsPeriodic.cpp)
   void tieTubeCircles(const std::vector<GFace *> &faces,
                       std::map<GEdge *, GEdge *> &tie)
   {
