@@ -61,20 +61,6 @@ namespace {
     return faces;
   }
 
-  // Frontal-Delaunay triangles on gf, through Gmsh's own per-surface mesher,
-  // changing only the surface's own attributes for the time being
-  void meshWithFrontalTriangles(GFace *gf, bool print)
-  {
-    const int algorithm = gf->meshAttributes.algorithm;
-    const int recombine = gf->meshAttributes.recombine;
-    gf->meshAttributes.algorithm = ALGO_2D_FRONTAL;
-    gf->meshAttributes.recombine = 0;
-    meshGFace mesher;
-    mesher(gf, print);
-    gf->meshAttributes.algorithm = algorithm;
-    gf->meshAttributes.recombine = recombine;
-  }
-
 } // namespace
 
 bool quadflowIsActive(GModel *m)
@@ -247,7 +233,7 @@ void quadflowMeshGFace(GFace *gf, bool print)
     // background mesh. Only gf's own attributes change here: the model's
     // background field stays (a guiding field may exist already, from a
     // second mesh in one process)
-    meshWithFrontalTriangles(gf, print);
+    quadflowMeshSurfaceWith(gf, ALGO_2D_FRONTAL, false, print);
     return;
   }
   bool guidingField = false;
@@ -258,10 +244,15 @@ void quadflowMeshGFace(GFace *gf, bool print)
     guidingField = backgroundMeshAndGuidingFieldExists(gf->model());
   }
   guidingField = guidingField && !quadflowLeftOutOfGuidingField(gf);
+  if(current) {
+    quadflowMeshSurface(gf, print, *current, guidingField);
+    return;
+  }
   // a surface meshed outside Mesh2D (no run) is meshed the same way, its
-  // statistics dropped
+  // statistics dropped; no parity repair will come
   QuadflowRun alone;
-  quadflowMeshSurface(gf, print, current ? *current : alone, guidingField);
+  alone.parity.method = QUADFLOW_PARITY_NONE;
+  quadflowMeshSurface(gf, print, alone, guidingField);
 }
 
 bool quadflowBetweenMesh2DPasses(GModel *m)
@@ -414,11 +405,13 @@ namespace {
     options.smooth = true;
     options.polish = quadflowSettings().polish;
     QuadflowFinished f = quadflowFinish(gf, m, options, pool);
+    const quadflow::CandidateQuality smoothed =
+      f.report.error.empty() ? quadflowMeasure(f.mesh) : before;
     if(!f.report.error.empty())
       Msg::Warning("Quadflow: surface %d not smoothed (%s)", gf->tag(),
                    f.report.error.c_str());
-    else if(quadflow::keep_smoothing(before, quadflowMeasure(f.mesh))) {
-      after = quadflowMeasure(f.mesh);
+    else if(quadflow::keep_smoothing(before, smoothed)) {
+      after = smoothed;
       m = std::move(f.mesh);
       total.smoothed++;
       total.patches += f.report.smoothing.patches;

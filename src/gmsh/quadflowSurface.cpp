@@ -95,14 +95,7 @@ namespace {
     if(method.algorithm != ALGO_2D_PACK_PRLGRMS &&
        backgroundMeshAndGuidingFieldExists(gf->model()))
       fields->setBackgroundFieldId(0);
-    const int algorithm = gf->meshAttributes.algorithm;
-    const int recombine = gf->meshAttributes.recombine;
-    gf->meshAttributes.algorithm = method.algorithm;
-    gf->meshAttributes.recombine = method.recombine ? 1 : 0;
-    meshGFace mesher;
-    mesher(gf, print);
-    gf->meshAttributes.algorithm = algorithm;
-    gf->meshAttributes.recombine = recombine;
+    quadflowMeshSurfaceWith(gf, method.algorithm, method.recombine, print);
     fields->setBackgroundFieldId(background);
   }
 
@@ -168,7 +161,8 @@ namespace {
   // one kept.
   class SurfaceDispatch {
   public:
-    SurfaceDispatch(GFace *gf, bool print, QuadflowRun &run)
+    // boundary: the surface's boundary segments (quadflowBoundarySegments)
+    SurfaceDispatch(GFace *gf, bool print, QuadflowRun &run, int boundary)
       : _gf(gf), _print(print), _run(run), _start(TimeOfDay())
     {
       const QuadflowSettings &settings = quadflowSettings();
@@ -177,7 +171,7 @@ namespace {
       _rules.pattern_quality = settings.patternQuality;
       _rules.all_quad = settings.allQuad;
       // an odd boundary leaves one triangle at least
-      _rules.triangle_floor = quadflowBoundarySegments(gf) % 2;
+      _rules.triangle_floor = boundary % 2;
       _deadline = settings.timeBudget > 0. ? _start + settings.timeBudget : 0.;
       _report.tag = gf->tag();
       _report.attempts = 0;
@@ -186,7 +180,7 @@ namespace {
     void mesh(std::vector<Method> chain);
 
   private:
-    bool tryPattern();
+    void tryPattern();
     bool tryMethod(const std::vector<Method> &chain, std::size_t k);
     bool refineRequested(bool last, bool &refused);
     std::string failureOf(bool refused, bool reportedError,
@@ -252,7 +246,7 @@ namespace {
     chords = f.report.removal.chords > 0;
   }
 
-  bool SurfaceDispatch::tryPattern()
+  void SurfaceDispatch::tryPattern()
   {
     _pattern = quadflowMeshWithPattern(_gf);
     if(!_pattern.meshed) {
@@ -261,7 +255,7 @@ namespace {
       Msg::Debug("Quadflow: surface %d: no pattern (%s; %d corners, sides%s)",
                  _gf->tag(), _pattern.reason.c_str(), _pattern.corners,
                  sides.c_str());
-      return false;
+      return;
     }
     _report.attempts++;
     _patternName = "pattern " + _pattern.pattern;
@@ -272,7 +266,7 @@ namespace {
     const quadflow::Choice choice = quadflow::choose_pattern(c.quality, _rules);
     if(choice.verdict == Verdict::keep) {
       keep(std::move(c));
-      return true;
+      return;
     }
     if(choice.verdict == Verdict::hold) {
       Msg::Debug("Quadflow: surface %d: %s has min SICN %g, trying the chain "
@@ -283,7 +277,6 @@ namespace {
     else
       Msg::Debug("Quadflow: surface %d: %s %s", _gf->tag(),
                  _patternName.c_str(), choice.reason.c_str());
-    return false;
   }
 
   // Gmsh's periodic mesher asks for every bounding curve to be split and the
@@ -480,22 +473,18 @@ namespace {
 
   void SurfaceDispatch::mesh(std::vector<Method> chain)
   {
-    bool kept = false;
     if(quadflowSettings().patterns && !_rules.triangle_floor) {
       try {
-        kept = tryPattern();
+        tryPattern();
       } catch(const std::exception &e) {
         Msg::Warning("Quadflow: surface %d: pattern failed (%s)", _gf->tag(),
                      e.what());
         _gf->deleteMesh();
       }
     }
-    for(std::size_t k = 0; !kept && k < chain.size(); k++)
-      if(tryMethod(chain, k)) {
-        if(!_kept) return; // left to Mesh2D, to be meshed again
-        kept = true;
-      }
-    if(!_kept) return;
+    for(std::size_t k = 0; !_kept && k < chain.size(); k++)
+      if(tryMethod(chain, k)) break;
+    if(!_kept) return; // left to Mesh2D, to be meshed again
     if(_report.quads + _report.triangles > 0) {
       polishKept();
       // a nearly flat element the boundary explains: the user is told where
@@ -524,9 +513,8 @@ namespace {
   // boundary recovery split one of its curve segments since the global pass
   // (quadflowBetweenMesh2DPasses changes curves other surfaces read; so on any
   // number of threads)
-  bool waitsForParityRepair(GFace *gf, QuadflowRun &run)
+  bool waitsForParityRepair(GFace *gf, QuadflowRun &run, int boundary)
   {
-    const int boundary = quadflowBoundarySegments(gf);
     if(boundary % 2 == 0) return false;
     if(run.parity.method != QUADFLOW_PARITY_NONE &&
        run.repairs < kMaxParityRepairs) {
@@ -549,6 +537,19 @@ namespace {
 
 } // namespace
 
+void quadflowMeshSurfaceWith(GFace *gf, int algorithm, bool recombine,
+                             bool print)
+{
+  const int ownAlgorithm = gf->meshAttributes.algorithm;
+  const int ownRecombine = gf->meshAttributes.recombine;
+  gf->meshAttributes.algorithm = algorithm;
+  gf->meshAttributes.recombine = recombine ? 1 : 0;
+  meshGFace mesher;
+  mesher(gf, print);
+  gf->meshAttributes.algorithm = ownAlgorithm;
+  gf->meshAttributes.recombine = ownRecombine;
+}
+
 QuadflowGmshLock::QuadflowGmshLock() { gmshMeshers().lock(); }
 QuadflowGmshLock::~QuadflowGmshLock() { gmshMeshers().unlock(); }
 
@@ -567,6 +568,7 @@ void quadflowMeshSurface(GFace *gf, bool print, QuadflowRun &run,
                "Parallelograms",
                gf->tag());
   chain.insert(chain.end(), std::begin(chainTail), std::end(chainTail));
-  if(waitsForParityRepair(gf, run)) return;
-  SurfaceDispatch(gf, print, run).mesh(chain);
+  const int boundary = quadflowBoundarySegments(gf);
+  if(waitsForParityRepair(gf, run, boundary)) return;
+  SurfaceDispatch(gf, print, run, boundary).mesh(chain);
 }

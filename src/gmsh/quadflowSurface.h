@@ -16,6 +16,12 @@ struct QuadflowRun;
 void quadflowMeshSurface(GFace *gf, bool print, QuadflowRun &run,
                          bool guidingField);
 
+// Meshes gf with a concrete Gmsh algorithm and recombination flag, through
+// Gmsh's own per-surface mesher, changing only gf's own attributes for the
+// time being (no lock, the model's background field as it is).
+void quadflowMeshSurfaceWith(GFace *gf, int algorithm, bool recombine,
+                             bool print);
+
 // One lock for the Gmsh meshers quadflow calls from Mesh2D's parallel loop.
 // Recursive, should a Gmsh mesher mesh another quadflow surface from inside
 // (its meshGFace would come back here on the same thread).

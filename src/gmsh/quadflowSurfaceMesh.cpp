@@ -243,32 +243,37 @@ namespace {
     return order;
   }
 
-  void dropRemovedNodes(QuadflowSurfaceMesh &m, const std::vector<int> &removed)
+  // The Gmsh nodes of the points a finish removed (the points it made and
+  // removed again have none)
+  std::vector<MVertex *> removedNodes(const QuadflowSurfaceMesh &m,
+                                      const std::vector<int> &removed)
   {
-    std::unordered_set<MVertex *> gone;
+    std::vector<MVertex *> nodes;
     for(int i : removed)
-      if(m.vertices[i]) gone.insert(m.vertices[i]);
+      if(m.vertices[i]) nodes.push_back(m.vertices[i]);
+    return nodes;
+  }
+
+  // The surface's nodes without the given ones, in their order
+  std::vector<MVertex *> withoutNodes(const std::vector<MVertex *> &own,
+                                      const std::vector<MVertex *> &nodes)
+  {
+    const std::unordered_set<MVertex *> gone(nodes.begin(), nodes.end());
     std::vector<MVertex *> kept;
-    for(MVertex *v : m.own)
+    for(MVertex *v : own)
       if(!gone.count(v)) kept.push_back(v);
-    m.own.swap(kept);
+    return kept;
   }
 
 } // namespace
 
 void quadflowListRemovedLast(const QuadflowFinished &f, QuadflowSurfaceMesh &m)
 {
-  std::vector<MVertex *> removed;
-  for(int i : f.report.removal.nodes_removed)
-    if(i < f.report.first_new_node && f.mesh.vertices[i])
-      removed.push_back(f.mesh.vertices[i]);
+  const std::vector<MVertex *> removed =
+    removedNodes(f.mesh, f.report.removal.nodes_removed);
   if(removed.empty()) return;
-  const std::unordered_set<MVertex *> last(removed.begin(), removed.end());
-  std::vector<MVertex *> own;
-  for(MVertex *v : m.own)
-    if(!last.count(v)) own.push_back(v);
-  own.insert(own.end(), removed.begin(), removed.end());
-  m.own.swap(own);
+  m.own = withoutNodes(m.own, removed);
+  m.own.insert(m.own.end(), removed.begin(), removed.end());
 }
 
 QuadflowNodePool::~QuadflowNodePool()
@@ -531,7 +536,8 @@ QuadflowFinished quadflowFinish(GFace *gf, const QuadflowSurfaceMesh &m,
   // values, not only their order (a ring of presse_asm was triangulated
   // otherwise when a finish that was not kept had made no node)
   f.mesh.vertices.resize(f.mesh.mesh.points.size(), nullptr);
-  dropRemovedNodes(f.mesh, f.report.removal.nodes_removed);
+  f.mesh.own = withoutNodes(
+    f.mesh.own, removedNodes(f.mesh, f.report.removal.nodes_removed));
   quadflowAdoptNewNodes(gf, f.mesh, pool);
   quadflowOrientMesh(gf, f.mesh);
   return f;
