@@ -42,6 +42,10 @@ ExternalProject_Add(gmsh
     -DENABLE_TESTS=OFF
     -DENABLE_MED=OFF
     -DENABLE_CGNS=OFF
+    # `gmsh --version` says 4.13.1+quadflow<version> (a release: no Gmsh git hash appended,
+    # which would be quadflow's commit at configure time); `gmsh -info` names the commit
+    -DGMSH_RELEASE=ON
+    -DGMSH_EXTRA_VERSION=+quadflow${PROJECT_VERSION}
   INSTALL_COMMAND ""
   BUILD_ALWAYS ON
   USES_TERMINAL_CONFIGURE ON

@@ -8,7 +8,7 @@ include(${QUADFLOW_ROOT}/cmake/QuadflowSources.cmake)
 
 set(ADAPTER_SRC quadflowGmsh.cpp quadflowSurface.cpp quadflowSurfaceMesh.cpp
   quadflowOptions.cpp quadflowParity.cpp quadflowPatterns.cpp quadflowPatternsPeriodic.cpp
-  quadflowPatternsRound.cpp quadflowPatternPrediction.cpp)
+  quadflowPatternsRound.cpp quadflowPatternPrediction.cpp quadflowVersion.cpp)
 file(GLOB ADAPTER_HDR ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 
 # Gmsh builds as C++14; quadflow is C++17. The flag is set per source file, in the scope of
@@ -33,6 +33,29 @@ foreach(f ${QUADFLOW_ALL_SRC} ${ADAPTER_HDR})
   list(APPEND ROOTED_SRC ${rel})
 endforeach()
 append_gmsh_src("" "${ROOTED_SRC}")
+
+# quadflowVersion.h: the version of quadflow's project() line and the commit, written now so
+# that it exists, and again at every build (the target below runs first: a deferred call, as
+# Gmsh defines its library targets after this file)
+file(STRINGS ${QUADFLOW_ROOT}/CMakeLists.txt project_line REGEX "^project\\(quadflow VERSION")
+string(REGEX REPLACE ".*VERSION ([0-9.]+).*" "\\1" QUADFLOW_VERSION "${project_line}")
+set(version_args -DQUADFLOW_ROOT=${QUADFLOW_ROOT} -DQUADFLOW_VERSION=${QUADFLOW_VERSION}
+  -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/quadflowVersion.h
+  -P ${QUADFLOW_ROOT}/cmake/QuadflowVersion.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${version_args})
+add_custom_target(quadflow_version COMMAND ${CMAKE_COMMAND} ${version_args}
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/quadflowVersion.h
+  COMMENT "Quadflow: version ${QUADFLOW_VERSION}, commit from git describe")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/quadflowVersion.cpp
+  DIRECTORY ${CMAKE_SOURCE_DIR} PROPERTIES INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR})
+function(quadflow_version_first)
+  foreach(t lib shared gmsh)
+    if(TARGET ${t})
+      add_dependencies(${t} quadflow_version)
+    endif()
+  endforeach()
+endfunction()
+cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL quadflow_version_first)
 
 # gmsh.py next to libgmsh.so in the build tree, so that `import gmsh` works from there
 configure_file(${CMAKE_SOURCE_DIR}/api/gmsh.py ${CMAKE_BINARY_DIR}/gmsh.py COPYONLY)

@@ -1,5 +1,6 @@
-// quadflow - the switches the patch adds to Gmsh's own files, declared once
-// for both sides: the patched Gmsh files that define them include this header
+// quadflow - the switches the patch adds to Gmsh's own files (and the one
+// function of quadflow's that Gmsh calls outside meshing), declared once for
+// both sides: the patched Gmsh files that define them include this header
 // too, so that a signature that changes on one side does not compile.
 // SPDX-License-Identifier: GPL-2.0-or-later
 //
@@ -23,6 +24,10 @@ void RecombineChecksSurfaceOnly(bool only);
 // meshGFace.cpp: boundary recovery leaves a surface pending instead of
 // splitting curve segments (which would un-mesh the curves' other surfaces).
 void MeshGFaceKeepCurves(bool keep);
+
+// quadflowVersion.cpp: "<version> (commit <git describe>)" of this build, for
+// CommandLine.cpp's build information (gmsh -info, General.BuildInfo).
+const char *QuadflowBuildVersion();
 
 // Errors demoted to warnings on this thread while the scope lives, when asked.
 class QuadflowDemotedErrors {
