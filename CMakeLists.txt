@@ -44,6 +44,7 @@ endif()
 
 if(QUADFLOW_BUILD_GMSH)
   include(cmake/GmshSuperbuild.cmake)
+  include(cmake/Install.cmake)
 endif()
 
 if(QUADFLOW_BUILD_TESTS)

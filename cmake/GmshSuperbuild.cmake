@@ -46,6 +46,11 @@ ExternalProject_Add(gmsh
     # which would be quadflow's commit at configure time); `gmsh -info` names the commit
     -DGMSH_RELEASE=ON
     -DGMSH_EXTRA_VERSION=+quadflow${PROJECT_VERSION}
+    # installed as <prefix>/lib (not Debian's multiarch folder), where gmsh.py looks for
+    # libgmsh.so first and where the executable's RPATH ($ORIGIN/../lib) points, so that an
+    # install under any prefix finds its own library, never another Gmsh's
+    -DCMAKE_INSTALL_LIBDIR=lib
+    -DCMAKE_INSTALL_DOCDIR=share/doc/quadflow-gmsh
   INSTALL_COMMAND ""
   BUILD_ALWAYS ON
   USES_TERMINAL_CONFIGURE ON

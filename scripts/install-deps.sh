@@ -22,6 +22,8 @@ packages=(
   clang
   # tests: Python API, GUI under a virtual X server, screenshots
   python3 python3-matplotlib time xvfb xauth x11-apps xdotool imagemagick libgl1-mesa-dri
+  # the Debian package: its check
+  lintian
 )
 
 missing=()

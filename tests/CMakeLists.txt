@@ -21,6 +21,20 @@ catch_discover_tests(test_core TEST_PREFIX "core: ")
 
 if(QUADFLOW_BUILD_GMSH)
   add_subdirectory(gmsh)
+
+  # installed as a user would install it, and packaged for Debian (tests/install); both read
+  # this build's install rules and write install manifests in it, so never at the same time
+  set(model ${QUADFLOW_GMSH_SOURCE_DIR}/benchmarks/step/mambo_s34.step)
+  add_test(NAME "install: gmsh on the PATH, import gmsh, the C++ example, from an installed prefix"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${CMAKE_BINARY_DIR}
+            ${CMAKE_SOURCE_DIR} ${model} ${PROJECT_VERSION})
+  add_test(NAME "install: the Debian package's fields and files, extracted and run, lintian"
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_deb.sh ${CMAKE_BINARY_DIR} ${model}
+            ${PROJECT_VERSION})
+  set_tests_properties(
+    "install: gmsh on the PATH, import gmsh, the C++ example, from an installed prefix"
+    "install: the Debian package's fields and files, extracted and run, lintian"
+    PROPERTIES TIMEOUT 900 RESOURCE_LOCK quadflow_install)
 endif()
 
 # the build stops with what to do when it cannot get the Gmsh source
