@@ -1,6 +1,7 @@
 // include/quadflow/mesh_statistics.h: what a run of quadflow produced, surface by surface.
 // SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -42,5 +43,17 @@ MeshSummary summarize_meshes(const std::vector<SurfaceMeshReport> &reports);
 /// The summary's counts as one line of text, e.g.
 /// "3 surfaces (2 PoP + Blossom, 1 Frontal + Blossom), 1200 quads, 0 triangles".
 std::string describe_counts(const MeshSummary &summary);
+
+/// The surfaces that keep triangles for a reason of the user's, grouped by that reason, as one
+/// line of text: "62, 66 (extruded); 1 (discrete, no parametrization)". A surface counts when
+/// it has triangles and reason_of(its report) is not empty (its reason); groups in the order of
+/// their first surface's tag, tags ascending. Empty when no surface counts.
+struct KeptTriangles {
+  int surfaces = 0;  ///< surfaces counted
+  std::string text;  ///< the grouped line
+};
+KeptTriangles describe_kept_triangles(
+    const std::vector<SurfaceMeshReport> &reports,
+    const std::function<std::string(const SurfaceMeshReport &report)> &reason_of);
 
 }  // namespace quadflow

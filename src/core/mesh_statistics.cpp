@@ -46,4 +46,31 @@ std::string describe_counts(const MeshSummary &summary) {
   return out.str();
 }
 
+KeptTriangles describe_kept_triangles(
+    const std::vector<SurfaceMeshReport> &reports,
+    const std::function<std::string(const SurfaceMeshReport &report)> &reason_of) {
+  std::map<int, std::string> reason_by_tag;
+  for (const SurfaceMeshReport &r : reports)
+    if (r.triangles > 0)
+      if (std::string why = reason_of(r); !why.empty()) reason_by_tag[r.tag] = why;
+  std::vector<std::pair<std::string, std::vector<int>>> groups;
+  for (const auto &[tag, why] : reason_by_tag) {
+    auto g = std::find_if(groups.begin(), groups.end(),
+                          [&](const auto &group) { return group.first == why; });
+    if (g == groups.end()) g = groups.insert(groups.end(), {why, {}});
+    g->second.push_back(tag);
+  }
+  KeptTriangles kept;
+  kept.surfaces = (int)reason_by_tag.size();
+  std::ostringstream out;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    out << (i ? "; " : "");
+    for (std::size_t j = 0; j < groups[i].second.size(); ++j)
+      out << (j ? ", " : "") << groups[i].second[j];
+    out << " (" << groups[i].first << ")";
+  }
+  kept.text = out.str();
+  return kept;
+}
+
 }  // namespace quadflow

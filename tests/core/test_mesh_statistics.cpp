@@ -58,3 +58,27 @@ TEST_CASE("summarize_meshes: empty input", "[mesh_statistics]") {
   CHECK(s.quad_fraction() == 0.);
   CHECK(quadflow::describe_counts(s) == "0 surfaces, 0 quads, 0 triangles");
 }
+
+static std::string settings_reason(const SurfaceMeshReport &r) {
+  if (r.method == "extruded") return "extruded";
+  if (r.method == "discrete") return "discrete, no parametrization";
+  return "";
+}
+
+TEST_CASE("describe_kept_triangles: grouped by reason, tags ascending", "[mesh_statistics]") {
+  const std::vector<SurfaceMeshReport> reports = {
+      report(66, "extruded", 10, 4, 0.5, 7.), report(1, "discrete", 0, 648, 0.9, 500.),
+      report(62, "extruded", 10, 2, 0.5, 6.), report(5, "PoP + Blossom", 9, 3, 0.4, 6.)};
+  const quadflow::KeptTriangles kept = quadflow::describe_kept_triangles(reports, settings_reason);
+  CHECK(kept.surfaces == 3);
+  CHECK(kept.text == "1 (discrete, no parametrization); 62, 66 (extruded)");
+}
+
+TEST_CASE("describe_kept_triangles: an all-quad surface of such a method is not named",
+          "[mesh_statistics]") {
+  const std::vector<SurfaceMeshReport> reports = {report(3, "extruded", 12, 0, 0.7, 9.),
+                                                  report(4, "pattern quad4", 12, 0, 0.9, 11.)};
+  const quadflow::KeptTriangles kept = quadflow::describe_kept_triangles(reports, settings_reason);
+  CHECK(kept.surfaces == 0);
+  CHECK(kept.text.empty());
+}
