@@ -8,7 +8,8 @@ include(${QUADFLOW_ROOT}/cmake/QuadflowSources.cmake)
 
 set(ADAPTER_SRC quadflowGmsh.cpp quadflowSurface.cpp quadflowSurfaceMesh.cpp
   quadflowOptions.cpp quadflowParity.cpp quadflowPatterns.cpp quadflowPatternsPeriodic.cpp
-  quadflowPatternsRound.cpp quadflowPatternPrediction.cpp quadflowVersion.cpp)
+  quadflowPatternsRound.cpp quadflowPatternPrediction.cpp quadflowUserSettings.cpp
+  quadflowVersion.cpp)
 file(GLOB ADAPTER_HDR ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 
 # Gmsh builds as C++14; quadflow is C++17. The flag is set per source file, in the scope of

@@ -5,8 +5,11 @@
 #include "quadflowGmsh.h"
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <mutex>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -84,12 +87,20 @@ QuadflowGuidingFieldScope::QuadflowGuidingFieldScope(bool active)
   // once for algorithm 13; a surface whose pattern fails then falls back to
   // Frontal-Delaunay + Blossom, without PoP.
   int surfaces = 0;
+  if(!GModel::current()->getNumFaces()) return; // nothing to guide
   if(_algo2d == ALGO_2D_QUADFLOW && quadflowSettings().patterns &&
      quadflowPatternsForEverySurface(GModel::current(), surfaces)) {
     Msg::Info(
       "Quadflow: all %d surfaces look fit for patterns: no guiding field for "
       "Packing of Parallelograms",
       surfaces);
+    return;
+  }
+  // its background mesh would replace the triangles of a discrete surface,
+  // which has nothing else to mesh on
+  if(!quadflowDiscreteSurfaces(GModel::current(), false).empty()) {
+    Msg::Info("Quadflow: no guiding field for Packing of Parallelograms: the "
+              "model has a discrete surface without a parametrization");
     return;
   }
   // BuildBackgroundMeshAndGuidingField works for PoP and QQS only, and doubles
@@ -108,6 +119,7 @@ QuadflowGuidingFieldScope::QuadflowGuidingFieldScope(bool active)
   while(PView *stale = PView::getViewByName("guiding_field")) delete stale;
 #endif
   guiding.building = true;
+  _demoted = std::make_unique<QuadflowDemotedErrorsOnEveryThread>();
   Msg::Info("Quadflow: building the guiding field (cross field and size map) "
             "for Packing of Parallelograms");
 }
@@ -118,6 +130,12 @@ QuadflowGuidingFieldScope::~QuadflowGuidingFieldScope()
   CTX::instance()->mesh.algo2d = _algo2d;
   CTX::instance()->mesh.recombineAll = _recombineAll;
   guiding.building = false;
+  if(_demoted && _demoted->demoted())
+    Msg::Warning("Quadflow: the guiding field: %d of Gmsh's errors taken as "
+                 "warnings (above); the surfaces without a cross field are "
+                 "meshed without Packing of Parallelograms",
+                 _demoted->demoted());
+  _demoted.reset();
 #if defined(HAVE_POST)
   // Gmsh builds a view's octree on its first lookup, behind an OpenMP barrier
   // (PViewData::searchVector). From Mesh1D's parallel loop that barrier waited
@@ -186,6 +204,53 @@ namespace {
 
 } // namespace
 
+namespace {
+
+  // A model with no surface: nothing for a 2D algorithm to do, as Gmsh's own
+  // do nothing (a warning); an error only when the file gave nothing at all (no
+  // entity, no view: an empty or unreadable file)
+  // The post-processing views the user has (quadflow's guiding field, made
+  // before this, is not one)
+  unsigned long userViews()
+  {
+    unsigned long n = 0;
+#if defined(HAVE_POST)
+    for(PView *v : PView::list) n += v->getData()->getName() != "guiding_field";
+#endif
+    return n;
+  }
+
+  // Whether a file read nothing: a .geo file of comments and blanks only, or
+  // any other file (STEP, BREP, a mesh) that gave no entity
+  bool readNothing(const std::string &file)
+  {
+    if(file.size() < 4 || file.compare(file.size() - 4, 4, ".geo")) return true;
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)),
+                           std::istreambuf_iterator<char>());
+    static const std::regex comments(R"(//[^\n]*|/\*[\s\S]*?\*/|\s+)");
+    return std::regex_replace(text, comments, "").empty();
+  }
+
+  // A model with no surface: nothing for a 2D algorithm to do, as Gmsh's own
+  // do nothing (a warning); an error only when the file gave nothing at all
+  // (no entity, no view, and an empty .geo file or a file of another format:
+  // empty or unreadable)
+  void reportNothingToMesh(GModel *m)
+  {
+    const unsigned long views = userViews();
+    if(!m->getNumVertices() && !m->getNumEdges() && !m->getNumRegions() &&
+       !views && readNothing(m->getFileName()))
+      Msg::Error("Quadflow: the model is empty, no surface to mesh (no point, "
+                 "curve, surface, volume or view)");
+    else
+      Msg::Warning("Quadflow: the model has no surface to mesh in 2D (%lu "
+                   "curves, %lu points, %lu views)",
+                   m->getNumEdges(), m->getNumVertices(), views);
+  }
+
+} // namespace
+
 void quadflowBeforeMesh2D(GModel *m)
 {
   // a run left by an exception ends here (its scopes release what they hold)
@@ -203,9 +268,9 @@ void quadflowBeforeMesh2D(GModel *m)
   const std::vector<GFace *> faces = quadflowSurfaces(m);
   if(faces.empty() && CTX::instance()->mesh.algo2d == ALGO_2D_QUADFLOW &&
      !m->getNumFaces())
-    Msg::Error("Quadflow: the model has no surface to mesh (%lu curves, %lu "
-               "points)",
-               m->getNumEdges(), m->getNumVertices());
+    reportNothingToMesh(m);
+  run.recombined = std::make_unique<QuadflowRecombinedTransfinite>(m);
+  quadflowDiscreteSurfaces(m, true);
 
   const int method = (int)quadflowSettings().parity;
   run.parity = quadflowMakeBoundariesEven(faces, method);
@@ -218,6 +283,12 @@ void quadflowBeforeMesh2D(GModel *m)
 
 void quadflowMeshGFace(GFace *gf, bool print)
 {
+  // nothing to put nodes on: its triangles stay, as with Gmsh's algorithms
+  // (named by quadflowDiscreteSurfaces)
+  if(gf->isFullyDiscrete()) {
+    gf->meshStatistics.status = GFace::DONE;
+    return;
+  }
   if(guiding.building) {
     // inside the background triangulation that the guiding field is computed
     // on. A surface that will most likely take a pattern needs no cross field:
@@ -280,15 +351,6 @@ bool quadflowBetweenMesh2DPasses(GModel *m)
 
 namespace {
 
-  // How a quadflow surface that the dispatcher did not mesh got its mesh
-  std::string methodOutsideDispatcher(GFace *gf)
-  {
-    if(gf->getMeshMaster() != gf) return "copy of its periodic master";
-    if(gf->meshAttributes.method == MESH_TRANSFINITE) return "transfinite";
-    if(gf->meshAttributes.extrude) return "extruded";
-    return "not meshed";
-  }
-
   // Every quadflow surface measured on its final mesh (a surface may have been
   // meshed again since the dispatcher measured it), with the method that made
   // it; surfaces meshed without the dispatcher: transfinite, extruded, periodic
@@ -303,7 +365,7 @@ namespace {
       r.tag = gf->tag();
       auto dispatched = run.reports.find(gf->tag());
       if(dispatched != run.reports.end()) r = dispatched->second;
-      if(r.method.empty()) r.method = methodOutsideDispatcher(gf);
+      if(r.method.empty()) r.method = quadflowMethodOutsideDispatcher(gf);
       // oriented first, as GenerateMesh orients it at the end (which is not
       // always the same: where an element's first three nodes are in a row,
       // each orientation reverses the mesh again)
@@ -366,10 +428,11 @@ void quadflowAfterMesh2D(GModel *m)
   const QuadflowRun &run = *ended;
   const double surfacesSeconds = TimeOfDay() - run.surfacesStart;
   const double postStart = TimeOfDay();
-  const quadflow::MeshSummary s =
-    quadflow::summarize_meshes(finalReports(m, run));
+  const std::vector<quadflow::SurfaceMeshReport> reports = finalReports(m, run);
+  const quadflow::MeshSummary s = quadflow::summarize_meshes(reports);
   const double postSeconds = TimeOfDay() - postStart;
   Msg::Info("Quadflow: %s", quadflow::describe_counts(s).c_str());
+  quadflowPrintKeptTriangles(m, reports);
   Msg::Info("Quadflow: quad fraction %.4g, SICN min %.4g mean %.4g, %d parity "
             "flips, %d surfaces needed a fallback",
             s.quad_fraction(), s.min_sicn, s.mean_sicn, run.parity.flipped,

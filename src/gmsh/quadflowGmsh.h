@@ -1,5 +1,5 @@
 // quadflow - the entry points Gmsh calls (see
-// patches/gmsh-4.13.1-quadflow.patch)
+// patches/0007-*.patch)
 // SPDX-License-Identifier: GPL-2.0-or-later
 //
 // Everything here runs serially except quadflowMeshGFace, which Mesh2D calls
@@ -7,6 +7,10 @@
 
 #ifndef QUADFLOW_GMSH_H
 #define QUADFLOW_GMSH_H
+
+#include <memory>
+
+#include "quadflowHooks.h"
 
 class GModel;
 class GFace;
@@ -39,6 +43,9 @@ private:
   bool _active;
   int _algo2d, _recombineAll;
   double _start;
+  // Gmsh's errors while it is built (a face with no interior edge has no
+  // cross field: PoP is not tried there) are warnings
+  std::unique_ptr<QuadflowDemotedErrorsOnEveryThread> _demoted;
 };
 
 // True for a surface quadflow left out of the background triangulation of the

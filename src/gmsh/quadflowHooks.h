@@ -16,6 +16,10 @@
 // from does not leave an error (and gmsh's exit code 1) behind.
 void MsgDemoteErrors(bool demote);
 int MsgDemotedErrorCount();
+// The same on every thread at once (nested), for a Gmsh stage with OpenMP loops
+// of its own; the count is the process's.
+void MsgDemoteErrorsOnEveryThread(bool demote);
+int MsgDemotedErrorCountOnEveryThread();
 
 // meshGFaceOptimize.cpp: Blossom's topological pass checks the surface it
 // recombines only, not every element of the model (per thread).
@@ -45,6 +49,26 @@ public:
 
 private:
   const bool _demote;
+};
+
+// Errors demoted to warnings on every thread while the scope lives; how many
+// were demoted meanwhile.
+class QuadflowDemotedErrorsOnEveryThread {
+public:
+  QuadflowDemotedErrorsOnEveryThread()
+    : _before(MsgDemotedErrorCountOnEveryThread())
+  {
+    MsgDemoteErrorsOnEveryThread(true);
+  }
+  ~QuadflowDemotedErrorsOnEveryThread() { MsgDemoteErrorsOnEveryThread(false); }
+  int demoted() const { return MsgDemotedErrorCountOnEveryThread() - _before; }
+  QuadflowDemotedErrorsOnEveryThread(
+    const QuadflowDemotedErrorsOnEveryThread &) = delete;
+  QuadflowDemotedErrorsOnEveryThread &
+  operator=(const QuadflowDemotedErrorsOnEveryThread &) = delete;
+
+private:
+  const int _before;
 };
 
 // Blossom's check reads only the surface being recombined while the scope

@@ -12,6 +12,7 @@
 
 #include "BackgroundMeshTools.h"
 #include "ExtrudeParams.h"
+#include "discreteEdge.h"
 #include "GEdge.h"
 #include "GFace.h"
 #include "GVertex.h"
@@ -37,20 +38,38 @@ namespace {
     return master ? master : ge;
   }
 
+  // A surface whose mesh is made from its curves' nodes as they are: an
+  // extrusion finds its nodes by extruding the source curve's (a curve flipped
+  // under it: "Could not find extruded node"), a transfinite grid needs the
+  // counts it was given
+  bool dependsOnItsCurves(GFace *gf)
+  {
+    return gf->meshAttributes.method == MESH_TRANSFINITE ||
+           (gf->meshAttributes.extrude &&
+            gf->meshAttributes.extrude->mesh.ExtrudeMesh);
+  }
+
   // Curves quadflow may not re-mesh: the user fixed them, they come from
-  // another mesher, or they have no parametrization to put new nodes on
+  // another mesher, another surface's mesh depends on them, or they have no
+  // parametrization to put new nodes on
   bool isLocked(GEdge *ge)
   {
     if(ge->lines.empty() || ge->degenerate(0) || ge->isMeshDegenerated())
       return true;
+    for(GFace *gf : ge->faces())
+      if(dependsOnItsCurves(gf)) return true;
     if(ge->meshAttributes.method != MESH_UNSTRUCTURED)
       return true; // transfinite, none
     if(ge->meshAttributes.extrude &&
        ge->meshAttributes.extrude->mesh.ExtrudeMesh)
       return true;
-    if(ge->geomType() == GEntity::BoundaryLayerCurve ||
-       ge->geomType() == GEntity::DiscreteCurve)
-      return true;
+    if(ge->geomType() == GEntity::BoundaryLayerCurve) return true;
+    // a discrete curve can be meshed again once it has a parametrization
+    // (ClassifySurfaces + CreateGeometry, as tutorials/t13.geo does)
+    if(ge->geomType() == GEntity::DiscreteCurve) {
+      auto *de = dynamic_cast<discreteEdge *>(ge);
+      if(!de || !de->haveParametrization()) return true;
+    }
     if(!ge->compound.empty() || ge->compoundCurve) return true;
     return false;
   }

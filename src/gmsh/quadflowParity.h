@@ -65,7 +65,9 @@ int quadflowBoundarySegments(GFace *gf);
 
 // Whether quadflow may not mesh a curve again: the user fixed its mesh
 // (transfinite, extruded, none), another mesher made it (boundary layer,
-// discrete, compound), or it has no mesh or parametrization to put nodes on
+// discrete, compound), a surface next to it is extruded or transfinite (its
+// mesh is made from the curve's nodes), or it has no mesh or parametrization to
+// put nodes on
 bool quadflowCurveLocked(GEdge *ge);
 
 #endif

@@ -6,12 +6,14 @@
 #define QUADFLOW_RUN_H
 
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
 
 #include "quadflowHooks.h"
 #include "quadflowParity.h"
+#include "quadflowUserSettings.h"
 #include "quadflow/mesh_statistics.h"
 #include "quadflow/surface_finish.h"
 
@@ -55,6 +57,8 @@ struct QuadflowRun {
   // the first pass over the surfaces changes no curve (released by
   // quadflowBetweenMesh2DPasses)
   QuadflowKeptCurves keptCurves;
+  // transfinite surfaces recombined for this run (put back when it ends)
+  std::unique_ptr<QuadflowRecombinedTransfinite> recombined;
 };
 
 #endif

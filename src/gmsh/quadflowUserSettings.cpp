@@ -1,0 +1,115 @@
+// quadflow - the surfaces whose mesh the user's settings decide
+// SPDX-License-Identifier: GPL-2.0-or-later
+
+#include "quadflowUserSettings.h"
+
+#include "ExtrudeParams.h"
+#include "GFace.h"
+#include "GModel.h"
+#include "GmshDefines.h"
+#include "GmshMessage.h"
+#include "quadflowOptions.h"
+#include "quadflowParity.h"
+
+#include <set>
+
+namespace {
+
+  const char *const kTransfinite = "transfinite";
+  const char *const kExtruded = "extruded";
+  const char *const kDiscrete = "discrete, no parametrization";
+
+  bool isQuadflowFace(GFace *gf)
+  {
+    return gf->getMeshingAlgo() == ALGO_2D_QUADFLOW &&
+           gf->meshAttributes.method != MESH_NONE;
+  }
+
+  std::string tagList(const std::vector<GFace *> &faces)
+  {
+    std::string list;
+    for(GFace *gf : faces)
+      list += (list.empty() ? "" : ", ") + std::to_string(gf->tag());
+    return list;
+  }
+
+  // why a surface's triangles are the user's choice; "" when they are not.
+  // A boundary that stays odd: the parity pass changes every curve it may, so
+  // the others are fixed by the user's settings (an extrusion's source, a
+  // transfinite or discrete curve, ...)
+  std::string settingsReason(const quadflow::SurfaceMeshReport &r,
+                             const std::set<int> &oddBoundaries)
+  {
+    if(!quadflowSettings().allQuad) return "Mesh.QuadflowAllQuad = 0";
+    if(r.method == kTransfinite || r.method == kExtruded ||
+       r.method == kDiscrete)
+      return r.method;
+    if(oddBoundaries.count(r.tag))
+      return "an odd boundary whose curves the settings fix";
+    return "";
+  }
+
+} // namespace
+
+QuadflowRecombinedTransfinite::QuadflowRecombinedTransfinite(GModel *m)
+{
+  if(!quadflowSettings().allQuad) return;
+  for(GFace *gf : m->getFaces())
+    if(isQuadflowFace(gf) && gf->meshAttributes.method == MESH_TRANSFINITE &&
+       !gf->meshAttributes.recombine) {
+      gf->meshAttributes.recombine = 1;
+      _faces.push_back(gf);
+    }
+  if(!_faces.empty())
+    Msg::Info("Quadflow: %d transfinite surfaces made of quads, as Recombine "
+              "Surface would (Mesh.QuadflowAllQuad = 0 keeps their "
+              "triangles): %s",
+              (int)_faces.size(), tagList(_faces).c_str());
+}
+
+QuadflowRecombinedTransfinite::~QuadflowRecombinedTransfinite()
+{
+  for(GFace *gf : _faces) gf->meshAttributes.recombine = 0;
+}
+
+std::vector<GFace *> quadflowDiscreteSurfaces(GModel *m, bool warn)
+{
+  std::vector<GFace *> faces;
+  for(GFace *gf : m->getFaces())
+    if(isQuadflowFace(gf) && gf->isFullyDiscrete()) faces.push_back(gf);
+  if(warn && !faces.empty())
+    Msg::Warning("Quadflow: surface%s %s %s discrete with no parametrization: "
+                 "kept as read (triangles); to mesh with quads, give them one "
+                 "with ClassifySurfaces and CreateGeometry, as Gmsh's "
+                 "tutorials/t13.geo does",
+                 faces.size() > 1 ? "s" : "", tagList(faces).c_str(),
+                 faces.size() > 1 ? "are" : "is");
+  return faces;
+}
+
+std::string quadflowMethodOutsideDispatcher(GFace *gf)
+{
+  if(gf->getMeshMaster() != gf) return "copy of its periodic master";
+  if(gf->meshAttributes.method == MESH_TRANSFINITE) return kTransfinite;
+  if(gf->meshAttributes.extrude) return kExtruded;
+  if(gf->isFullyDiscrete()) return kDiscrete;
+  return "not meshed";
+}
+
+void quadflowPrintKeptTriangles(
+  GModel *m, const std::vector<quadflow::SurfaceMeshReport> &reports)
+{
+  std::set<int> odd;
+  for(GFace *gf : m->getFaces())
+    if(isQuadflowFace(gf) && quadflowBoundarySegments(gf) % 2)
+      odd.insert(gf->tag());
+  const quadflow::KeptTriangles kept = quadflow::describe_kept_triangles(
+    reports, [&](const quadflow::SurfaceMeshReport &r) {
+      return settingsReason(r, odd);
+    });
+  if(kept.surfaces)
+    Msg::Info("Quadflow: %d surface%s keep%s triangles as the user's settings "
+              "ask: %s",
+              kept.surfaces, kept.surfaces > 1 ? "s" : "",
+              kept.surfaces > 1 ? "" : "s", kept.text.c_str());
+}
