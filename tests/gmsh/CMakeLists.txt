@@ -86,3 +86,16 @@ set_tests_properties("gmsh: gui algorithm list" PROPERTIES TIMEOUT 300
 # quad patterns on plates built with OpenCASCADE (one per kind of pattern), a filleted box
 # and a MAMBO model
 quadflow_gmsh_test("patterns" test_patterns.py step/mambo_s34.step)
+
+# Gmsh's own test suite (what its ENABLE_TESTS runs: 388 .geo files with -3) against this
+# patched build, then quadflow on the 96 .geo files of its tutorials and examples
+# (test_gmsh_suite.py says what each checks); each runs two files at a time
+set(suites
+  "Gmsh's own suite (tutorials, examples, benchmarks .geo files, -3) passes patched=gmsh"
+  "quadflow on Gmsh's tutorials and examples: exit 0, no error, all-quad where the settings allow=quadflow")
+foreach(suite ${suites})
+  string(REGEX MATCH "^(.*)=([a-z]+)$" _ "${suite}")
+  quadflow_gmsh_test("${CMAKE_MATCH_1}" test_gmsh_suite.py ${CMAKE_MATCH_2})
+  set_property(TEST "gmsh: ${CMAKE_MATCH_1}" PROPERTY PROCESSORS 2)
+  set_property(TEST "gmsh: ${CMAKE_MATCH_1}" PROPERTY TIMEOUT 2400)
+endforeach()
