@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -289,6 +290,13 @@ void quadflowMeshGFace(GFace *gf, bool print)
     gf->meshStatistics.status = GFace::DONE;
     return;
   }
+  // a surface of a compound: Gmsh joins the triangles of its surfaces into one
+  // discrete surface, parametrizes it and meshes that with quadflow
+  // (tutorials/t12.geo); here a triangulation is what it needs
+  if(!gf->compound.empty()) {
+    quadflowMeshSurfaceWith(gf, ALGO_2D_FRONTAL, false, print);
+    return;
+  }
   if(guiding.building) {
     // inside the background triangulation that the guiding field is computed
     // on. A surface that will most likely take a pattern needs no cross field:
@@ -355,12 +363,28 @@ namespace {
   // meshed again since the dispatcher measured it), with the method that made
   // it; surfaces meshed without the dispatcher: transfinite, extruded, periodic
   // copies.
+  // Whether gf is a surface of a compound that has elements on one of its
+  // surfaces: the compound is meshed as one, then its elements are given back
+  // by where they lie, and a thin surface may get none (tutorials/t12.geo's
+  // surface 10, with Gmsh's own algorithms too)
+  bool compoundHasElements(GFace *gf)
+  {
+    for(GEntity *e : gf->compound)
+      if(e->getNumMeshElements() > 0) return true;
+    return false;
+  }
+
   std::vector<quadflow::SurfaceMeshReport> finalReports(GModel *m,
                                                         const QuadflowRun &run)
   {
+    // a compound's discrete surface: Gmsh gives its elements back to the
+    // compound's surfaces (Mesh.CompoundClassify), reported there
+    std::set<GFace *> compounds;
+    for(GFace *gf : m->getFaces())
+      if(gf->compoundSurface) compounds.insert(gf->compoundSurface);
     std::vector<quadflow::SurfaceMeshReport> reports;
     for(GFace *gf : m->getFaces()) {
-      if(!isQuadflowFace(gf)) continue;
+      if(!isQuadflowFace(gf) || compounds.count(gf)) continue;
       quadflow::SurfaceMeshReport r;
       r.tag = gf->tag();
       auto dispatched = run.reports.find(gf->tag());
@@ -381,7 +405,7 @@ namespace {
           "Quadflow: surface %d has an invalid element in its final mesh "
           "(min SICN %g, %s)",
           gf->tag(), q.min_sicn, r.method.c_str());
-      if(q.elements() == 0)
+      if(q.elements() == 0 && !compoundHasElements(gf))
         Msg::Warning("Quadflow: surface %d has no element", r.tag);
       reports.push_back(r);
     }

@@ -93,6 +93,7 @@ std::string quadflowMethodOutsideDispatcher(GFace *gf)
   if(gf->meshAttributes.method == MESH_TRANSFINITE) return kTransfinite;
   if(gf->meshAttributes.extrude) return kExtruded;
   if(gf->isFullyDiscrete()) return kDiscrete;
+  if(!gf->compound.empty()) return "part of a compound";
   return "not meshed";
 }
 

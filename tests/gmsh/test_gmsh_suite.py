@@ -125,12 +125,8 @@ def elements_per_surface(mesh):
 
 
 # What quadflow does not do yet on these files, each checked to fail still (a fix shows as a
-# failure here, to be moved out of this list)
-KNOWN_FAILURES = {
-    "tutorials/t12.geo": "compound surfaces (Compound Surface{1, 5, 10}): the compound's "
-                         "discrete surface gets no quad mesh from quadflow, so surfaces 5 "
-                         "and 10 end without elements (a warning names them)",
-}
+# failure here, to be moved out of this list); none today
+KNOWN_FAILURES = {}
 
 
 def quadflow_suite():
