@@ -465,9 +465,9 @@ void quadflowAfterMesh2D(GModel *m)
   printPatterns(run.patterns);
   Msg::Info(
     "Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
-    "post-pass %.3g s; surfaces on %d thread%s",
+    "post-pass %.3g s; surfaces on %d thread%s, at most %d at once",
     guiding.seconds, run.paritySeconds, surfacesSeconds, postSeconds,
-    run.threads, run.threads == 1 ? "" : "s");
+    run.threads, run.threads == 1 ? "" : "s", run.mostAtOnce.load());
   guiding.seconds = 0.;
 }
 

@@ -5,6 +5,7 @@
 #ifndef QUADFLOW_RUN_H
 #define QUADFLOW_RUN_H
 
+#include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -48,7 +49,10 @@ struct QuadflowRun {
   // surfaces found with an odd boundary in this pass, by tag: their boundary
   // segment count
   std::map<int, int> oddBoundaries;
-  int threads = 1; // the most threads that meshed surfaces at once
+  int threads = 1; // the size of the thread team that meshed surfaces
+  // surfaces being meshed right now, and the most at once: evidence that they
+  // ran in parallel, which the team size is not
+  std::atomic<int> meshing{0}, mostAtOnce{0};
   double surfacesStart = 0.;
   std::map<int, quadflow::SurfaceMeshReport> reports; // by tag, the last
   std::map<int, int> refineRequests; // by tag: curve refinements granted

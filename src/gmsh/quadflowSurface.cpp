@@ -553,9 +553,31 @@ void quadflowMeshSurfaceWith(GFace *gf, int algorithm, bool recombine,
 QuadflowGmshLock::QuadflowGmshLock() { gmshMeshers().lock(); }
 QuadflowGmshLock::~QuadflowGmshLock() { gmshMeshers().unlock(); }
 
+namespace {
+
+  // One more surface being meshed while it lives; the run's most at once
+  class MeshingNow {
+  public:
+    explicit MeshingNow(QuadflowRun &run) : _run(run)
+    {
+      const int now = ++_run.meshing;
+      int most = _run.mostAtOnce.load();
+      while(now > most && !_run.mostAtOnce.compare_exchange_weak(most, now)) {}
+    }
+    ~MeshingNow() { --_run.meshing; }
+    MeshingNow(const MeshingNow &) = delete;
+    MeshingNow &operator=(const MeshingNow &) = delete;
+
+  private:
+    QuadflowRun &_run;
+  };
+
+} // namespace
+
 void quadflowMeshSurface(GFace *gf, bool print, QuadflowRun &run,
                          bool guidingField)
 {
+  const MeshingNow counted(run);
   // Packing of Parallelograms looks the guiding field up: from a clean start
   // on each surface, so that its mesh does not depend on what this thread
   // looked up before (the curves and surfaces it happened to mesh)

@@ -1,28 +1,40 @@
-"""The parity repair during 2D: on this 1054-surface cylinder head, boundary recovery in two
-tori splits curve segments after the global pass, leaving two neighbours odd; quadflow solves
-again (adding nodes only) before meshing them. Afterwards every surface has an even boundary
-(an even number of triangles: 4Q + 3T = 2E + B), every element is valid."""
+"""The parity repair during 2D. On this crankshaft (statreport/Kurbelwelle.stp, 58 surfaces,
+half a second), boundary recovery splits a curve segment of surface 23 after the global pass,
+leaving it with an odd boundary (7 segments); the surface waits, quadflow solves the parity
+problem again between Mesh2D's passes (adding nodes only: a curve split) and meshes it again.
+The test asserts that this happened, from the log, and that afterwards every surface has an
+even boundary and is all-quad (an even number of triangles: 4Q + 3T = 2E + B), every element
+valid. With the repair off the surface would keep a triangle."""
 import os
+import re
 
 import qftest
 from qftest import check, gmsh
 
-model = os.path.join(qftest.BENCHMARKS, "statreport", "15_cylinder_head.brep")
-out = os.path.join(qftest.OUT, "cylinder_head.msh")
+model = os.path.join(qftest.BENCHMARKS, "statreport", "Kurbelwelle.stp")
+out = os.path.join(qftest.OUT, "kurbelwelle.msh")
 rc, log = qftest.run_gmsh([model, "-2", "-algo", "quadflow", "-o", out])
-print("\n".join(l for l in log.splitlines() if "Quadflow" in l and "surface 134" not in l))
-check(rc == 0, "cylinder head: gmsh exits with 0 (got %d)" % rc)
-# boundary recovery split segments in every run seen so far; PoP is not deterministic (it
-# orders nodes by address), so a run without a split only checks the rest
-print("parity repair ran: %s" % ("parity repaired" in log))
-check("cannot be meshed with quads only" not in log, "cylinder head: no surface left odd")
+print("\n".join(l for l in log.splitlines() if "Quadflow" in l))
+check(rc == 0, "crankshaft: gmsh exits with 0 (got %d)" % rc)
+odd = re.findall(r"Quadflow: surface (\d+) had an odd boundary \((\d+) segments\) after "
+                 r"boundary recovery", log)
+check(len(odd) > 0, "crankshaft: some surface had an odd boundary after boundary recovery")
+repairs = re.findall(r"Quadflow: parity repaired: (\d+) curves split, (\d+) surfaces meshed "
+                     r"again", log)
+check(any(int(split) > 0 for split, _ in repairs),
+      "crankshaft: the parity repair split a curve (%s)" % repairs)
+check("cannot be meshed with quads only" not in log, "crankshaft: no surface left odd")
 gmsh.initialize(readConfigFiles=False)
 gmsh.option.setNumber("General.Terminal", 0)
 gmsh.open(out)
 stats = qftest.surface_stats()
 gmsh.finalize()
-row = qftest.check_stats(stats, 1054, "cylinder head")
-odd = [s["tag"] for s in stats if s["triangles"] % 2]
-check(not odd, "cylinder head: every surface has an even boundary (odd: %s)" % odd[:10])
-qftest.record("parity repair 15_cylinder_head", row)
+row = qftest.check_stats(stats, 58, "crankshaft")
+check(row["triangles"] == 0, "crankshaft: all-quad (%d triangles)" % row["triangles"])
+odd_tags = {int(tag) for tag, _ in odd}
+repaired = [s for s in stats if s["tag"] in odd_tags]
+check(repaired and all(s["triangles"] == 0 for s in repaired),
+      "crankshaft: the surfaces that were odd are all-quad (%s)"
+      % [(s["tag"], s["triangles"]) for s in repaired])
+qftest.record("parity repair Kurbelwelle", row)
 qftest.finish()

@@ -1,6 +1,7 @@
 """The same mesh with 1 and 2 threads (-nt 1, -nt 2), and from one run to the next with one
 thread: byte for byte, or apart by rounding only (reported; see same()). With -nt 2 the
-surfaces are meshed on 2 threads (the log's time line says so).
+surfaces are meshed two at a time (the log's time line counts how many were being meshed at
+once; the thread count alone is only the team's size).
 
 A model meshed only with patterns, tube grids and sectors has no guiding field. A model with
 Packing of Parallelograms surfaces goes through Gmsh's guiding field (a background
@@ -24,6 +25,7 @@ mends them:
 usage: test_threads.py MODEL... (relative to the Gmsh source's benchmarks/ folder)
 """
 import os
+import re
 import sys
 
 import qftest
@@ -54,17 +56,37 @@ def same(a, b, label):
     return d is not None and d <= qftest.ROUNDING
 
 
+def at_once(log):
+    """The most surfaces the log says were being meshed at the same time."""
+    m = re.findall(r"surfaces on \d+ threads?, at most (\d+) at once", log)
+    return int(m[-1]) if m else 0
+
+
+def pop_surfaces(log):
+    """Surfaces whose kept mesh is Packing of Parallelograms', from the run's summary."""
+    m = re.findall(r"Quadflow: \d+ surfaces? \(([^)]*)\)", log)
+    counts = re.findall(r"(\d+) PoP \+ Blossom", m[-1]) if m else []
+    return int(counts[0]) if counts else 0
+
+
 kinds = set()
+most_at_once = 0
 for model in sys.argv[1:]:
     one, log = mesh(model, 1)
     again, _ = mesh(model, 1, "-again")
     two, log2 = mesh(model, 2)
-    # the surfaces are meshed on both threads (Gmsh's own meshers one at a time)
-    check("surfaces on 1 thread" in log and "surfaces on 2 threads" in log2,
-          "%s: the surfaces are meshed on 1 thread with -nt 1 and on 2 with -nt 2" % model)
+    # surfaces meshed at the same time on two threads (Gmsh's own meshers one at a time): on a
+    # model of 40 surfaces or more, always; on a smaller one only when the threads happen to
+    # overlap (cube_filet, 25 surfaces, mostly quick patterns: 1 of 3 runs did)
+    check(at_once(log) == 1, "%s: one surface at a time with -nt 1" % model)
+    if (qftest.summary_surfaces(log2) or 0) >= 40:
+        check(at_once(log2) == 2, "%s: two surfaces at once with -nt 2 (got %d)"
+              % (model, at_once(log2)))
+    most_at_once = max(most_at_once, at_once(log2))
     kind = "no guiding field" if "no guiding field" in log else "guiding field and PoP"
     if kind != "no guiding field":
-        check("Packing of Parallelograms" in log, "%s: some surface is meshed with PoP" % model)
+        check(pop_surfaces(log) > 0, "%s: some surface keeps Packing of Parallelograms' mesh "
+              "(%d in the summary)" % (model, pop_surfaces(log)))
     kinds.add(kind)
     check(same(one, again, "two -nt 1 runs"), "%s (%s): two runs with -nt 1 write the same "
           "mesh" % (model, kind))
@@ -72,4 +94,5 @@ for model in sys.argv[1:]:
           (model, kind))
 
 check(len(kinds) == 2, "the models include both kinds (with and without a guiding field)")
+check(most_at_once == 2, "some model had two surfaces meshed at once with -nt 2")
 qftest.finish()
