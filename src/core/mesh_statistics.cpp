@@ -54,11 +54,13 @@ KeptTriangles describe_kept_triangles(
     if (r.triangles > 0)
       if (std::string why = reason_of(r); !why.empty()) reason_by_tag[r.tag] = why;
   std::vector<std::pair<std::string, std::vector<int>>> groups;
-  for (const auto &[tag, why] : reason_by_tag) {
+  for (const auto &tag_reason : reason_by_tag) {
+    // (a structured binding cannot be captured by a lambda before C++20)
+    const std::string &why = tag_reason.second;
     auto g = std::find_if(groups.begin(), groups.end(),
                           [&](const auto &group) { return group.first == why; });
     if (g == groups.end()) g = groups.insert(groups.end(), {why, {}});
-    g->second.push_back(tag);
+    g->second.push_back(tag_reason.first);
   }
   KeptTriangles kept;
   kept.surfaces = (int)reason_by_tag.size();
