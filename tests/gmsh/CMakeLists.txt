@@ -68,6 +68,8 @@ quadflow_gmsh_test("registration" test_registration.py)
 quadflow_gmsh_test("bad input" test_bad_input.py)
 quadflow_gmsh_test("parity pass" test_parity.py)
 quadflow_gmsh_test("parity repair" test_parity_repair.py)
+# what each Mesh.Quadflow* option changes, end to end
+quadflow_gmsh_test("options" test_options.py)
 quadflow_gmsh_test("parity periodic" test_parity_periodic.py)
 quadflow_gmsh_test("thin bands" test_thin_bands.py)
 quadflow_gmsh_test("algorithm names" test_algorithm_names.py)
