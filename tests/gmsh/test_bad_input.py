@@ -1,5 +1,6 @@
 """Bad input at the front door, with quadflow selected: a clear error, a non-zero exit, no
-crash (a crash shows as a negative exit code, i.e. a signal). A CAD defect that still meshes
+crash (a crash shows as a negative exit code, i.e. a signal). A file on which OpenCASCADE's
+IGES reader faults: read without its attributes, a warning, exit 0. A CAD defect that still meshes
 (a curve a million times shorter than the mesh size): a valid mesh, and a warning naming the
 surface and the curve."""
 import os
@@ -60,4 +61,19 @@ print("\n".join(warned))
 check(len(warned) == 1, "one warning names surface 1, its curve 4 and the CAD defect")
 totals = qftest.check_mesh_file(tiny_msh, 1, "tiny curve")
 check(totals["triangles"] == 0, "tiny curve: all-quad all the same")
+# an IGES file on which OpenCASCADE 7.6 faults (a segmentation fault) while it transfers the
+# names and colours (tests/data/cad/README.md): read without them, a warning, and meshed
+iges = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "cad",
+                    "bug33327.igs")
+iges_msh = os.path.join(qftest.OUT, "bug33327.msh")
+rc, log = qftest.run_gmsh([iges, "-2", "-algo", "quadflow", "-o", iges_msh], timeout=300)
+check(rc == 0, "an IGES file whose attributes make OpenCASCADE fault: exit 0, no signal "
+      "(got %d)" % rc)
+warned = [l for l in log.splitlines() if l.startswith("Warning") and "bug33327.igs" in l and
+          "read without them" in l]
+print("\n".join(warned))
+check(len(warned) == 1, "one warning names the IGES file read without its attributes")
+check(os.path.exists(iges_msh) and qftest.summary_surfaces(log) is not None and
+      qftest.summary_surfaces(log) > 0, "the IGES file's surfaces are meshed (%s)"
+      % qftest.summary_surfaces(log))
 qftest.finish()
