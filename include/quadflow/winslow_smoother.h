@@ -16,6 +16,9 @@ struct WinslowOptions {
   int max_inner = 200;        ///< LBFGS iterations per epsilon, at most
   double tolerance = 1e-4;    ///< stop once valid and the energy drops by less than this
                               ///< fraction in one outer iteration
+  double time_budget = 0.;    ///< seconds (0: none), checked after each epsilon update: once
+                              ///< spent, the points stop where they are if nothing folds
+                              ///< there that did not fold before, else they go back
 };
 
 /// What winslow_smooth did.
@@ -27,6 +30,7 @@ struct WinslowReport {
   int outer_iterations = 0;
   int lbfgs_iterations = 0;
   bool untangled = false;      ///< every triangle positive at the end
+  bool out_of_time = false;    ///< the time budget ran out before the energy settled
 };
 
 /// Minimizes the regularized Winslow energy of Garanzha et al. 2021 ("Foldover-free maps in

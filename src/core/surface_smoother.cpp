@@ -17,6 +17,8 @@ namespace quadflow {
 namespace {
 
   const double kPi = 3.14159265358979323846;
+  // a patch's share of a budget that is all but spent: positive, since 0 means no budget
+  const double kMinPatchSeconds = 1e-9;
 
   int corners(const std::array<int, 4> &e) { return e[3] < 0 ? 3 : 4; }
 
@@ -186,7 +188,12 @@ namespace {
       }
       double before = 1.;
       for(int el : elements) before = std::min(before, quality(el));
-      winslow_smooth(flat, patch_elements, fixed, options_.winslow);
+      // the patch's smoothing stops with the surface's budget too (one patch of
+      // max_patch_nodes could otherwise run for minutes: Pump_Nut.brep, OCCT's test data)
+      WinslowOptions winslow = options_.winslow;
+      if(options_.time_budget > 0.)
+        winslow.time_budget = std::max(kMinPatchSeconds, options_.time_budget - seconds());
+      winslow_smooth(flat, patch_elements, fixed, winslow);
       report.patches++;
 
       // back onto the surface

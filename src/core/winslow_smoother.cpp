@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "quadflow/winslow_smoother.h"
 
+#include <chrono>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -180,7 +182,17 @@ WinslowReport winslow_smooth(std::vector<Eigen::Vector2d> &points,
   // the worst det J after each outer iteration, to give up an untangling that stalls (a
   // boundary no placement of the free nodes can make valid, a cusp of the CAD say)
   std::vector<double> worst;
+  const auto start = std::chrono::steady_clock::now();
+  auto out_of_time = [&] {
+    return options.time_budget > 0. &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
+             options.time_budget;
+  };
   for(int outer = 0; outer < options.max_outer; outer++) {
+    if(out_of_time()) {
+      report.out_of_time = true;
+      break;
+    }
     report.outer_iterations++;
     Eigen::VectorXd trial = x;
     double fx = previous;

@@ -262,3 +262,49 @@ TEST_CASE("smooth_on_surface and remove_triangles: a spent time budget stops the
   CHECK(rt.triangles_left == triangles);
   CHECK(fixtures::consistently_oriented(t));
 }
+
+TEST_CASE("winslow_smooth: a budget spent mid-way stops it, valid or back where it was",
+          "[winslow]")
+{
+  // a grid large enough that its untangling takes many epsilon updates
+  MixedMesh m = fixtures::quad_grid(40, 40);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> d(-1.2, 1.2);
+  auto tangled = planar(m);
+  for(std::size_t i = 0; i < tangled.size(); i++)
+    if(!m.locked[i]) tangled[i] += Eigen::Vector2d(d(rng), d(rng));
+  REQUIRE(inverted(tangled, m) > 0);
+
+  quadflow::WinslowOptions spent;
+  spent.time_budget = 1e-12;
+  auto p = tangled;
+  const auto r = quadflow::winslow_smooth(p, m.elements, m.locked, spent);
+  CHECK(r.out_of_time);
+  CHECK(r.outer_iterations == 0);
+  CHECK(p == tangled);
+
+  // a valid input, a budget that runs out after an update or two: never folded at the end
+  auto distorted = planar(m);
+  for(std::size_t i = 0; i < distorted.size(); i++)
+    if(!m.locked[i])
+      distorted[i] += Eigen::Vector2d(0.15 * std::sin(3. * i), 0.15 * std::cos(5. * i));
+  REQUIRE(inverted(distorted, m) == 0);
+  quadflow::WinslowOptions short_budget;
+  short_budget.time_budget = 1e-3;
+  short_budget.tolerance = 0.;  // would otherwise stop on its own once settled
+  auto q = distorted;
+  const auto rs = quadflow::winslow_smooth(q, m.elements, m.locked, short_budget);
+  CHECK(rs.out_of_time);
+  CHECK(rs.outer_iterations < short_budget.max_outer);
+  CHECK(inverted(q, m) == 0);
+  CHECK(rs.untangled);
+
+  // an ample budget gives what no budget gives
+  quadflow::WinslowOptions ample;
+  ample.time_budget = 1e6;
+  auto a = distorted, b = distorted;
+  const auto ra = quadflow::winslow_smooth(a, m.elements, m.locked, ample);
+  quadflow::winslow_smooth(b, m.elements, m.locked);
+  CHECK_FALSE(ra.out_of_time);
+  CHECK(a == b);
+}
