@@ -207,9 +207,6 @@ namespace {
 
 namespace {
 
-  // A model with no surface: nothing for a 2D algorithm to do, as Gmsh's own
-  // do nothing (a warning); an error only when the file gave nothing at all (no
-  // entity, no view: an empty or unreadable file)
   // The post-processing views the user has (quadflow's guiding field, made
   // before this, is not one)
   unsigned long userViews()
@@ -359,10 +356,6 @@ bool quadflowBetweenMesh2DPasses(GModel *m)
 
 namespace {
 
-  // Every quadflow surface measured on its final mesh (a surface may have been
-  // meshed again since the dispatcher measured it), with the method that made
-  // it; surfaces meshed without the dispatcher: transfinite, extruded, periodic
-  // copies.
   // Whether gf is a surface of a compound that has elements on one of its
   // surfaces: the compound is meshed as one, then its elements are given back
   // by where they lie, and a thin surface may get none (tutorials/t12.geo's
@@ -374,6 +367,10 @@ namespace {
     return false;
   }
 
+  // Every quadflow surface measured on its final mesh (a surface may have been
+  // meshed again since the dispatcher measured it), with the method that made
+  // it; surfaces meshed without the dispatcher: transfinite, extruded, periodic
+  // copies, discrete, parts of a compound.
   std::vector<quadflow::SurfaceMeshReport> finalReports(GModel *m,
                                                         const QuadflowRun &run)
   {
