@@ -31,7 +31,12 @@ struct ParitySolution {
   double cost = 0.;               ///< sum of flip_cost over flipped
   int odd_before = 0;             ///< surfaces with an odd boundary before the flips
   std::vector<int> odd_surfaces;  ///< surfaces still odd after the flips, ascending
-  bool optimal = false;           ///< true when cost is proven minimal
+  bool optimal = false;           ///< true when cost is proven minimal, given the surfaces
+                                  ///< left odd by rule (left_odd_by_rule)
+  /// Surfaces left odd because locked curves close their component with an odd total: one
+  /// per such component, the one with the fewest free curves (a rule, not a minimum over the
+  /// choices: another choice may cost less)
+  int left_odd_by_rule = 0;
   double lower_bound = 0.;        ///< a proven lower bound of the minimal cost
 };
 

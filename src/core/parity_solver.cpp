@@ -583,6 +583,7 @@ ParitySolution solve_parity(const ParityProblem &problem, const ParityOptions &o
   std::vector<uint8_t> x(r.C, 0);
   bool optimal = true;
   double bound = 0.;
+  int left_odd_by_rule = 0;
   for (const std::vector<int> &comp : components(r)) {
     std::vector<int> odd;
     for (int s : comp)
@@ -610,6 +611,7 @@ ParitySolution solve_parity(const ParityProblem &problem, const ParityOptions &o
           return free_count(a) < free_count(b) || (free_count(a) == free_count(b) && a < b);
         });
         odd.erase(it);
+        ++left_odd_by_rule;
       }
       if (odd.empty()) continue;
       std::vector<uint8_t> before = x;
@@ -641,6 +643,7 @@ ParitySolution solve_parity(const ParityProblem &problem, const ParityOptions &o
   }
   ParitySolution s = finish(problem, r, x, optimal);
   s.lower_bound = optimal ? s.cost : std::min(bound, s.cost);
+  s.left_odd_by_rule = left_odd_by_rule;
   return s;
 }
 

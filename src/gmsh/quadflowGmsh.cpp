@@ -192,6 +192,12 @@ namespace {
     if(method == QUADFLOW_PARITY_MIN_COST)
       proof = p.optimal ? ", optimal" :
                           ", lower bound " + std::to_string(p.lowerBound);
+    // which surface stays odd where locked curves leave no solution is a rule's
+    // choice, not part of the proven minimum
+    if(method == QUADFLOW_PARITY_MIN_COST && p.leftOddByRule)
+      proof += " for the surfaces made even; " +
+               std::to_string(p.leftOddByRule) +
+               " left odd by a rule (the fewest free curves)";
     std::string bands;
     if(p.bands)
       bands = ", " + std::to_string(p.bands) +

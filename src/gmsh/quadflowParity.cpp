@@ -610,6 +610,7 @@ namespace {
     }
     report.oddBefore = s.odd_before;
     report.optimal = s.optimal;
+    report.leftOddByRule = s.left_odd_by_rule;
     report.lowerBound = s.lower_bound;
     return s.flipped;
   }

@@ -19,7 +19,10 @@ struct QuadflowParityReport {
   int oddAfter = 0; // surfaces still odd (locked curves)
   double cost =
     0.; // added relative deviation from the target sizes, summed over flips
-  bool optimal = false; // cost proven minimal
+  bool optimal =
+    false; // cost proven minimal, given the surfaces left odd by rule
+  int leftOddByRule =
+    0; // surfaces left odd by the solver's rule (fewest free curves)
   double lowerBound = 0.;
   int remeshed = 0; // surfaces meshed already that must be meshed again
   int bands = 0; // thin bands whose two sides were given as many segments

@@ -140,6 +140,8 @@ TEST_CASE("solve_parity: locked curves can leave a closed shell infeasible", "[p
   const auto s = solve_parity(p);
   CHECK(s.status == ParityStatus::Infeasible);
   CHECK(s.odd_surfaces.size() == 1);
+  // which surface stays odd is the rule's choice (the fewest free curves), and is said so
+  CHECK(s.left_odd_by_rule == 1);
   const auto e = solve_parity_by_elimination(p);
   CHECK(e.status == ParityStatus::Infeasible);
   CHECK(e.odd_surfaces.size() == 1);
@@ -166,6 +168,7 @@ TEST_CASE("solve_parity: optimal against brute force, manifold instances", "[par
     const ParitySolution s = solve_parity(p);
     check_against_brute_force(p, s);
     if (s.status == ParityStatus::Solved) CHECK(s.optimal);
+    if (s.status == ParityStatus::Solved) CHECK(s.left_odd_by_rule == 0);
   }
 }
 
