@@ -121,6 +121,7 @@ QuadflowGuidingFieldScope::QuadflowGuidingFieldScope(bool active)
 #endif
   guiding.building = true;
   _demoted = std::make_unique<QuadflowDemotedErrorsOnEveryThread>();
+  _capped = std::make_unique<QuadflowCappedCurveSplits>();
   Msg::Info("Quadflow: building the guiding field (cross field and size map) "
             "for Packing of Parallelograms");
 }
@@ -137,6 +138,7 @@ QuadflowGuidingFieldScope::~QuadflowGuidingFieldScope()
                  "meshed without Packing of Parallelograms",
                  _demoted->demoted());
   _demoted.reset();
+  _capped.reset();
 #if defined(HAVE_POST)
   // Gmsh builds a view's octree on its first lookup, behind an OpenMP barrier
   // (PViewData::searchVector). From Mesh1D's parallel loop that barrier waited

@@ -46,6 +46,8 @@ private:
   // Gmsh's errors while it is built (a face with no interior edge has no
   // cross field: PoP is not tried there) are warnings
   std::unique_ptr<QuadflowDemotedErrorsOnEveryThread> _demoted;
+  // and boundary recovery's curve splits capped per surface
+  std::unique_ptr<QuadflowCappedCurveSplits> _capped;
 };
 
 // True for a surface quadflow left out of the background triangulation of the

@@ -29,6 +29,11 @@ void RecombineChecksSurfaceOnly(bool only);
 // splitting curve segments (which would un-mesh the curves' other surfaces).
 void MeshGFaceKeepCurves(bool keep);
 
+// meshGFace.cpp: boundary recovery splits a surface's curves at most cap times
+// over all its attempts and passes (0: no cap, Gmsh's own behaviour); setting
+// it forgets the counts.
+void MeshGFaceCapCurveSplits(int cap);
+
 // quadflowVersion.cpp: "<version> (commit <git describe>)" of this build, for
 // CommandLine.cpp's build information (gmsh -info, General.BuildInfo).
 const char *QuadflowBuildVersion();
@@ -69,6 +74,19 @@ public:
 
 private:
   const int _before;
+};
+
+// Curve splits of boundary recovery capped while the scope lives: Gmsh's own
+// ten per attempt, over all attempts and passes instead of each. Ten splits
+// refine a curve segment 1024 times where it intersects.
+class QuadflowCappedCurveSplits {
+public:
+  static const int kMaxSplits = 10;
+  QuadflowCappedCurveSplits() { MeshGFaceCapCurveSplits(kMaxSplits); }
+  ~QuadflowCappedCurveSplits() { MeshGFaceCapCurveSplits(0); }
+  QuadflowCappedCurveSplits(const QuadflowCappedCurveSplits &) = delete;
+  QuadflowCappedCurveSplits &
+  operator=(const QuadflowCappedCurveSplits &) = delete;
 };
 
 // Blossom's check reads only the surface being recombined while the scope

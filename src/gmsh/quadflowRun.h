@@ -61,6 +61,8 @@ struct QuadflowRun {
   // the first pass over the surfaces changes no curve (released by
   // quadflowBetweenMesh2DPasses)
   QuadflowKeptCurves keptCurves;
+  // boundary recovery's curve splits capped per surface for the run
+  QuadflowCappedCurveSplits cappedSplits;
   // transfinite surfaces recombined for this run (put back when it ends)
   std::unique_ptr<QuadflowRecombinedTransfinite> recombined;
 };

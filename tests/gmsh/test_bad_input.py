@@ -76,4 +76,20 @@ check(len(warned) == 1, "one warning names the IGES file read without its attrib
 check(os.path.exists(iges_msh) and qftest.summary_surfaces(log) is not None and
       qftest.summary_surfaces(log) > 0, "the IGES file's surfaces are meshed (%s)"
       % qftest.summary_surfaces(log))
+# a face whose 1D mesh intersects itself however often boundary recovery splits its curves
+# (tests/data/cad/README.md): before the cap on splits this ran for hours; now an error names
+# the surface, and gmsh exits 1 (nothing usable was made), within seconds
+endless = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "cad",
+                       "bug8363_f45.igs")
+try:
+    rc, log = qftest.run_gmsh([endless, "-2", "-algo", "quadflow", "-o",
+                               os.path.join(qftest.OUT, "bug8363.msh")], timeout=120)
+except Exception as e:  # subprocess.TimeoutExpired
+    rc, log = None, str(e)
+check(rc == 1, "a face boundary recovery cannot mesh: exit 1 within 120 s, no signal (got %s)"
+      % rc)
+given_up = [l for l in log.splitlines() if l.startswith("Error") and "Surface 1" in l and
+            "curve splits" in l and "given up" in l]
+print("\n".join(given_up))
+check(len(given_up) == 1, "one error names the surface and the curve splits given up")
 qftest.finish()
