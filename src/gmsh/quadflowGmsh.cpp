@@ -46,19 +46,14 @@ namespace {
   std::mutex guidingLock; // guards guiding.leftOut
   std::unique_ptr<QuadflowRun> current;
 
-  bool isQuadflowFace(GFace *gf)
-  {
-    return gf->getMeshingAlgo() == ALGO_2D_QUADFLOW &&
-           gf->meshAttributes.method != MESH_NONE;
-  }
-
   // The surfaces of the parity problem: quadflow's, except those meshed by
   // structured methods (transfinite, extruded)
   std::vector<GFace *> quadflowSurfaces(GModel *m)
   {
     std::vector<GFace *> faces;
     for(GFace *gf : m->getFaces())
-      if(isQuadflowFace(gf) && gf->meshAttributes.method != MESH_TRANSFINITE &&
+      if(quadflowMeshesSurface(gf) &&
+         gf->meshAttributes.method != MESH_TRANSFINITE &&
          !(gf->meshAttributes.extrude &&
            gf->meshAttributes.extrude->mesh.ExtrudeMesh))
         faces.push_back(gf);
@@ -389,7 +384,7 @@ namespace {
       if(gf->compoundSurface) compounds.insert(gf->compoundSurface);
     std::vector<quadflow::SurfaceMeshReport> reports;
     for(GFace *gf : m->getFaces()) {
-      if(!isQuadflowFace(gf) || compounds.count(gf)) continue;
+      if(!quadflowMeshesSurface(gf) || compounds.count(gf)) continue;
       quadflow::SurfaceMeshReport r;
       r.tag = gf->tag();
       auto dispatched = run.reports.find(gf->tag());

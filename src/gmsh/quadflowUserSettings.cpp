@@ -11,19 +11,11 @@
 #include "quadflowOptions.h"
 #include "quadflowParity.h"
 
-#include <set>
-
 namespace {
 
   const char *const kTransfinite = "transfinite";
   const char *const kExtruded = "extruded";
   const char *const kDiscrete = "discrete, no parametrization";
-
-  bool isQuadflowFace(GFace *gf)
-  {
-    return gf->getMeshingAlgo() == ALGO_2D_QUADFLOW &&
-           gf->meshAttributes.method != MESH_NONE;
-  }
 
   std::string tagList(const std::vector<GFace *> &faces)
   {
@@ -37,25 +29,32 @@ namespace {
   // A boundary that stays odd: the parity pass changes every curve it may, so
   // the others are fixed by the user's settings (an extrusion's source, a
   // transfinite or discrete curve, ...)
-  std::string settingsReason(const quadflow::SurfaceMeshReport &r,
-                             const std::set<int> &oddBoundaries)
+  std::string settingsReason(const quadflow::SurfaceMeshReport &r, GModel *m)
   {
     if(!quadflowSettings().allQuad) return "Mesh.QuadflowAllQuad = 0";
     if(r.method == kTransfinite || r.method == kExtruded ||
        r.method == kDiscrete)
       return r.method;
-    if(oddBoundaries.count(r.tag))
+    GFace *gf = m->getFaceByTag(r.tag);
+    if(gf && quadflowBoundarySegments(gf) % 2)
       return "an odd boundary whose curves the settings fix";
     return "";
   }
 
 } // namespace
 
+bool quadflowMeshesSurface(GFace *gf)
+{
+  return gf->getMeshingAlgo() == ALGO_2D_QUADFLOW &&
+         gf->meshAttributes.method != MESH_NONE;
+}
+
 QuadflowRecombinedTransfinite::QuadflowRecombinedTransfinite(GModel *m)
 {
   if(!quadflowSettings().allQuad) return;
   for(GFace *gf : m->getFaces())
-    if(isQuadflowFace(gf) && gf->meshAttributes.method == MESH_TRANSFINITE &&
+    if(quadflowMeshesSurface(gf) &&
+       gf->meshAttributes.method == MESH_TRANSFINITE &&
        !gf->meshAttributes.recombine) {
       gf->meshAttributes.recombine = 1;
       _faces.push_back(gf);
@@ -76,7 +75,7 @@ std::vector<GFace *> quadflowDiscreteSurfaces(GModel *m, bool warn)
 {
   std::vector<GFace *> faces;
   for(GFace *gf : m->getFaces())
-    if(isQuadflowFace(gf) && gf->isFullyDiscrete()) faces.push_back(gf);
+    if(quadflowMeshesSurface(gf) && gf->isFullyDiscrete()) faces.push_back(gf);
   if(warn && !faces.empty())
     Msg::Warning("Quadflow: surface%s %s %s discrete with no parametrization: "
                  "kept as read (triangles); to mesh with quads, give them one "
@@ -100,14 +99,10 @@ std::string quadflowMethodOutsideDispatcher(GFace *gf)
 void quadflowPrintKeptTriangles(
   GModel *m, const std::vector<quadflow::SurfaceMeshReport> &reports)
 {
-  std::set<int> odd;
-  for(GFace *gf : m->getFaces())
-    if(isQuadflowFace(gf) && quadflowBoundarySegments(gf) % 2)
-      odd.insert(gf->tag());
+  // asked only of the surfaces that kept triangles
   const quadflow::KeptTriangles kept = quadflow::describe_kept_triangles(
-    reports, [&](const quadflow::SurfaceMeshReport &r) {
-      return settingsReason(r, odd);
-    });
+    reports,
+    [m](const quadflow::SurfaceMeshReport &r) { return settingsReason(r, m); });
   if(kept.surfaces)
     Msg::Info("Quadflow: %d surface%s keep%s triangles as the user's settings "
               "ask: %s",

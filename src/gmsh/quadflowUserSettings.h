@@ -15,6 +15,10 @@
 class GFace;
 class GModel;
 
+// Whether quadflow is gf's algorithm (its own or the model's) and gf is meshed
+// at all (not `Mesh Surface{...} = none`)
+bool quadflowMeshesSurface(GFace *gf);
+
 // While it lives, the transfinite quadflow surfaces without Recombine are
 // recombined (Gmsh's transfinite mesher then makes its grid of quads, as
 // `Recombine Surface` asks), unless the user keeps triangles
