@@ -2,6 +2,8 @@
 # patterns/*.pat, so that quadflow needs no install path for its catalogue
 # (builtin_patterns() in src/core/pattern_catalogue.cpp reads them). The file is rewritten
 # only when a pattern changed, and editing a pattern re-runs CMake.
+include(${CMAKE_CURRENT_LIST_DIR}/WriteIfChanged.cmake)
+
 function(quadflow_embed_patterns out)
   get_filename_component(root ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/.. ABSOLUTE)
   file(GLOB files CONFIGURE_DEPENDS ${root}/patterns/*.pat)
@@ -30,11 +32,5 @@ extern const int embedded_pattern_file_count;\n\
 const EmbeddedPatternFile embedded_pattern_files[] = {\n${body}};\n\
 const int embedded_pattern_file_count = ${count};\n\
 }  // namespace detail\n}  // namespace quadflow\n")
-  set(current "")
-  if(EXISTS ${out})
-    file(READ ${out} current)
-  endif()
-  if(NOT current STREQUAL content)
-    file(WRITE ${out} "${content}")
-  endif()
+  quadflow_write_if_changed(${out} "${content}")
 endfunction()

@@ -21,10 +21,5 @@ set(text "// written by cmake/QuadflowVersion.cmake at build time\n"
          "#define QUADFLOW_VERSION \"${QUADFLOW_VERSION}\"\n"
          "#define QUADFLOW_COMMIT \"${commit}\"\n")
 string(CONCAT text ${text})
-set(old "")
-if(EXISTS ${OUTPUT})
-  file(READ ${OUTPUT} old)
-endif()
-if(NOT old STREQUAL text)
-  file(WRITE ${OUTPUT} "${text}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/WriteIfChanged.cmake)
+quadflow_write_if_changed(${OUTPUT} "${text}")
