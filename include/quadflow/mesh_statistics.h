@@ -18,6 +18,8 @@ struct SurfaceMeshReport {
   double sum_sicn = 0.;    ///< sum of SICN over the elements, for the mean
   int attempts = 1;        ///< methods tried, the kept one included
   double seconds = 0.;     ///< wall time spent on this surface, all attempts included
+  std::string triangles_kept;  ///< why the kept mesh has triangles where quads only were
+                               ///< asked for (empty when it has none or the caller did not say)
 };
 
 /// Totals over the surfaces of one run.

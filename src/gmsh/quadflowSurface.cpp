@@ -150,11 +150,36 @@ namespace {
     return text;
   }
 
+  // Why a candidate keeps its triangles when the mesh of its triangle-free
+  // finish (after) was not kept (quadflow::keep_finish)
+  std::string finishUndone(const CandidateQuality &before,
+                           const CandidateQuality &after, double minQuality)
+  {
+    if(after.triangles >= before.triangles)
+      return "the triangle-free finish paired none of them";
+    char text[200];
+    const std::string left =
+      after.triangles ? std::to_string(after.triangles) + " triangles and " :
+                        std::string();
+    if(after.min_sicn <= 0.)
+      snprintf(text, sizeof(text),
+               "the triangle-free finish left %san inverted element (SICN "
+               "%.3g) the smoother could not untangle",
+               left.c_str(), after.min_sicn);
+    else
+      snprintf(text, sizeof(text),
+               "the triangle-free finish left %san element of SICN %.3g, not "
+               "above Mesh.QuadflowMinQuality (%.3g)",
+               left.c_str(), after.min_sicn, minQuality);
+    return text;
+  }
+
   // A candidate mesh with its quality and the method that made it.
   struct Candidate {
     QuadflowSurfaceMesh mesh;
     CandidateQuality quality;
     std::string method;
+    std::string trianglesKept; // why its finish left triangles, if it did
   };
 
   // The meshing of one surface: candidates made one after the other, the best
@@ -172,6 +197,7 @@ namespace {
       _rules.all_quad = settings.allQuad;
       // an odd boundary leaves one triangle at least
       _rules.triangle_floor = boundary % 2;
+      _boundary = boundary;
       _deadline = settings.timeBudget > 0. ? _start + settings.timeBudget : 0.;
       _report.tag = gf->tag();
       _report.attempts = 0;
@@ -195,6 +221,7 @@ namespace {
     QuadflowRun &_run;
     const double _start;
     double _deadline = 0.;
+    int _boundary = 0;
     quadflow::ChoiceRules _rules;
     QuadflowNodePool _pool;
     std::optional<Candidate> _held; // the best candidate so far, if any
@@ -220,11 +247,13 @@ namespace {
     if(f.report.out_of_time) {
       warnTimeBudget(_gf, "in the triangle-free finish and smoothing");
       _finished.out_of_time++;
+      c.trianglesKept = "the time budget ran out in the triangle-free finish";
     }
     if(!f.report.error.empty()) {
       _finished.count_finish(f.report, false);
       Msg::Warning("Quadflow: surface %d: no triangle-free finish (%s)",
                    _gf->tag(), f.report.error.c_str());
+      c.trianglesKept = "no triangle-free finish (" + f.report.error + ")";
       return;
     }
     const CandidateQuality after = quadflowMeasure(f.mesh);
@@ -239,11 +268,16 @@ namespace {
                f.report.smoothing.patches_rejected);
     if(!kept) {
       quadflowListRemovedLast(f, c.mesh);
+      c.trianglesKept = finishUndone(c.quality, after, _rules.min_quality);
       return;
     }
     c.mesh = std::move(f.mesh);
     c.quality = after;
     chords = f.report.removal.chords > 0;
+    if(after.triangles > 0 && c.trianglesKept.empty())
+      c.trianglesKept = "the triangle-free finish paired all but " +
+                        std::to_string(after.triangles) +
+                        " (no walk or chord reaches another triangle)";
   }
 
   void SurfaceDispatch::tryPattern()
@@ -406,6 +440,19 @@ namespace {
     _report.triangles = _kept->quality.triangles;
     _report.min_sicn = _kept->quality.min_sicn;
     _report.sum_sicn = _kept->quality.sum_sicn;
+    if(_kept->quality.triangles == 0 || !quadflowSettings().allQuad) return;
+    if(_rules.triangle_floor)
+      _report.triangles_kept = "its boundary has an odd number of segments (" +
+                               std::to_string(_boundary) +
+                               "), which no all-quad mesh has";
+    else
+      _report.triangles_kept = _kept->trianglesKept.empty() ?
+                                 "no triangle-free finish ran" :
+                                 _kept->trianglesKept;
+    _report.triangles_kept += "; kept the mesh of " + _kept->method + " (" +
+                              std::to_string(_report.attempts) +
+                              (_report.attempts > 1 ? " methods" : " method") +
+                              " tried)";
   }
 
   // The polish (quadflow::polish_worst_elements) on the mesh a surface keeps,
@@ -528,10 +575,7 @@ namespace {
       gf->meshStatistics.status = GFace::PENDING;
       return true;
     }
-    Msg::Warning(
-      "Quadflow: surface %d has an odd number of boundary segments (%d): it "
-      "cannot be meshed with quads only",
-      gf->tag(), boundary);
+    // the surface keeps a triangle: the post-pass's warning says so, and why
     return false;
   }
 

@@ -37,7 +37,9 @@ namespace {
       return r.method;
     GFace *gf = m->getFaceByTag(r.tag);
     if(gf && quadflowBoundarySegments(gf) % 2)
-      return "an odd boundary whose curves the settings fix";
+      return quadflowSettings().parity == QUADFLOW_PARITY_NONE ?
+               "an odd boundary, Mesh.QuadflowParity = 0" :
+               "an odd boundary whose curves the settings fix";
     return "";
   }
 
@@ -108,4 +110,13 @@ void quadflowPrintKeptTriangles(
               "ask: %s",
               kept.surfaces, kept.surfaces > 1 ? "s" : "",
               kept.surfaces > 1 ? "" : "s", kept.text.c_str());
+  // the others, where quadflow failed to make quads only: one warning each
+  for(const quadflow::SurfaceMeshReport &r : reports) {
+    if(r.triangles == 0 || !settingsReason(r, m).empty()) continue;
+    Msg::Warning("Quadflow: surface %d keeps %d triangle%s: %s", r.tag,
+                 r.triangles, r.triangles > 1 ? "s" : "",
+                 r.triangles_kept.empty() ?
+                   ("its mesh (" + r.method + ")").c_str() :
+                   r.triangles_kept.c_str());
+  }
 }

@@ -44,7 +44,8 @@ std::vector<GFace *> quadflowDiscreteSurfaces(GModel *m, bool warn);
 std::string quadflowMethodOutsideDispatcher(GFace *gf);
 
 // One Info line naming the surfaces that keep triangles because of the
-// user's settings, grouped by the setting
+// user's settings, grouped by the setting; one warning for each other surface
+// that keeps triangles, saying why (SurfaceMeshReport::triangles_kept)
 void quadflowPrintKeptTriangles(
   GModel *m, const std::vector<quadflow::SurfaceMeshReport> &reports);
 
