@@ -26,6 +26,9 @@
 #include "PViewData.h"
 #endif
 #include "ExtrudeParams.h"
+#include "Field.h"
+#include "GEdge.h"
+#include "meshGEdge.h"
 #include "meshGFace.h"
 #include "meshQuadQuasiStructured.h"
 #include "quadflowHooks.h"
@@ -58,6 +61,74 @@ namespace {
            gf->meshAttributes.extrude->mesh.ExtrudeMesh))
         faces.push_back(gf);
     return faces;
+  }
+
+  // A curve meshed with the guiding field as size is this many times finer
+  // than with the model's own sizes before it is meshed again with the latter
+  // (where no surface of the background mesh bounds it, see below). On
+  // Pump_Nut.brep the runaway curves were 25 to 380 times finer, most above 60;
+  // on the 82 models of scripts/same_meshes.py such curves are at most 30
+  // times finer (A319.brep), and meshing those again at 16 lowered A319's min
+  // SICN from 0.0085 to 0.0019: they are left as they are.
+  const double kUnguidedOverRefinement = 32.;
+
+  // True when the 1D mesh of ge may be replaced: a curve of its own (no
+  // periodic copy either way, not transfinite, not degenerate) bounding
+  // quadflow surfaces only, each left out of the guiding field
+  bool unguidedCurve(GEdge *ge, const std::set<GEdge *> &periodic)
+  {
+    if(ge->degenerate(0) || periodic.count(ge) || ge->faces().empty() ||
+       ge->meshAttributes.method == MESH_TRANSFINITE)
+      return false;
+    for(GFace *gf : ge->faces())
+      if(!quadflowMeshesSurface(gf) || !quadflowLeftOutOfGuidingField(gf))
+        return false;
+    return true;
+  }
+
+  // The curves that are, or have, a periodic copy
+  std::set<GEdge *> periodicCurves(GModel *m)
+  {
+    std::set<GEdge *> periodic;
+    for(GEdge *ge : m->getEdges())
+      if(ge->getMeshMaster() != ge) {
+        periodic.insert(ge);
+        periodic.insert(dynamic_cast<GEdge *>(ge->getMeshMaster()));
+      }
+    return periodic;
+  }
+
+  // Gmsh meshes the curves after the guiding field with the field as size: at
+  // a point no background triangle holds (a curve between surfaces left out
+  // of it, quadflowMeshGFace), the size of the nearest one, which may be a
+  // small feature's far away. A plate around a hole (Pump_Nut.brep) so got
+  // 4951 segments on its outer loop and 3017 on its hole (the hole's circle: 12
+  // without the field), and a ring pattern of 1.3 million quads. Such a curve is meshed again with the
+  // model's sizes when the field made it kUnguidedOverRefinement times finer;
+  // returns how many were.
+  int remeshUnguidedCurves(GModel *m)
+  {
+    if(!backgroundMeshAndGuidingFieldExists(m)) return 0;
+    FieldManager *fields = m->getFields();
+    const int background = fields->getBackgroundField();
+    const std::set<GEdge *> periodic = periodicCurves(m);
+    int remeshed = 0;
+    for(GEdge *ge : m->getEdges()) {
+      if(!unguidedCurve(ge, periodic)) continue;
+      const std::size_t guided = ge->lines.size();
+      fields->setBackgroundFieldId(0);
+      meshGEdge()(ge);
+      fields->setBackgroundFieldId(background);
+      if(kUnguidedOverRefinement * ge->lines.size() <= guided) {
+        Msg::Debug("Quadflow: curve %d: %zu segments with the model's sizes, "
+                   "%zu with the guiding field",
+                   ge->tag(), ge->lines.size(), guided);
+        remeshed++;
+        continue;
+      }
+      meshGEdge()(ge); // with the field again: the mesh it had
+    }
+    return remeshed;
   }
 
 } // namespace
@@ -258,6 +329,11 @@ void quadflowBeforeMesh2D(GModel *m)
   current.reset();
   MeshGFaceKeepCurves(false);
   if(!quadflowIsActive(m)) return;
+  if(const int remeshed = remeshUnguidedCurves(m))
+    Msg::Info("Quadflow: %d curve%s between surfaces left out of the guiding "
+              "field meshed with the model's sizes (the field's had made them "
+              "at least %g times finer)",
+              remeshed, remeshed > 1 ? "s" : "", kUnguidedOverRefinement);
   renumberNodesOfPointsAndCurves(m);
   current = std::make_unique<QuadflowRun>();
   QuadflowRun &run = *current;

@@ -69,6 +69,7 @@ quadflow_gmsh_test("bad input" test_bad_input.py)
 quadflow_gmsh_test("parity pass" test_parity.py)
 quadflow_gmsh_test("parity repair" test_parity_repair.py)
 quadflow_gmsh_test("kept triangles named" test_kept_triangles.py)
+quadflow_gmsh_test("unguided curves" test_unguided_curves.py)
 # what each Mesh.Quadflow* option changes, end to end
 quadflow_gmsh_test("options" test_options.py)
 quadflow_gmsh_test("parity periodic" test_parity_periodic.py)
