@@ -481,8 +481,11 @@ namespace {
           "Quadflow: surface %d has an invalid element in its final mesh "
           "(min SICN %g, %s)",
           gf->tag(), q.min_sicn, r.method.c_str());
+      // nothing usable on it: an error, so that gmsh exits non-zero
       if(q.elements() == 0 && !compoundHasElements(gf))
-        Msg::Warning("Quadflow: surface %d has no element", r.tag);
+        Msg::Error("Quadflow: surface %d has no element: every method failed "
+                   "on it (the warnings above say how)",
+                   r.tag);
       reports.push_back(r);
     }
     return reports;

@@ -2,7 +2,8 @@
 crash (a crash shows as a negative exit code, i.e. a signal). A file on which OpenCASCADE's
 IGES reader faults: read without its attributes, a warning, exit 0. A CAD defect that still meshes
 (a curve a million times shorter than the mesh size): a valid mesh, and a warning naming the
-surface and the curve."""
+surface and the curve. A face no method meshes: the chain and the curve splits tried, then one
+error naming the surface, exit 1."""
 import os
 
 import qftest
@@ -92,4 +93,21 @@ given_up = [l for l in log.splitlines() if l.startswith("Error") and "Surface 1"
             "curve splits" in l and "given up" in l]
 print("\n".join(given_up))
 check(len(given_up) == 1, "one error names the surface and the curve splits given up")
+# a face every method fails on (tests/data/cad/README.md): each method of the chain tried, the
+# curves split and tried again, then one error naming the surface and exit 1 (it was a
+# warning and exit 0, an empty surface in a mesh that looked fine)
+unmeshable = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "cad",
+                          "bug25013_25013face.stp")
+rc, log = qftest.run_gmsh([unmeshable, "-2", "-algo", "quadflow", "-o",
+                           os.path.join(qftest.OUT, "bug25013.msh")], timeout=120)
+check(rc == 1, "a face every method fails on: exit 1, no signal (got %s)" % rc)
+tried = [l for l in log.splitlines() if "Quadflow: surface 1: " in l and
+         ("falling back to" in l or "split and it is meshed again" in l)]
+print("\n".join(tried))
+check(any("falling back to Frontal-Delaunay triangles" in l for l in tried) and
+      any("meshed again (2 of 2)" in l for l in tried),
+      "a face every method fails on: the next method, then split curves, were tried")
+named = [l for l in log.splitlines() if l.startswith("Error") and "surface 1 has no element" in l]
+print("\n".join(named))
+check(len(named) == 1, "a face every method fails on: one error names it")
 qftest.finish()
