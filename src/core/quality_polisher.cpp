@@ -3,13 +3,13 @@
 #include "quadflow/quality_polisher.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Geometry>
 
 #include "quadflow/element_quality.h"
+#include "quadflow/time_budget.h"
 
 namespace quadflow {
 
@@ -59,7 +59,7 @@ namespace {
           for(int k = 0; k < corner_count(e); k++) {
             const int v = e[k];
             if(mesh_.locked[v] || settled_[v] || quality_[el] >= options_.target) continue;
-            if(options_.time_budget > 0. && seconds() > options_.time_budget) {
+            if(budget_.spent()) {
               report.out_of_time = true;
               break;
             }
@@ -83,11 +83,6 @@ namespace {
     }
 
   private:
-    double seconds() const
-    {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-
     double measure(int element) const
     {
       const auto &e = mesh_.elements[element];
@@ -191,7 +186,7 @@ namespace {
     std::vector<Eigen::Vector3d> normals_;
     std::vector<double> quality_;
     std::vector<char> settled_;
-    const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+    const TimeBudget budget_{options_.time_budget};
   };
 
 }  // namespace

@@ -3,31 +3,12 @@
 #include "quadflow/surface_finish.h"
 
 #include <algorithm>
-#include <chrono>
+
+#include "quadflow/time_budget.h"
 
 namespace quadflow {
 
 namespace {
-
-  // The budget of the stages, each started with what the ones before it left.
-  class StageClock {
-  public:
-    explicit StageClock(double budget) : budget_(budget) {}
-    double seconds() const
-    {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-    // what is left (0: no limit; a spent budget leaves a tiny one, not none)
-    double left() const
-    {
-      return budget_ > 0. ? std::max(kSpent, budget_ - seconds()) : 0.;
-    }
-
-  private:
-    static constexpr double kSpent = 1e-12;
-    const double budget_;
-    const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  };
 
   // the nodes from first on, placed by the finish at the middle of what they split, onto
   // the surface: from their guess, or from anywhere if that lands closer (the guess may be
@@ -84,7 +65,8 @@ bool SurfaceFinishReport::elements_changed() const
 SurfaceFinishReport finish_surface(MixedMesh &mesh, const SurfaceGeometry &surface,
                                    const SurfaceFinishOptions &options)
 {
-  const StageClock clock(options.time_budget);
+  // each stage started with what the ones before it left
+  const TimeBudget clock(options.time_budget);
   SurfaceFinishReport report;
   report.first_new_node = (int)mesh.points.size();
   if(mesh.elements.empty()) {
@@ -107,7 +89,7 @@ SurfaceFinishReport finish_surface(MixedMesh &mesh, const SurfaceGeometry &surfa
     report.polish = polish_worst_elements(mesh, surface, polishing);
     report.out_of_time = report.out_of_time || report.polish.out_of_time;
   }
-  report.seconds = clock.seconds();
+  report.seconds = clock.elapsed();
   return report;
 }
 

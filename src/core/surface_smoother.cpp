@@ -3,7 +3,6 @@
 #include "quadflow/surface_smoother.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <deque>
 #include <numeric>
@@ -11,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "quadflow/element_quality.h"
+#include "quadflow/time_budget.h"
 
 namespace quadflow {
 
@@ -59,11 +59,6 @@ namespace {
     }
 
   private:
-    double seconds() const
-    {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-
     double quality(int element) const
     {
       const auto &e = mesh_.elements[element];
@@ -96,7 +91,7 @@ namespace {
       double largest = 0.;
       for(int seed : order) {
         if(done[seed] || mesh_.locked[seed] || around_[seed].empty()) continue;
-        if(options_.time_budget > 0. && seconds() > options_.time_budget) {
+        if(budget_.spent()) {
           report.out_of_time = true;
           break;
         }
@@ -192,7 +187,7 @@ namespace {
       // max_patch_nodes could otherwise run for minutes: Pump_Nut.brep, OCCT's test data)
       WinslowOptions winslow = options_.winslow;
       if(options_.time_budget > 0.)
-        winslow.time_budget = std::max(kMinPatchSeconds, options_.time_budget - seconds());
+        winslow.time_budget = std::max(kMinPatchSeconds, budget_.left());
       winslow_smooth(flat, patch_elements, fixed, winslow);
       report.patches++;
 
@@ -249,7 +244,7 @@ namespace {
     double mean_edge_ = 0.;
     std::vector<int> element_stamp_, local_;
     int stamp_ = 0;
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+    TimeBudget budget_{options_.time_budget};
   };
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include "quadflow/triangle_removal.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -14,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "quadflow/element_quality.h"
+#include "quadflow/time_budget.h"
 
 namespace quadflow {
 
@@ -291,12 +291,8 @@ namespace {
 
     TriangleRemovalReport run(double time_budget)
     {
-      const auto start = std::chrono::steady_clock::now();
-      auto out_of_time = [&] {
-        return time_budget > 0. &&
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
-                 time_budget;
-      };
+      const TimeBudget budget(time_budget);
+      auto out_of_time = [&] { return budget.spent(); };
       TriangleRemovalReport report;
       for(const Element &e : elements_) report.triangles_before += corner_count(e) == 3;
       report.corners_repaired = repair_frozen_corners();

@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "quadflow/winslow_smoother.h"
 
-#include <chrono>
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +9,8 @@
 
 #include <Eigen/Dense>
 #include <LBFGS.h>
+
+#include "quadflow/time_budget.h"
 
 namespace quadflow {
 
@@ -182,12 +183,8 @@ WinslowReport winslow_smooth(std::vector<Eigen::Vector2d> &points,
   // the worst det J after each outer iteration, to give up an untangling that stalls (a
   // boundary no placement of the free nodes can make valid, a cusp of the CAD say)
   std::vector<double> worst;
-  const auto start = std::chrono::steady_clock::now();
-  auto out_of_time = [&] {
-    return options.time_budget > 0. &&
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
-             options.time_budget;
-  };
+  const TimeBudget budget(options.time_budget);
+  auto out_of_time = [&] { return budget.spent(); };
   for(int outer = 0; outer < options.max_outer; outer++) {
     if(out_of_time()) {
       report.out_of_time = true;
