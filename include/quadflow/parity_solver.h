@@ -51,6 +51,10 @@ struct ParityOptions {
   /// solved again, until none is left (optimal) or after 12 rounds. A large value uses every
   /// pair (the full metric closure) at once.
   int nearest_terminals = 5;
+  /// Seconds (0: none). Once spent, the matching's pricing rounds, the null space's
+  /// enumeration and the greedy improvement stop where they are: every component still gets
+  /// its flips (each round's matching, each combination, is a solution), optimal is false.
+  double time_budget = 0.;
 };
 
 /// Minimum-cost set of curves whose change makes every surface's boundary segment count even:

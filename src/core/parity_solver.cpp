@@ -17,6 +17,7 @@
 #include <lemon/matching.h>
 
 #include "quadflow/gf2_system.h"
+#include "quadflow/time_budget.h"
 
 namespace quadflow {
 
@@ -217,14 +218,15 @@ private:
 // around each terminal a to radius 2 p_a finds every violated path, and the pairs whose
 // cheapest join is through the outside are checked against the sorted out_c - p_c. The
 // violated pairs join the candidates and the matching is solved again, until none is left
-// (proven optimal) or after kMaxPricingRounds (then optimal = false).
+// (proven optimal) or after kMaxPricingRounds or once the time budget is spent (then
+// optimal = false): every round's matching is a T-join, so the flips are valid either way.
 constexpr int kMaxPricingRounds = 12;
 
 // Toggles x (over global curve ids) by a T-join of the component, minimum when it returns
 // true in exact. Returns false when no matching could be completed.
 bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
                  const std::vector<int> &terminals, int nearest_terminals,
-                 std::vector<uint8_t> &x, bool &exact) {
+                 const TimeBudget &budget, std::vector<uint8_t> &x, bool &exact) {
   DualGraph g;
   g.n = int(surfaces.size());
   std::vector<int> local(r.S, -1);
@@ -389,7 +391,7 @@ bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
         }
       }
     }
-    if (added == 0 || round + 1 >= kMaxPricingRounds) {
+    if (added == 0 || round + 1 >= kMaxPricingRounds || budget.spent()) {
       exact = added == 0;
       std::vector<int> index(mg.maxNodeId() + 1, -1);
       for (int a = 0; a < k; ++a) index[mg.id(node[a])] = a;
@@ -428,11 +430,16 @@ struct Subsystem {
   std::vector<int> col_curves;    // local column -> curve
 };
 
+// Combinations of the null space enumerated between two looks at the clock
+constexpr unsigned long long kEnumerationStride = 1ull << 12;
+
 // Solves the rows (surfaces) and columns (free curves) of sub over GF(2); surfaces whose
 // equation had to be dropped to make the system consistent are appended to dropped. Returns
-// whether the result is proven optimal.
+// whether the result is proven optimal: not when the budget ran out in the enumeration or
+// the greedy improvement, which then keep the best solution so far.
 bool solve_by_elimination(const Reduced &r, const Subsystem &sub, int max_dim,
-                          std::vector<uint8_t> &x, std::vector<int> &dropped) {
+                          const TimeBudget &budget, std::vector<uint8_t> &x,
+                          std::vector<int> &dropped) {
   std::vector<int> col_of(r.C, -1);
   for (size_t c = 0; c < sub.col_curves.size(); ++c) col_of[sub.col_curves[c]] = int(c);
   std::vector<char> active(sub.row_surfaces.size(), 1);
@@ -488,7 +495,12 @@ bool solve_by_elimination(const Reduced &r, const Subsystem &sub, int max_dim,
     double best = cost;
     std::vector<uint8_t> best_x = cur;
     const unsigned long long steps = 1ull << d;
+    bool complete = true;
     for (unsigned long long s = 1; s < steps; ++s) {
+      if (s % kEnumerationStride == 0 && budget.spent()) {
+        complete = false;
+        break;
+      }
       const int bit = __builtin_ctzll(s);
       cost += delta(basis[bit]);
       apply(basis[bit]);
@@ -498,9 +510,9 @@ bool solve_by_elimination(const Reduced &r, const Subsystem &sub, int max_dim,
       }
     }
     cur = best_x;
-    optimal = true;
+    optimal = complete;
   } else {
-    for (bool improved = true; improved;) {
+    for (bool improved = true; improved && !budget.spent();) {
       improved = false;
       for (const auto &v : basis)
         if (delta(v) < -1e-12) {
@@ -579,6 +591,7 @@ std::vector<int> odd_surfaces(const ParityProblem &problem, const std::vector<in
 }
 
 ParitySolution solve_parity(const ParityProblem &problem, const ParityOptions &options) {
+  const TimeBudget budget(options.time_budget);
   const Reduced r = reduce(problem);
   std::vector<uint8_t> x(r.C, 0);
   bool optimal = true;
@@ -616,7 +629,7 @@ ParitySolution solve_parity(const ParityProblem &problem, const ParityOptions &o
       if (odd.empty()) continue;
       std::vector<uint8_t> before = x;
       bool exact = false;
-      if (solve_tjoin(r, comp, odd, options.nearest_terminals, x, exact)) {
+      if (solve_tjoin(r, comp, odd, options.nearest_terminals, budget, x, exact)) {
         if (exact) {
           bound += changed_cost(r, before, x);
         } else {
@@ -630,7 +643,8 @@ ParitySolution solve_parity(const ParityProblem &problem, const ParityOptions &o
     Subsystem sub{comp, curves};
     std::vector<int> dropped;
     std::vector<uint8_t> before = x;
-    const bool opt = solve_by_elimination(r, sub, options.max_enumeration_dimension, x, dropped);
+    const bool opt =
+        solve_by_elimination(r, sub, options.max_enumeration_dimension, budget, x, dropped);
     optimal &= opt;
     std::vector<int> still_odd;
     for (int s : odd)
@@ -656,7 +670,8 @@ ParitySolution solve_parity_by_elimination(const ParityProblem &problem,
     if (r.free[j]) sub.col_curves.push_back(j);
   std::vector<uint8_t> x(r.C, 0);
   std::vector<int> dropped;
-  const bool optimal = solve_by_elimination(r, sub, max_enumeration_dimension, x, dropped);
+  const bool optimal =
+      solve_by_elimination(r, sub, max_enumeration_dimension, TimeBudget(), x, dropped);
   ParitySolution s = finish(problem, r, x, optimal);
   std::vector<int> odd;
   for (int i = 0; i < r.S; ++i)

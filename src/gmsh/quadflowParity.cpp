@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 
 #include "quadflowParity.h"
+#include "quadflowOptions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -599,14 +600,18 @@ namespace {
       report.oddBefore = (int)quadflow::odd_surfaces(p.problem, {}).size();
       return flipped;
     }
+    // the whole pass gets one surface's budget (Mesh.QuadflowTimeBudget):
+    // past it, the flips found so far, not proven optimal
+    quadflow::ParityOptions options;
+    options.time_budget = quadflowSettings().timeBudget;
     quadflow::ParitySolution s =
       (method == QUADFLOW_PARITY_SEED && !splitOnly) ?
         quadflow::solve_parity_by_elimination(p.problem) :
-        quadflow::solve_parity(p.problem);
+        quadflow::solve_parity(p.problem, options);
     // the ties and the bands' equal sides dropped when they leave no solution
     if(s.status != quadflow::ParityStatus::Solved && softConstraints) {
       priceGroups(p, false, method, splitOnly);
-      s = quadflow::solve_parity(p.problem);
+      s = quadflow::solve_parity(p.problem, options);
     }
     report.oddBefore = s.odd_before;
     report.optimal = s.optimal;

@@ -293,3 +293,45 @@ TEST_CASE("solve_parity: a hub every nearest candidate points to still gets its 
   CHECK(s.optimal);
   CHECK(s.odd_surfaces.empty());
 }
+
+TEST_CASE("solve_parity: a spent time budget still gives valid flips, not proven optimal",
+          "[parity_solver]") {
+  std::mt19937 rng(211);
+  const ParityProblem p = torus_grid(60, rng);
+  const ParitySolution best = solve_parity(p);
+  REQUIRE(best.optimal);
+
+  // the T-join: the first round's matching, on one nearest candidate each, unpriced
+  ParityOptions spent;
+  spent.nearest_terminals = 1;
+  spent.time_budget = 1e-12;
+  const ParitySolution first = solve_parity(p, spent);
+  CHECK_FALSE(first.optimal);
+  CHECK(first.status == best.status);
+  CHECK(first.odd_surfaces == best.odd_surfaces);
+  CHECK(first.odd_surfaces == odd_surfaces(p, first.flipped));
+  CHECK(first.cost >= best.cost - 1e-9);
+  CHECK(first.lower_bound <= best.cost + 1e-9);
+
+  // the same options with an ample budget: what no budget gives
+  ParityOptions ample = spent;
+  ample.time_budget = 1e6;
+  ParityOptions unbounded = spent;
+  unbounded.time_budget = 0.;
+  CHECK(solve_parity(p, ample).flipped == solve_parity(p, unbounded).flipped);
+  CHECK(solve_parity(p, ample).optimal);
+
+  // the elimination: a 4 x 4 torus has a null space of 2^17 combinations, enumerated
+  // 4096 at a time between looks at the clock
+  const ParityProblem small = torus_grid(4, rng);
+  ParityOptions elimination;
+  elimination.use_tjoin = false;
+  const ParitySolution exact = solve_parity(small, elimination);
+  REQUIRE(exact.optimal);
+  elimination.time_budget = 1e-12;
+  const ParitySolution cut = solve_parity(small, elimination);
+  CHECK_FALSE(cut.optimal);
+  CHECK(cut.odd_surfaces == exact.odd_surfaces);
+  CHECK(cut.odd_surfaces == odd_surfaces(small, cut.flipped));
+  CHECK(cut.cost >= exact.cost - 1e-9);
+}
