@@ -47,6 +47,345 @@ namespace qfp {
     return true;
   }
 
+  namespace {
+
+    // The lateral face of a cone as meshCone reads it: the seam from the rim to
+    // the apex, the rim from the seam's rim end around and back to it, both
+    // with their parameters, and the developed plane (distance to the apex,
+    // angle about it along the rim).
+    struct ConeFace {
+      GFace *gf = nullptr;
+      // the loop from just after the apex: the seam to the rim, the rim, the
+      // seam back
+      std::vector<std::pair<GEdge *, int>> loop;
+      GEdge *seam = nullptr;
+      MVertex *apex = nullptr;
+      SVector3 A; // the apex's position
+      std::vector<std::pair<MVertex *, double>> seamNodes; // rim to apex
+      int R = 0; // the seam's segments
+      // the periodic parameter (P) and the other one (Q), and the period
+      int P = 0, Q = 1;
+      double period = 0.;
+      std::vector<MVertex *> rim; // rim[n] = rim[0]
+      std::vector<Eigen::Vector2d> rimUV; // its periodic parameter unwrapped
+      int n = 0; // the rim's segments
+      std::vector<Eigen::Vector2d> seamUV;
+      double qApex = 0.; // the apex's parameter Q
+      std::vector<double> psi, rho; // each rim node's angle and distance
+      double theta = 0.; // the angle at the apex along the rim
+      double apexAngle = 0.; // the same on a curve close to the apex
+
+      SVector3 fromApex(MVertex *v) const
+      {
+        return SVector3(v->x(), v->y(), v->z()) - A;
+      }
+      double distance(MVertex *v) const { return fromApex(v).norm(); }
+    };
+
+    const char *const kNotACone = "not a rim, a seam and an apex";
+
+    double angleBetween(const SVector3 &d0, const SVector3 &d1)
+    {
+      return std::atan2(norm(crossprod(d0, d1)), dot(d0, d1));
+    }
+
+    // The loop from just after the apex (the degenerate curve), its seam and
+    // the apex node; why not, or "".
+    std::string readConeLoop(ConeFace &c)
+    {
+      std::map<GEdge *, int> count;
+      int apexAt = -1;
+      for(const GEdgeSigned &es : c.gf->edgeLoops[0]) {
+        if(es.getEdge()->degenerate(0)) {
+          if(apexAt >= 0) return "two degenerate curves";
+          apexAt = (int)c.loop.size();
+        }
+        c.loop.emplace_back(es.getEdge(), es.getSign());
+        count[es.getEdge()]++;
+      }
+      std::rotate(c.loop.begin(), c.loop.begin() + apexAt + 1, c.loop.end());
+      c.loop.pop_back();
+      if(c.loop.size() < 3 || c.loop.front().first != c.loop.back().first ||
+         count[c.loop.front().first] != 2)
+        return kNotACone;
+      c.seam = c.loop.front().first;
+      for(std::size_t k = 1; k + 1 < c.loop.size(); k++)
+        if(count[c.loop[k].first] != 1) return "a curve twice in the rim";
+      GVertex *apexVertex = c.loop.front().second > 0 ?
+                              c.seam->getBeginVertex() :
+                              c.seam->getEndVertex();
+      if(!apexVertex || apexVertex->mesh_vertices.empty())
+        return "an apex without a node";
+      c.apex = apexVertex->mesh_vertices[0];
+      c.A = SVector3(c.apex->x(), c.apex->y(), c.apex->z());
+      return "";
+    }
+
+    // The seam's nodes from the rim to the apex, and which parameter is
+    // periodic: the one in which the seam's two parametric curves differ
+    std::string readConeSeam(ConeFace &c)
+    {
+      if(!orientedCurveNodes(c.seam, -c.loop.front().second, c.seamNodes))
+        return "a seam without a 1D mesh";
+      if(c.seamNodes.back().first != c.apex) return "a seam not to the apex";
+      c.R = (int)c.seamNodes.size() - 1;
+      const Range<double> ts = c.seam->parBounds(0);
+      const double tmid = 0.5 * (ts.low() + ts.high());
+      const SPoint2 s1 = c.seam->reparamOnFace(c.gf, tmid, 1),
+                    s2 = c.seam->reparamOnFace(c.gf, tmid, -1);
+      c.P = std::abs(s1.x() - s2.x()) >= std::abs(s1.y() - s2.y()) ? 0 : 1;
+      c.Q = 1 - c.P;
+      c.period = std::abs(c.P == 0 ? s1.x() - s2.x() : s1.y() - s2.y());
+      if(!(c.period > 0.)) return "a seam with one parametric curve";
+      return "";
+    }
+
+    // The rim, its periodic parameter unwrapped, and the seam's parameters on
+    // either side: its periodic parameter as the rim's at its start (radial
+    // line 0) or end (radial line k)
+    std::string readConeRim(ConeFace &c)
+    {
+      for(std::size_t k = 1; k + 1 < c.loop.size(); k++) {
+        std::vector<std::pair<MVertex *, double>> nodes;
+        if(!orientedCurveNodes(c.loop[k].first, c.loop[k].second, nodes))
+          return "a rim curve without a 1D mesh";
+        if(!c.rim.empty()) {
+          if(c.rim.back() != nodes.front().first)
+            return "a rim that does not join";
+          c.rim.pop_back();
+          c.rimUV.pop_back();
+        }
+        for(const auto &[v, t] : nodes) {
+          const SPoint2 p = c.loop[k].first->reparamOnFace(c.gf, t, 1);
+          c.rim.push_back(v);
+          c.rimUV.emplace_back(p.x(), p.y());
+        }
+      }
+      c.n = (int)c.rim.size() - 1;
+      if(c.rim.front() != c.seamNodes.front().first ||
+         c.rim.back() != c.rim.front())
+        return "a rim that does not close at the seam";
+      if(c.n < 4 || c.n % 2) return "an odd or too short rim";
+      for(int j = 1; j <= c.n; j++) {
+        double &p = c.rimUV[j][c.P];
+        p += c.period * std::round((c.rimUV[j - 1][c.P] - p) / c.period);
+      }
+      if(std::abs(std::abs(c.rimUV[c.n][c.P] - c.rimUV[0][c.P]) - c.period) >
+         1e-6 * c.period)
+        return "a rim that does not go once around";
+      for(const auto &[v, t] : c.seamNodes) {
+        const SPoint2 p = c.seam->reparamOnFace(c.gf, t, 1);
+        c.seamUV.emplace_back(p.x(), p.y());
+      }
+      c.qApex = c.seamUV.back()[c.Q];
+      return "";
+    }
+
+    // The angle at the apex itself: the rim seen from the apex, but on a curve
+    // close to it (a dome's smooth pole gives 360 degrees there, its rim less)
+    double angleNearApex(const ConeFace &c)
+    {
+      double angle = 0.;
+      SVector3 previous;
+      for(int j = 0; j <= c.n; j++) {
+        Eigen::Vector2d uv = c.rimUV[j];
+        uv[c.Q] = c.qApex + 0.02 * (uv[c.Q] - c.qApex);
+        const GPoint g = c.gf->point(uv.x(), uv.y());
+        const SVector3 d = SVector3(g.x(), g.y(), g.z()) - c.A;
+        if(!g.succeeded() || !(d.norm() > 0.)) return c.theta;
+        if(j) angle += angleBetween(previous, d);
+        previous = d;
+      }
+      return angle;
+    }
+
+    // The developed plane: each rim node's distance to the apex and angle about
+    // it, the whole angle along the rim and near the apex
+    std::string developCone(ConeFace &c)
+    {
+      c.psi.assign(c.n + 1, 0.);
+      c.rho.resize(c.n + 1);
+      for(int j = 0; j <= c.n; j++) {
+        c.rho[j] = c.distance(c.rim[j]);
+        if(!(c.rho[j] > 0.)) return "a rim node at the apex";
+        if(j)
+          c.psi[j] = c.psi[j - 1] + angleBetween(c.fromApex(c.rim[j - 1]),
+                                                 c.fromApex(c.rim[j]));
+      }
+      c.theta = c.psi[c.n];
+      if(!(c.theta > 0.)) return "a flat apex";
+      c.apexAngle = angleNearApex(c);
+      return "";
+    }
+
+    // k sectors, the rim split at even positions nearest equal angles; each
+    // sector's tri3 needs its rim half shorter than the seam. Empty when none
+    // fits.
+    std::vector<int> coneCuts(const ConeFace &c)
+    {
+      const int k0 =
+        std::max(2, (int)std::lround(c.apexAngle / (85. * M_PI / 180.)));
+      for(int k = std::min(k0, 6); k <= c.n / 2; k++) {
+        std::vector<int> cut = {0};
+        for(int i = 1; i < k; i++) {
+          int best = cut.back() + 2;
+          for(int j = best; j <= c.n - 2 * (k - i); j += 2)
+            if(std::abs(c.psi[j] - c.theta * i / k) <
+               std::abs(c.psi[best] - c.theta * i / k))
+              best = j;
+          cut.push_back(best);
+        }
+        cut.push_back(c.n);
+        // a sector around more than half the axis folds its apex quad (two of
+        // 160 and 200 degrees on a rim of 18 segments): more sectors then
+        bool fits = true;
+        for(int i = 0; i < k; i++)
+          fits &= cut[i + 1] - cut[i] >= 2 &&
+                  (cut[i + 1] - cut[i]) / 2 <= c.R - 1 &&
+                  c.psi[cut[i + 1]] - c.psi[cut[i]] <= 0.53 * c.theta;
+        if(fits) return cut;
+      }
+      return {};
+    }
+
+    // A point of the developed plane back on the surface: its angle gives the
+    // generatrix (between two rim nodes), its distance the place along it
+    GPoint coneSurfacePoint(const ConeFace &c, double r, double angle)
+    {
+      int j = (int)(std::upper_bound(c.psi.begin(), c.psi.end(), angle) -
+                    c.psi.begin());
+      j = std::max(1, std::min(c.n, j));
+      const double w = c.psi[j] > c.psi[j - 1] ?
+                         (angle - c.psi[j - 1]) / (c.psi[j] - c.psi[j - 1]) :
+                         0.;
+      const Eigen::Vector2d uvRim =
+        c.rimUV[j - 1] + (c.rimUV[j] - c.rimUV[j - 1]) * w;
+      const double rr = c.rho[j - 1] + (c.rho[j] - c.rho[j - 1]) * w;
+      Eigen::Vector2d uv = uvRim;
+      uv[c.Q] =
+        c.qApex + (uvRim[c.Q] - c.qApex) * std::max(0., std::min(1., r / rr));
+      return c.gf->point(uv.x(), uv.y());
+    }
+
+    // The radial lines from the rim (m = 0) to the apex (m = R) at the cuts,
+    // their developed coordinates (distance, angle); the seam is the first and
+    // the last. False when a node falls off the parametrization.
+    bool coneRadialLines(const ConeFace &c, const std::vector<int> &cut,
+                         std::vector<std::vector<MVertex *>> &line,
+                         std::vector<std::vector<Eigen::Vector2d>> &developed)
+    {
+      const int k = (int)cut.size() - 1;
+      line.assign(k + 1, {});
+      developed.assign(k + 1, {});
+      for(int i = 0; i <= k; i++) {
+        const double along = c.psi[cut[i]];
+        for(int m = 0; m <= c.R; m++) {
+          MVertex *v = nullptr;
+          if(m == c.R)
+            v = c.apex;
+          else if(m == 0)
+            v = c.rim[cut[i]];
+          else if(i == 0 || i == k)
+            v = c.seamNodes[m].first;
+          else {
+            // as far down the generatrix as the seam's node m
+            const double f = c.distance(c.seamNodes[m].first) / c.rho[0];
+            v =
+              addFaceNode(c.gf, coneSurfacePoint(c, f * c.rho[cut[i]], along));
+            if(!v) return false;
+          }
+          line[i].push_back(v);
+          developed[i].emplace_back(m == c.R ? 0. : c.distance(v), along);
+        }
+      }
+      return true;
+    }
+
+    // In the sectors' order, the face cut open along the seam runs clockwise
+    // in (u, v) or counter-clockwise: the quads must turn as Su x Sv does
+    bool coneSectorsReversed(const ConeFace &c)
+    {
+      std::vector<SPoint2> open;
+      Eigen::Vector2d uv;
+      uv[c.P] = 0.5 * (c.rimUV[0][c.P] + c.rimUV[c.n][c.P]);
+      uv[c.Q] = c.qApex;
+      open.emplace_back(uv.x(), uv.y());
+      for(int m = c.R - 1; m > 0; m--) {
+        uv = c.seamUV[m];
+        uv[c.P] = c.rimUV[0][c.P];
+        open.emplace_back(uv.x(), uv.y());
+      }
+      for(int j = 0; j <= c.n; j++)
+        open.emplace_back(c.rimUV[j].x(), c.rimUV[j].y());
+      for(int m = 1; m < c.R; m++) {
+        uv = c.seamUV[m];
+        uv[c.P] = c.rimUV[c.n][c.P];
+        open.emplace_back(uv.x(), uv.y());
+      }
+      return signedArea(open) < 0.;
+    }
+
+    Eigen::Vector2d polarToPlane(const Eigen::Vector2d &polar)
+    {
+      return Eigen::Vector2d(polar[0] * std::cos(polar[1]),
+                             polar[0] * std::sin(polar[1]));
+    }
+
+    // Sector i (apex, down line i, along the rim, up line i + 1) meshed with
+    // tri3, placed harmonically in the developed plane; false (why) when it
+    // cannot be, the face's mesh then deleted unless the pattern's nodes could
+    // not be added (addPatternMesh says why)
+    bool
+    meshConeSector(const ConeFace &c, const quadflow::Pattern &tri,
+                   const std::vector<int> &cut, int i, bool reversed,
+                   const std::vector<std::vector<MVertex *>> &line,
+                   const std::vector<std::vector<Eigen::Vector2d>> &developed,
+                   std::string &why)
+    {
+      std::vector<MVertex *> nodes;
+      std::vector<Eigen::Vector2d> at;
+      auto add = [&](MVertex *v, const Eigen::Vector2d &polar) {
+        nodes.push_back(v);
+        at.push_back(polarToPlane(polar));
+      };
+      for(int m = c.R; m > 0; m--) add(line[i][m], developed[i][m]);
+      for(int j = cut[i]; j < cut[i + 1]; j++)
+        add(c.rim[j], Eigen::Vector2d(c.rho[j], c.psi[j]));
+      for(int m = 0; m < c.R; m++) add(line[i + 1][m], developed[i + 1][m]);
+      if(reversed) {
+        std::reverse(nodes.begin() + 1, nodes.end());
+        std::reverse(at.begin() + 1, at.end());
+      }
+      const std::vector<int> sides = {c.R, cut[i + 1] - cut[i], c.R};
+      const quadflow::ChordSolution sol = quadflow::quantize_chords(
+        tri.w, sides, quadflow::chord_targets(tri, sides));
+      if(sol.status != quadflow::ChordStatus::Solved) {
+        c.gf->deleteMesh();
+        why = "a sector no tri3 takes";
+        return false;
+      }
+      const quadflow::PatternMesh mesh = quadflow::pattern_mesh(tri, sol.s);
+      if(mesh.boundary_nodes != (int)nodes.size()) {
+        c.gf->deleteMesh();
+        why = "a sector's boundary does not match (a bug)";
+        return false;
+      }
+      const std::vector<Eigen::Vector2d> x =
+        quadflow::harmonic_positions(mesh, at);
+      // angles run from 0 to theta, beyond pi too
+      const double middle = 0.5 * (c.psi[cut[i]] + c.psi[cut[i + 1]]);
+      return addPatternMesh(
+        c.gf, mesh, nodes,
+        [&](int v) {
+          const double r = x[v].norm(), angle = std::atan2(x[v].y(), x[v].x());
+          return coneSurfacePoint(
+            c, r, angle + 2 * M_PI * std::round((middle - angle) / (2 * M_PI)));
+        },
+        why);
+    }
+
+  } // namespace
+
   // The lateral face of a cone: one loop of a rim (closed, any curves), the
   // seam (twice) and the degenerate curve at the apex. Cut by k lines from the
   // rim to the apex (the seam one of them) into sectors, each meshed with tri3:
@@ -55,7 +394,9 @@ namespace qfp {
   // sector, at least 2, none more than 53% of the way around the axis. Nodes
   // are placed by a harmonic map in the developed plane (distance to the apex,
   // angle about it), mapped back along the generatrices, where the parameter
-  // plane squeezes the apex into a line.
+  // plane squeezes the apex into a line. The steps, in order: the loop, the
+  // seam, the rim, the developed plane, the cuts, the radial lines, the
+  // sectors.
   QuadflowPatternAttempt meshCone(GFace *gf)
   {
     QuadflowPatternAttempt a;
@@ -63,269 +404,30 @@ namespace qfp {
       a.reason = "a cone: " + why;
       return a;
     };
-    std::vector<std::pair<GEdge *, int>> loop;
-    std::map<GEdge *, int> count;
-    int apexAt = -1;
-    for(const GEdgeSigned &es : gf->edgeLoops[0]) {
-      if(es.getEdge()->degenerate(0)) {
-        if(apexAt >= 0) return skip("two degenerate curves");
-        apexAt = (int)loop.size();
-      }
-      loop.emplace_back(es.getEdge(), es.getSign());
-      count[es.getEdge()]++;
-    }
-    // from just after the apex: the seam to the rim, the rim, the seam back
-    std::rotate(loop.begin(), loop.begin() + apexAt + 1, loop.end());
-    loop.pop_back();
-    if(loop.size() < 3 || loop.front().first != loop.back().first ||
-       count[loop.front().first] != 2)
-      return skip("not a rim, a seam and an apex");
-    GEdge *seam = loop.front().first;
-    for(std::size_t k = 1; k + 1 < loop.size(); k++)
-      if(count[loop[k].first] != 1) return skip("a curve twice in the rim");
-    GVertex *apexVertex =
-      loop.front().second > 0 ? seam->getBeginVertex() : seam->getEndVertex();
-    if(!apexVertex || apexVertex->mesh_vertices.empty())
-      return skip("an apex without a node");
-    MVertex *apex = apexVertex->mesh_vertices[0];
-    const SVector3 A(apex->x(), apex->y(), apex->z());
-
-    // the seam, from the rim to the apex, with its parameters on the curve
-    std::vector<std::pair<MVertex *, double>> seamNodes;
-    if(!orientedCurveNodes(seam, -loop.front().second, seamNodes))
-      return skip("a seam without a 1D mesh");
-    if(seamNodes.back().first != apex) return skip("a seam not to the apex");
-    const int R = (int)seamNodes.size() - 1;
-    // which parameter is periodic: the one in which the seam's two parametric
-    // curves differ
-    const Range<double> ts = seam->parBounds(0);
-    const double tmid = 0.5 * (ts.low() + ts.high());
-    const SPoint2 s1 = seam->reparamOnFace(gf, tmid, 1),
-                  s2 = seam->reparamOnFace(gf, tmid, -1);
-    const int P =
-      std::abs(s1.x() - s2.x()) >= std::abs(s1.y() - s2.y()) ? 0 : 1;
-    const int Q = 1 - P;
-    const double period = std::abs(P == 0 ? s1.x() - s2.x() : s1.y() - s2.y());
-    if(!(period > 0.)) return skip("a seam with one parametric curve");
-
-    // the rim, from the seam's rim end around and back to it (rim[n] = rim[0]),
-    // its periodic parameter unwrapped
-    std::vector<MVertex *> rim;
-    std::vector<Eigen::Vector2d> rimUV;
-    for(std::size_t k = 1; k + 1 < loop.size(); k++) {
-      std::vector<std::pair<MVertex *, double>> n;
-      if(!orientedCurveNodes(loop[k].first, loop[k].second, n))
-        return skip("a rim curve without a 1D mesh");
-      if(!rim.empty()) {
-        if(rim.back() != n.front().first)
-          return skip("a rim that does not join");
-        rim.pop_back();
-        rimUV.pop_back();
-      }
-      for(const auto &[v, t] : n) {
-        const SPoint2 p = loop[k].first->reparamOnFace(gf, t, 1);
-        rim.push_back(v);
-        rimUV.emplace_back(p.x(), p.y());
-      }
-    }
-    const int n = (int)rim.size() - 1;
-    if(rim.front() != seamNodes.front().first || rim.back() != rim.front())
-      return skip("a rim that does not close at the seam");
-    if(n < 4 || n % 2) return skip("an odd or too short rim");
-    for(int j = 1; j <= n; j++) {
-      double &p = rimUV[j][P];
-      p += period * std::round((rimUV[j - 1][P] - p) / period);
-    }
-    if(std::abs(std::abs(rimUV[n][P] - rimUV[0][P]) - period) > 1e-6 * period)
-      return skip("a rim that does not go once around");
-    // the seam's parameters on either side: its periodic parameter as the
-    // rim's at its start (radial line 0) or end (radial line k)
-    std::vector<Eigen::Vector2d> seamUV;
-    for(const auto &[v, t] : seamNodes) {
-      const SPoint2 p = seam->reparamOnFace(gf, t, 1);
-      seamUV.emplace_back(p.x(), p.y());
-    }
-    const double qApex = seamUV.back()[Q];
-
-    // the developed plane: distance to the apex, angle about it along the rim
-    auto fromApex = [&](MVertex *v) {
-      return SVector3(v->x(), v->y(), v->z()) - A;
-    };
-    auto distance = [&](MVertex *v) { return fromApex(v).norm(); };
-    auto angleBetween = [](const SVector3 &d0, const SVector3 &d1) {
-      return std::atan2(norm(crossprod(d0, d1)), dot(d0, d1));
-    };
-    std::vector<double> psi(n + 1, 0.), rho(n + 1);
-    for(int j = 0; j <= n; j++) {
-      rho[j] = distance(rim[j]);
-      if(!(rho[j] > 0.)) return skip("a rim node at the apex");
-      if(j)
-        psi[j] =
-          psi[j - 1] + angleBetween(fromApex(rim[j - 1]), fromApex(rim[j]));
-    }
-    const double theta = psi[n];
-    if(!(theta > 0.)) return skip("a flat apex");
-    // the angle at the apex itself: the rim seen from the apex, but on a curve
-    // close to it (a dome's smooth pole gives 360 degrees there, its rim less)
-    double apexAngle = 0.;
-    {
-      SVector3 previous;
-      for(int j = 0; j <= n; j++) {
-        Eigen::Vector2d uv = rimUV[j];
-        uv[Q] = qApex + 0.02 * (uv[Q] - qApex);
-        const GPoint g = gf->point(uv.x(), uv.y());
-        const SVector3 d = SVector3(g.x(), g.y(), g.z()) - A;
-        if(!g.succeeded() || !(d.norm() > 0.)) {
-          apexAngle = theta;
-          break;
-        }
-        if(j) apexAngle += angleBetween(previous, d);
-        previous = d;
-      }
-    }
-
-    // k sectors, the rim split at even positions nearest equal angles; each
-    // sector's tri3 needs its rim half shorter than the seam
-    std::vector<int> cut;
-    const int k0 =
-      std::max(2, (int)std::lround(apexAngle / (85. * M_PI / 180.)));
-    for(int k = std::min(k0, 6); k <= n / 2 && cut.empty(); k++) {
-      std::vector<int> c = {0};
-      for(int i = 1; i < k; i++) {
-        int best = c.back() + 2;
-        for(int j = best; j <= n - 2 * (k - i); j += 2)
-          if(std::abs(psi[j] - theta * i / k) <
-             std::abs(psi[best] - theta * i / k))
-            best = j;
-        c.push_back(best);
-      }
-      c.push_back(n);
-      // a sector around more than half the axis folds its apex quad (two of 160
-      // and 200 degrees on a rim of 18 segments): more sectors then
-      bool fits = true;
-      for(int i = 0; i < k; i++)
-        fits &= c[i + 1] - c[i] >= 2 && (c[i + 1] - c[i]) / 2 <= R - 1 &&
-                psi[c[i + 1]] - psi[c[i]] <= 0.53 * theta;
-      if(fits) cut = c;
-    }
+    ConeFace c;
+    c.gf = gf;
+    for(auto step : {readConeLoop, readConeSeam, readConeRim, developCone})
+      if(const std::string why = step(c); !why.empty()) return skip(why);
+    const std::vector<int> cut = coneCuts(c);
     if(cut.empty())
-      return skip("a seam of " + std::to_string(R) + " segments for a rim of " +
-                  std::to_string(n));
+      return skip("a seam of " + std::to_string(c.R) +
+                  " segments for a rim of " + std::to_string(c.n));
     const int k = (int)cut.size() - 1;
     const quadflow::Pattern *tri = namedPattern("tri3");
     if(!tri) return skip("no tri3 in the catalogue");
 
-    // a point of the developed plane back on the surface: its angle gives the
-    // generatrix (between two rim nodes), its distance the place along it
-    auto onSurface = [&](double r, double angle) {
-      int j =
-        (int)(std::upper_bound(psi.begin(), psi.end(), angle) - psi.begin());
-      j = std::max(1, std::min(n, j));
-      const double w =
-        psi[j] > psi[j - 1] ? (angle - psi[j - 1]) / (psi[j] - psi[j - 1]) : 0.;
-      const Eigen::Vector2d uvRim =
-        rimUV[j - 1] + (rimUV[j] - rimUV[j - 1]) * w;
-      const double rr = rho[j - 1] + (rho[j] - rho[j - 1]) * w;
-      Eigen::Vector2d uv = uvRim;
-      uv[Q] = qApex + (uvRim[Q] - qApex) * std::max(0., std::min(1., r / rr));
-      return gf->point(uv.x(), uv.y());
-    };
-
     gf->deleteMesh();
-    // radial lines from the rim (m = 0) to the apex (m = R), their developed
-    // coordinates (distance, angle)
-    std::vector<std::vector<MVertex *>> line(k + 1);
-    std::vector<std::vector<Eigen::Vector2d>> developed(k + 1);
-    for(int i = 0; i <= k; i++) {
-      const double along = psi[cut[i]];
-      for(int m = 0; m <= R; m++) {
-        MVertex *v = nullptr;
-        if(m == R)
-          v = apex;
-        else if(m == 0)
-          v = rim[cut[i]];
-        else if(i == 0 || i == k)
-          v = seamNodes[m].first;
-        else {
-          // as far down the generatrix as the seam's node m
-          const double f = distance(seamNodes[m].first) / rho[0];
-          if(!(v = addFaceNode(gf, onSurface(f * rho[cut[i]], along)))) {
-            gf->deleteMesh();
-            return skip("a node off the surface's parametrization");
-          }
-        }
-        line[i].push_back(v);
-        developed[i].emplace_back(m == R ? 0. : distance(v), along);
-      }
+    std::vector<std::vector<MVertex *>> line;
+    std::vector<std::vector<Eigen::Vector2d>> developed;
+    if(!coneRadialLines(c, cut, line, developed)) {
+      gf->deleteMesh();
+      return skip("a node off the surface's parametrization");
     }
-    auto plane = [](const Eigen::Vector2d &polar) {
-      return Eigen::Vector2d(polar[0] * std::cos(polar[1]),
-                             polar[0] * std::sin(polar[1]));
-    };
-    // the sectors: apex, down line i, along the rim, up line i + 1
-    // in the sectors' order, the face cut open along the seam runs clockwise in
-    // (u, v) or counter-clockwise: the quads must turn as Su x Sv does
-    const bool reversed = [&]() {
-      std::vector<SPoint2> open;
-      Eigen::Vector2d uv;
-      uv[P] = 0.5 * (rimUV[0][P] + rimUV[n][P]);
-      uv[Q] = qApex;
-      open.emplace_back(uv.x(), uv.y());
-      for(int m = R - 1; m > 0; m--) {
-        uv = seamUV[m];
-        uv[P] = rimUV[0][P];
-        open.emplace_back(uv.x(), uv.y());
-      }
-      for(int j = 0; j <= n; j++) open.emplace_back(rimUV[j].x(), rimUV[j].y());
-      for(int m = 1; m < R; m++) {
-        uv = seamUV[m];
-        uv[P] = rimUV[n][P];
-        open.emplace_back(uv.x(), uv.y());
-      }
-      return signedArea(open) < 0.;
-    }();
+    const bool reversed = coneSectorsReversed(c);
     for(int i = 0; i < k; i++) {
-      std::vector<MVertex *> nodes;
-      std::vector<Eigen::Vector2d> at;
-      auto add = [&](MVertex *v, const Eigen::Vector2d &polar) {
-        nodes.push_back(v);
-        at.push_back(plane(polar));
-      };
-      for(int m = R; m > 0; m--) add(line[i][m], developed[i][m]);
-      for(int j = cut[i]; j < cut[i + 1]; j++)
-        add(rim[j], Eigen::Vector2d(rho[j], psi[j]));
-      for(int m = 0; m < R; m++) add(line[i + 1][m], developed[i + 1][m]);
-      if(reversed) {
-        std::reverse(nodes.begin() + 1, nodes.end());
-        std::reverse(at.begin() + 1, at.end());
-      }
-      const int ni = cut[i + 1] - cut[i];
-      const std::vector<int> sides = {R, ni, R};
-      const quadflow::ChordSolution sol = quadflow::quantize_chords(
-        tri->w, sides, quadflow::chord_targets(*tri, sides));
-      if(sol.status != quadflow::ChordStatus::Solved) {
-        gf->deleteMesh();
-        return skip("a sector no tri3 takes");
-      }
-      const quadflow::PatternMesh mesh = quadflow::pattern_mesh(*tri, sol.s);
-      if(mesh.boundary_nodes != (int)nodes.size()) {
-        gf->deleteMesh();
-        return skip("a sector's boundary does not match (a bug)");
-      }
-      const std::vector<Eigen::Vector2d> x =
-        quadflow::harmonic_positions(mesh, at);
       std::string why;
-      const bool added = addPatternMesh(
-        gf, mesh, nodes,
-        [&](int v) {
-          const double r = x[v].norm(), angle = std::atan2(x[v].y(), x[v].x());
-          // angles run from 0 to theta, beyond pi too
-          const double middle = 0.5 * (psi[cut[i]] + psi[cut[i + 1]]);
-          return onSurface(
-            r, angle + 2 * M_PI * std::round((middle - angle) / (2 * M_PI)));
-        },
-        why);
-      if(!added) return skip(why);
+      if(!meshConeSector(c, *tri, cut, i, reversed, line, developed, why))
+        return skip(why);
     }
     gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
@@ -333,8 +435,8 @@ namespace qfp {
     a.pattern = "cone of " + std::to_string(k) + " tri3";
     Msg::Debug("Quadflow: surface %d: cone, angle %g degrees at the apex (%g "
                "to the rim), %d sectors (rim %d, seam %d segments)",
-               gf->tag(), apexAngle * 180. / M_PI, theta * 180. / M_PI, k, n,
-               R);
+               gf->tag(), c.apexAngle * 180. / M_PI, c.theta * 180. / M_PI, k,
+               c.n, c.R);
     return a;
   }
 
