@@ -440,129 +440,137 @@ namespace qfp {
     return a;
   }
 
-  // A face whose loop is four chains of curves (a, b, a', b'), where a and a'
-  // have as many segments, and b and b': the lateral face of a cylinder (a, a'
-  // its two circles, b and b' the two sides of its seam) or of a torus (two
-  // seams). Its mesh: the structured grid, by transfinite interpolation in the
-  // parametric plane, where the seams are two sides of a rectangle.
-  QuadflowPatternAttempt meshPeriodicGrid(GFace *gf)
-  {
-    QuadflowPatternAttempt a;
-    auto skip = [&](const std::string &why) {
-      a.reason = why;
-      return a;
+  namespace {
+
+    using SignedCurve = std::pair<GEdge *, int>;
+
+    // The four sides of a tube or a torus face cut open along its seams: each
+    // chain of curves with its nodes and, per node, the curve and parameter it
+    // is at; which chains are seam occurrences; their parameters once both
+    // parametric curves of each seam have been tried (uv)
+    struct PeriodicSides {
+      std::vector<std::vector<SignedCurve>> chains;
+      std::vector<int> seamChain;
+      std::vector<std::vector<std::pair<MVertex *, double>>> nodes;
+      std::vector<std::vector<std::pair<GEdge *, double>>> curveOf;
+      std::vector<std::vector<Eigen::Vector2d>> uv;
     };
-    std::vector<std::pair<GEdge *, int>> loop;
-    std::map<GEdge *, int> count;
-    for(const GEdgeSigned &es : gf->edgeLoops[0]) {
-      if(es.getEdge()->degenerate(0)) return meshCone(gf);
-      loop.emplace_back(es.getEdge(), es.getSign());
-      count[es.getEdge()]++;
-    }
-    // chains: each seam occurrence alone, the curves between them together
-    int first = -1;
-    for(std::size_t k = 0; k < loop.size(); k++)
-      if(count[loop[k].first] == 2) {
-        first = (int)k;
-        break;
-      }
-    if(first < 0) return skip("no seam");
-    std::vector<std::vector<std::pair<GEdge *, int>>> chains;
-    for(std::size_t k = 0; k < loop.size(); k++) {
-      const auto &e = loop[(first + k) % loop.size()];
-      if(count[e.first] > 2) return skip("a curve three times in the loop");
-      const bool seam = count[e.first] == 2;
-      if(seam || chains.empty() || count[chains.back().back().first] == 2)
-        chains.emplace_back();
-      chains.back().push_back(e);
-    }
-    if(chains.size() != 4) return skip("a seam, but not a tube or a torus");
-    // the seam occurrences: each may take either of the seam's two parametric
-    // curves
-    std::vector<int> seamChain;
-    for(int c = 0; c < 4; c++)
-      if(count[chains[c][0].first] == 2) seamChain.push_back(c);
-    std::vector<std::vector<std::pair<MVertex *, double>>> nodes(4);
-    std::vector<std::vector<std::pair<GEdge *, double>>> curveOf(4);
-    for(int c = 0; c < 4; c++)
-      for(const auto &[ge, sign] : chains[c]) {
-        std::vector<std::pair<MVertex *, double>> n;
-        if(!orientedCurveNodes(ge, sign, n))
-          return skip("a curve without a 1D mesh");
-        if(!nodes[c].empty()) {
-          if(nodes[c].back().first != n.front().first)
-            return skip("a chain of curves that does not join");
-          nodes[c].pop_back();
-          curveOf[c].pop_back();
-        }
-        for(const auto &x : n) {
-          nodes[c].push_back(x);
-          curveOf[c].emplace_back(ge, x.second);
-        }
-      }
-    for(int c = 0; c < 4; c++)
-      if(nodes[c].size() < 2) return skip("a side without segments");
-    for(int c = 0; c < 4; c++)
-      if(nodes[c].back().first != nodes[(c + 1) % 4].front().first)
-        return skip("chains that do not meet at their ends");
 
-    // parameters: try both parametric curves of each seam occurrence until the
-    // corners of the rectangle agree
-    std::vector<std::vector<Eigen::Vector2d>> uv(4);
-    bool found = false;
-    for(int combo = 0; combo < (1 << seamChain.size()) && !found; combo++) {
-      for(int c = 0; c < 4; c++) {
-        int dir = 1;
-        for(std::size_t k = 0; k < seamChain.size(); k++)
-          if(seamChain[k] == c) dir = (combo >> k & 1) ? -1 : 1;
-        uv[c].clear();
-        for(const auto &[ge, t] : curveOf[c]) {
-          const SPoint2 p = ge->reparamOnFace(gf, t, dir);
-          uv[c].emplace_back(p.x(), p.y());
+    // chains: each seam occurrence alone, the curves between them together;
+    // why not four, or ""
+    std::string periodicChains(const std::vector<SignedCurve> &loop,
+                               std::map<GEdge *, int> &count, PeriodicSides &s)
+    {
+      int first = -1;
+      for(std::size_t k = 0; k < loop.size(); k++)
+        if(count[loop[k].first] == 2) {
+          first = (int)k;
+          break;
         }
+      if(first < 0) return "no seam";
+      for(std::size_t k = 0; k < loop.size(); k++) {
+        const auto &e = loop[(first + k) % loop.size()];
+        if(count[e.first] > 2) return "a curve three times in the loop";
+        const bool seam = count[e.first] == 2;
+        if(seam || s.chains.empty() || count[s.chains.back().back().first] == 2)
+          s.chains.emplace_back();
+        s.chains.back().push_back(e);
       }
-      double size = 0.;
+      if(s.chains.size() != 4) return "a seam, but not a tube or a torus";
+      // the seam occurrences: each may take either of the seam's two
+      // parametric curves
       for(int c = 0; c < 4; c++)
-        for(const auto &p : uv[c]) size = std::max(size, (p - uv[0][0]).norm());
-      found = size > 0.;
-      for(int c = 0; c < 4 && found; c++)
-        found = (uv[c].back() - uv[(c + 1) % 4].front()).norm() <= 1e-6 * size;
+        if(count[s.chains[c][0].first] == 2) s.seamChain.push_back(c);
+      return "";
     }
-    if(!found)
-      return skip("the seam's parametric curves do not close a rectangle");
 
-    const int N = (int)nodes[0].size() - 1, M = (int)nodes[1].size() - 1;
-    const int N2 = (int)nodes[2].size() - 1, M3 = (int)nodes[3].size() - 1;
-    if(N2 != N || M3 != M) {
-      // a tube whose circles differ (the seam's two sides always agree): cut
-      // open along the seam, it is a four-sided face with two equal opposite
-      // sides, which quad4-u takes when the difference is even (the parity pass
-      // makes it so); the seam's nodes close the mesh around
-      if(seamChain.size() != 2 || N2 != N || (M3 - M) % 2)
-        return skip("opposite sides with different segment counts (" +
-                    std::to_string(N) + " and " + std::to_string(N2) + ", " +
-                    std::to_string(M) + " and " + std::to_string(M3) + ")");
-      // Around the tube: Ar the first circle (chain 1), Br the second reversed
-      // (chain 3), both from the seam's start side; V_0 the seam (chain 0),
-      // from Br[0] to Ar[0], and V_k the seam's other side (chain 2 reversed),
-      // from Br's end to Ar's end; sectors of one U each in between
-      // (refineSectors, meshSectors)
+    // The nodes of each chain, end to end; why not, or ""
+    std::string periodicChainNodes(PeriodicSides &s)
+    {
+      s.nodes.assign(4, {});
+      s.curveOf.assign(4, {});
+      for(int c = 0; c < 4; c++)
+        for(const auto &[ge, sign] : s.chains[c]) {
+          std::vector<std::pair<MVertex *, double>> n;
+          if(!orientedCurveNodes(ge, sign, n))
+            return "a curve without a 1D mesh";
+          if(!s.nodes[c].empty()) {
+            if(s.nodes[c].back().first != n.front().first)
+              return "a chain of curves that does not join";
+            s.nodes[c].pop_back();
+            s.curveOf[c].pop_back();
+          }
+          for(const auto &x : n) {
+            s.nodes[c].push_back(x);
+            s.curveOf[c].emplace_back(ge, x.second);
+          }
+        }
+      for(int c = 0; c < 4; c++)
+        if(s.nodes[c].size() < 2) return "a side without segments";
+      for(int c = 0; c < 4; c++)
+        if(s.nodes[c].back().first != s.nodes[(c + 1) % 4].front().first)
+          return "chains that do not meet at their ends";
+      return "";
+    }
+
+    // Parameters: both parametric curves of each seam occurrence tried until
+    // the corners of the rectangle agree; false when none does
+    bool periodicRectangle(GFace *gf, PeriodicSides &s)
+    {
+      s.uv.assign(4, {});
+      const int combos = 1 << s.seamChain.size();
+      for(int combo = 0; combo < combos; combo++) {
+        for(int c = 0; c < 4; c++) {
+          int dir = 1;
+          for(std::size_t k = 0; k < s.seamChain.size(); k++)
+            if(s.seamChain[k] == c) dir = (combo >> k & 1) ? -1 : 1;
+          s.uv[c].clear();
+          for(const auto &[ge, t] : s.curveOf[c]) {
+            const SPoint2 p = ge->reparamOnFace(gf, t, dir);
+            s.uv[c].emplace_back(p.x(), p.y());
+          }
+        }
+        double size = 0.;
+        for(int c = 0; c < 4; c++)
+          for(const auto &p : s.uv[c])
+            size = std::max(size, (p - s.uv[0][0]).norm());
+        bool found = size > 0.;
+        for(int c = 0; c < 4 && found; c++)
+          found =
+            (s.uv[c].back() - s.uv[(c + 1) % 4].front()).norm() <= 1e-6 * size;
+        if(found) return true;
+      }
+      return false;
+    }
+
+    // A tube whose circles differ (the seam's two sides always agree): cut open
+    // along the seam, it is a four-sided face with two equal opposite sides,
+    // which quad4-u takes when the difference is even (the parity pass makes it
+    // so); the seam's nodes close the mesh around. Around the tube: Ar the
+    // first circle (chain 1), Br the second reversed (chain 3), both from the
+    // seam's start side; V_0 the seam (chain 0), from Br[0] to Ar[0], and V_k
+    // the seam's other side (chain 2 reversed), from Br's end to Ar's end;
+    // sectors of one U each in between (refineSectors, meshSectors)
+    QuadflowPatternAttempt meshTubeSectors(GFace *gf, const PeriodicSides &s)
+    {
+      const int N = (int)s.nodes[0].size() - 1, M = (int)s.nodes[1].size() - 1;
+      const int M3 = (int)s.nodes[3].size() - 1;
       std::vector<MVertex *> Ar, Br;
-      std::vector<Eigen::Vector2d> ArUV(uv[1]),
-        BrUV(uv[3].rbegin(), uv[3].rend());
-      for(const auto &x : nodes[1]) Ar.push_back(x.first);
-      for(auto it = nodes[3].rbegin(); it != nodes[3].rend(); ++it)
+      std::vector<Eigen::Vector2d> ArUV(s.uv[1]),
+        BrUV(s.uv[3].rbegin(), s.uv[3].rend());
+      for(const auto &x : s.nodes[1]) Ar.push_back(x.first);
+      for(auto it = s.nodes[3].rbegin(); it != s.nodes[3].rend(); ++it)
         Br.push_back(it->first);
       std::vector<int> bi = {0, M3}, ai = {0, M};
       refineSectors(bi, ai);
       const int k = (int)bi.size() - 1;
       std::vector<std::vector<MVertex *>> V(k + 1);
       std::vector<std::vector<Eigen::Vector2d>> VUV(k + 1);
-      for(const auto &x : nodes[0]) V[0].push_back(x.first);
-      VUV[0] = uv[0];
-      for(auto it = nodes[2].rbegin(); it != nodes[2].rend(); ++it)
+      for(const auto &x : s.nodes[0]) V[0].push_back(x.first);
+      VUV[0] = s.uv[0];
+      for(auto it = s.nodes[2].rbegin(); it != s.nodes[2].rend(); ++it)
         V[k].push_back(it->first);
-      VUV[k].assign(uv[2].rbegin(), uv[2].rend());
+      VUV[k].assign(s.uv[2].rbegin(), s.uv[2].rend());
       QuadflowPatternAttempt made =
         meshSectors(gf, Br, BrUV, Ar, ArUV, bi, ai, V, VUV, N, false);
       if(!made.meshed) return made;
@@ -571,44 +579,92 @@ namespace qfp {
       return made;
     }
 
-    // the grid: bottom chain 0, right chain 1, top chain 2 reversed, left chain
-    // 3 reversed
-    std::vector<Eigen::Vector2d> bottom = uv[0], right = uv[1],
-                                 top(uv[2].rbegin(), uv[2].rend()),
-                                 left(uv[3].rbegin(), uv[3].rend());
-    const std::vector<Eigen::Vector2d> inner =
-      quadflow::transfinite_interior(bottom, top, left, right);
-    std::vector<MVertex *> grid((N + 1) * (M + 1), nullptr);
-    auto at = [&](int i, int j) -> MVertex *& { return grid[j * (N + 1) + i]; };
-    for(int i = 0; i <= N; i++) {
-      at(i, 0) = nodes[0][i].first;
-      at(i, M) = nodes[2][N - i].first;
-    }
-    for(int j = 0; j <= M; j++) {
-      at(N, j) = nodes[1][j].first;
-      at(0, j) = nodes[3][M - j].first;
-    }
-    gf->deleteMesh();
-    for(int j = 1; j < M; j++)
-      for(int i = 1; i < N; i++) {
-        const Eigen::Vector2d &p = inner[(j - 1) * (N - 1) + i - 1];
-        if(!(at(i, j) = addFaceNode(gf, gf->point(p.x(), p.y())))) {
-          gf->deleteMesh();
-          return skip("a node off the surface's parametrization");
-        }
+    // The structured grid: bottom chain 0, right chain 1, top chain 2
+    // reversed, left chain 3 reversed, its interior by transfinite
+    // interpolation in the parameter plane; why not, or ""
+    std::string meshPeriodicCells(GFace *gf, const PeriodicSides &s)
+    {
+      const int N = (int)s.nodes[0].size() - 1, M = (int)s.nodes[1].size() - 1;
+      std::vector<Eigen::Vector2d> bottom = s.uv[0], right = s.uv[1],
+                                   top(s.uv[2].rbegin(), s.uv[2].rend()),
+                                   left(s.uv[3].rbegin(), s.uv[3].rend());
+      const std::vector<Eigen::Vector2d> inner =
+        quadflow::transfinite_interior(bottom, top, left, right);
+      std::vector<MVertex *> grid((N + 1) * (M + 1), nullptr);
+      auto at = [&](int i, int j) -> MVertex *& {
+        return grid[j * (N + 1) + i];
+      };
+      for(int i = 0; i <= N; i++) {
+        at(i, 0) = s.nodes[0][i].first;
+        at(i, M) = s.nodes[2][N - i].first;
       }
-    for(int j = 0; j < M; j++)
-      for(int i = 0; i < N; i++)
-        if(!addQuad(gf, at(i, j), at(i + 1, j), at(i + 1, j + 1),
-                    at(i, j + 1))) {
-          gf->deleteMesh();
-          return skip(
-            "a degenerate cell (a side of one segment on a closed curve)");
+      for(int j = 0; j <= M; j++) {
+        at(N, j) = s.nodes[1][j].first;
+        at(0, j) = s.nodes[3][M - j].first;
+      }
+      gf->deleteMesh();
+      for(int j = 1; j < M; j++)
+        for(int i = 1; i < N; i++) {
+          const Eigen::Vector2d &p = inner[(j - 1) * (N - 1) + i - 1];
+          if(!(at(i, j) = addFaceNode(gf, gf->point(p.x(), p.y())))) {
+            gf->deleteMesh();
+            return "a node off the surface's parametrization";
+          }
         }
+      for(int j = 0; j < M; j++)
+        for(int i = 0; i < N; i++)
+          if(!addQuad(gf, at(i, j), at(i + 1, j), at(i + 1, j + 1),
+                      at(i, j + 1))) {
+            gf->deleteMesh();
+            return "a degenerate cell (a side of one segment on a closed "
+                   "curve)";
+          }
+      return "";
+    }
+
+  } // namespace
+
+  // A face whose loop is four chains of curves (a, b, a', b'), where a and a'
+  // have as many segments, and b and b': the lateral face of a cylinder (a, a'
+  // its two circles, b and b' the two sides of its seam) or of a torus (two
+  // seams). Its mesh: the structured grid, by transfinite interpolation in the
+  // parametric plane, where the seams are two sides of a rectangle; a tube
+  // whose circles differ gets quad4-u sectors (meshTubeSectors).
+  QuadflowPatternAttempt meshPeriodicGrid(GFace *gf)
+  {
+    QuadflowPatternAttempt a;
+    auto skip = [&](const std::string &why) {
+      a.reason = why;
+      return a;
+    };
+    std::vector<SignedCurve> loop;
+    std::map<GEdge *, int> count;
+    for(const GEdgeSigned &es : gf->edgeLoops[0]) {
+      if(es.getEdge()->degenerate(0)) return meshCone(gf);
+      loop.emplace_back(es.getEdge(), es.getSign());
+      count[es.getEdge()]++;
+    }
+    PeriodicSides s;
+    if(std::string why = periodicChains(loop, count, s); !why.empty())
+      return skip(why);
+    if(std::string why = periodicChainNodes(s); !why.empty()) return skip(why);
+    if(!periodicRectangle(gf, s))
+      return skip("the seam's parametric curves do not close a rectangle");
+    const int N = (int)s.nodes[0].size() - 1, M = (int)s.nodes[1].size() - 1;
+    const int N2 = (int)s.nodes[2].size() - 1, M3 = (int)s.nodes[3].size() - 1;
+    if(N2 != N || M3 != M) {
+      if(s.seamChain.size() != 2 || N2 != N || (M3 - M) % 2)
+        return skip("opposite sides with different segment counts (" +
+                    std::to_string(N) + " and " + std::to_string(N2) + ", " +
+                    std::to_string(M) + " and " + std::to_string(M3) + ")");
+      return meshTubeSectors(gf, s);
+    }
+    if(std::string why = meshPeriodicCells(gf, s); !why.empty())
+      return skip(why);
     gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
-    a.pattern =
-      seamChain.size() == 4 ? "periodic grid (torus)" : "periodic grid (tube)";
+    a.pattern = s.seamChain.size() == 4 ? "periodic grid (torus)" :
+                                          "periodic grid (tube)";
     return a;
   }
 
