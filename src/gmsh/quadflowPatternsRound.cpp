@@ -64,6 +64,108 @@ namespace qfp {
     return seam;
   }
 
+  namespace {
+
+    using GridKey = std::array<long long, 3>;
+
+    // The six faces of a cube projected on a sphere, n cells along each edge:
+    // each grid point by a key (its cube position in the frame, rounded), its
+    // position on the sphere, each face's keys row by row, and the points on
+    // the seam's half plane (y = 0, x >= 0) from south to north
+    struct CubeSphereGrid {
+      std::map<GridKey, SVector3> position;
+      std::vector<std::vector<GridKey>> keys;
+      std::vector<std::pair<double, GridKey>> onSeam;
+    };
+
+    // frame: x towards the seam's middle, y, z to the north pole
+    CubeSphereGrid cubeSphereGrid(const SVector3 &c, double radius,
+                                  const SVector3 (&frame)[3], int n)
+    {
+      const SVector3 &x = frame[0], &y = frame[1], &z = frame[2];
+      // the six cube faces: axis and two tangents, right-handed
+      const SVector3 faces[6][3] = {{x, y, z}, {x * -1., z, y},
+                                    {y, z, x}, {y * -1., x, z},
+                                    {z, x, y}, {z * -1., y, x}};
+      CubeSphereGrid grid;
+      grid.keys.resize(6);
+      for(int f = 0; f < 6; f++)
+        for(int j = 0; j <= n; j++)
+          for(int i = 0; i <= n; i++) {
+            const double alpha = -M_PI / 4 + i * (M_PI / 2) / n;
+            const double beta = -M_PI / 4 + j * (M_PI / 2) / n;
+            // the cube point in the frame (x, y, z)
+            const SVector3 q = faces[f][0] + faces[f][1] * std::tan(alpha) +
+                               faces[f][2] * std::tan(beta);
+            const SVector3 local(dot(q, x), dot(q, y), dot(q, z));
+            const GridKey key = {std::llround(local.x() * 1e9),
+                                 std::llround(local.y() * 1e9),
+                                 std::llround(local.z() * 1e9)};
+            grid.keys[f].push_back(key);
+            if(grid.position.count(key)) continue;
+            grid.position[key] = c + unit(q) * radius;
+            if(key[1] == 0 && key[0] >= 0)
+              grid.onSeam.emplace_back(dot(unit(q), z), key);
+          }
+      std::sort(grid.onSeam.begin(), grid.onSeam.end());
+      return grid;
+    }
+
+    // The seam meshed again, its nodes where the grid crosses it (nodes gets
+    // them and the poles); false, the seam unchanged, when a point does not
+    // project on it
+    bool remeshSphereSeam(GFace *gf, GEdge *seam, const CubeSphereGrid &grid,
+                          MVertex *south, MVertex *north,
+                          std::map<GridKey, MVertex *> &nodes)
+    {
+      const auto &onSeam = grid.onSeam;
+      std::vector<MVertex *> seamNodes;
+      for(std::size_t k = 1; k + 1 < onSeam.size(); k++) {
+        const SVector3 &p = grid.position.at(onSeam[k].second);
+        const double tp = seam->parFromPoint(SPoint3(p.x(), p.y(), p.z()));
+        const GPoint g = seam->point(tp);
+        if(!g.succeeded()) {
+          for(MVertex *v : seamNodes) delete v;
+          return false;
+        }
+        seamNodes.push_back(new MEdgeVertex(g.x(), g.y(), g.z(), seam, tp));
+      }
+      for(MLine *l : seam->lines) delete l;
+      seam->lines.clear();
+      for(MVertex *v : seam->mesh_vertices) delete v;
+      seam->mesh_vertices = seamNodes;
+      nodes[onSeam.front().second] = south;
+      nodes[onSeam.back().second] = north;
+      for(std::size_t k = 1; k + 1 < onSeam.size(); k++)
+        nodes[onSeam[k].second] = seamNodes[k - 1];
+      MVertex *prev = south;
+      for(MVertex *v : seamNodes) {
+        seam->lines.push_back(new MLine(prev, v));
+        prev = v;
+      }
+      seam->lines.push_back(new MLine(prev, north));
+      gf->model()->destroyMeshCaches();
+      return true;
+    }
+
+    // Whether the surface faces inwards: its normal at a point half way
+    // between the north pole and the seam's middle (x)
+    bool sphereFacesInwards(GFace *gf, const SVector3 &c, double radius,
+                            MVertex *north, const SVector3 &x)
+    {
+      const SVector3 outward =
+        unit(SVector3(north->x(), north->y(), north->z()) - c);
+      const SPoint2 probe = gf->parFromPoint(
+        SPoint3(c.x() + outward.x() * radius * 0.7 + x.x() * radius * 0.7,
+                c.y() + outward.y() * radius * 0.7 + x.y() * radius * 0.7,
+                c.z() + outward.z() * radius * 0.7 + x.z() * radius * 0.7));
+      const GPoint g = gf->point(probe);
+      const SVector3 away = unit(SVector3(g.x(), g.y(), g.z()) - c);
+      return dot(surfaceNormal(gf, probe), away) < 0.;
+    }
+
+  } // namespace
+
   // A whole sphere as a cube's six faces projected on it (equal angles along
   // each cube edge), n cells along each, n even: the poles at the centres of
   // two cube faces, the seam along grid lines (n segments on the side face, n/2
@@ -98,67 +200,15 @@ namespace qfp {
     if(x.norm() < 1e-6 * radius)
       return skip("a sphere whose seam is not a meridian");
     x = unit(x);
-    const SVector3 y = crossprod(z, x);
-    // the six cube faces: axis and two tangents, right-handed
-    const SVector3 faces[6][3] = {{x, y, z}, {x * -1., z, y},
-                                  {y, z, x}, {y * -1., x, z},
-                                  {z, x, y}, {z * -1., y, x}};
-    std::map<std::array<long long, 3>, MVertex *> nodes;
-    std::vector<std::pair<double, std::array<long long, 3>>> onSeam;
-    std::vector<std::vector<std::array<long long, 3>>> keys(6);
-    std::map<std::array<long long, 3>, SVector3> position;
-    for(int f = 0; f < 6; f++)
-      for(int j = 0; j <= n; j++)
-        for(int i = 0; i <= n; i++) {
-          const double alpha = -M_PI / 4 + i * (M_PI / 2) / n;
-          const double beta = -M_PI / 4 + j * (M_PI / 2) / n;
-          // the cube point in the frame (x, y, z)
-          const SVector3 q = faces[f][0] + faces[f][1] * std::tan(alpha) +
-                             faces[f][2] * std::tan(beta);
-          const SVector3 local(dot(q, x), dot(q, y), dot(q, z));
-          const std::array<long long, 3> key = {std::llround(local.x() * 1e9),
-                                                std::llround(local.y() * 1e9),
-                                                std::llround(local.z() * 1e9)};
-          keys[f].push_back(key);
-          if(position.count(key)) continue;
-          position[key] = c + unit(q) * radius;
-          if(key[1] == 0 && key[0] >= 0)
-            onSeam.emplace_back(dot(unit(q), z), key);
-        }
-    std::sort(onSeam.begin(), onSeam.end());
-    if((int)onSeam.size() != 2 * n + 1)
+    const SVector3 frame[3] = {x, crossprod(z, x), z};
+    const CubeSphereGrid grid = cubeSphereGrid(c, radius, frame, n);
+    if((int)grid.onSeam.size() != 2 * n + 1)
       return skip("a sphere grid off its seam");
-
-    // the seam again: its nodes where the grid crosses it
-    std::vector<MVertex *> seamNodes;
-    for(std::size_t k = 1; k + 1 < onSeam.size(); k++) {
-      const SVector3 &p = position[onSeam[k].second];
-      const double tp = seam->parFromPoint(SPoint3(p.x(), p.y(), p.z()));
-      const GPoint g = seam->point(tp);
-      if(!g.succeeded()) {
-        for(MVertex *v : seamNodes) delete v;
-        return skip("a seam point that does not project");
-      }
-      seamNodes.push_back(new MEdgeVertex(g.x(), g.y(), g.z(), seam, tp));
-    }
-    for(MLine *l : seam->lines) delete l;
-    seam->lines.clear();
-    for(MVertex *v : seam->mesh_vertices) delete v;
-    seam->mesh_vertices = seamNodes;
-    nodes[onSeam.front().second] = south;
-    nodes[onSeam.back().second] = north;
-    for(std::size_t k = 1; k + 1 < onSeam.size(); k++)
-      nodes[onSeam[k].second] = seamNodes[k - 1];
-    MVertex *prev = south;
-    for(MVertex *v : seamNodes) {
-      seam->lines.push_back(new MLine(prev, v));
-      prev = v;
-    }
-    seam->lines.push_back(new MLine(prev, north));
-    gf->model()->destroyMeshCaches();
-
+    std::map<GridKey, MVertex *> nodes;
+    if(!remeshSphereSeam(gf, seam, grid, south, north, nodes))
+      return skip("a seam point that does not project");
     // the other nodes, on the surface
-    for(const auto &[key, p] : position) {
+    for(const auto &[key, p] : grid.position) {
       if(nodes.count(key)) continue;
       const SPoint2 uv = gf->parFromPoint(SPoint3(p.x(), p.y(), p.z()));
       MVertex *v = addFaceNode(gf, gf->point(uv));
@@ -168,24 +218,16 @@ namespace qfp {
       }
       nodes[key] = v;
     }
-    // quads facing outwards, or inwards if the surface does: its normal at a
-    // point half way between the north pole and the seam's middle
-    const SVector3 outward =
-      unit(SVector3(north->x(), north->y(), north->z()) - c);
-    const SPoint2 probe = gf->parFromPoint(
-      SPoint3(c.x() + outward.x() * radius * 0.7 + x.x() * radius * 0.7,
-              c.y() + outward.y() * radius * 0.7 + x.y() * radius * 0.7,
-              c.z() + outward.z() * radius * 0.7 + x.z() * radius * 0.7));
-    const GPoint g = gf->point(probe);
-    const SVector3 away = unit(SVector3(g.x(), g.y(), g.z()) - c);
-    const bool inwards = dot(surfaceNormal(gf, probe), away) < 0.;
+    // quads facing outwards, or inwards if the surface does
+    const bool inwards = sphereFacesInwards(gf, c, radius, north, x);
     for(int f = 0; f < 6; f++)
       for(int j = 0; j < n; j++)
         for(int i = 0; i < n; i++) {
-          MVertex *q[4] = {nodes[keys[f][j * (n + 1) + i]],
-                           nodes[keys[f][j * (n + 1) + i + 1]],
-                           nodes[keys[f][(j + 1) * (n + 1) + i + 1]],
-                           nodes[keys[f][(j + 1) * (n + 1) + i]]};
+          const std::vector<GridKey> &k = grid.keys[f];
+          MVertex *q[4] = {nodes[k[j * (n + 1) + i]],
+                           nodes[k[j * (n + 1) + i + 1]],
+                           nodes[k[(j + 1) * (n + 1) + i + 1]],
+                           nodes[k[(j + 1) * (n + 1) + i]]};
           if(inwards) std::swap(q[1], q[3]);
           addQuad(gf, q[0], q[1], q[2], q[3]);
         }
@@ -308,6 +350,75 @@ namespace qfp {
     return a;
   }
 
+  namespace {
+
+    // The sectors of a face with one hole: their ends on the outer loop (bi:
+    // its corners, or k spread nodes when it has fewer than 3) and on the hole
+    // (ai: the hole's node nearest in angle about its centre, each sector's two
+    // arcs of one parity); why not, or ""
+    std::string ringSectorEnds(const LoopShape &outer, const LoopShape &inner,
+                               std::vector<int> &bi, std::vector<int> &ai)
+    {
+      const int No = (int)outer.nodes.size(), Ni = (int)inner.nodes.size();
+      // the hole's centre, in the parameter plane
+      Eigen::Vector2d c = Eigen::Vector2d::Zero();
+      for(const auto &p : inner.uv) c += p;
+      c /= Ni;
+      auto angle = [&](const Eigen::Vector2d &p) {
+        return std::atan2(p.y() - c.y(), p.x() - c.x());
+      };
+      // cuts on the outer loop: its corners, or k spread nodes when it has
+      // fewer than 3
+      std::vector<int> cuts = outer.convex;
+      if(cuts.size() < 3) {
+        const int k = std::max(3, std::min(8, std::min(No, Ni) / 4));
+        cuts.clear();
+        for(int j = 0; j < k; j++)
+          cuts.push_back((int)std::lround((double)No * j / k) % No);
+      }
+      const int k = (int)cuts.size();
+      // inner ends: the hole's node nearest in angle, each sector's two arcs of
+      // one parity
+      bi.assign(k + 1, 0);
+      ai.assign(k + 1, 0);
+      for(int j = 0; j < k; j++) bi[j] = cuts[j];
+      bi[k] = cuts[0] + No;
+      int previous = -1;
+      for(int j = 0; j < k; j++) {
+        const double t = angle(outer.uv[cuts[j]]);
+        int best = 0;
+        double gap = 1e300;
+        for(int q = 0; q < Ni; q++) {
+          double d = std::abs(std::remainder(angle(inner.uv[q]) - t, 2 * M_PI));
+          if(d < gap) {
+            gap = d;
+            best = q;
+          }
+        }
+        if(j == 0)
+          ai[0] = best;
+        else if(No == Ni)
+          ai[j] = ai[0] + (bi[j] - bi[0]); // equal arcs: quad4 sectors
+        else {
+          // ascending from ai[0], at least 3 segments after the previous end
+          int at = best;
+          while(at < previous) at += Ni;
+          if(at < previous + 3) at = previous + 3;
+          if(((bi[j] - bi[j - 1]) - (at - previous)) % 2) at += 1;
+          ai[j] = at;
+        }
+        previous = ai[j];
+      }
+      ai[k] = ai[0] + Ni;
+      if(ai[k] - ai[k - 1] < 1) return "a hole too small for the sectors";
+      for(int j = 0; j < k; j++)
+        if(((bi[j + 1] - bi[j]) - (ai[j + 1] - ai[j])) % 2)
+          return "sectors of odd differences (a bug)";
+      return "";
+    }
+
+  } // namespace
+
   // A face with one hole: its outer loop with convex corners only, its hole
   // smooth. Cut into four-sided sectors by lines from the outer loop's corners
   // (or, without corners, from k points spread along it) to the hole, each
@@ -335,59 +446,10 @@ namespace qfp {
       return skip("a hole with corners");
     const int No = (int)outer.nodes.size(), Ni = (int)inner.nodes.size();
     if((No + Ni) % 2) return skip("an odd number of boundary segments");
-    // the hole's centre, in the parameter plane
-    Eigen::Vector2d c = Eigen::Vector2d::Zero();
-    for(const auto &p : inner.uv) c += p;
-    c /= Ni;
-    auto angle = [&](const Eigen::Vector2d &p) {
-      return std::atan2(p.y() - c.y(), p.x() - c.x());
-    };
-    // cuts on the outer loop: its corners, or k spread nodes when it has fewer
-    // than 3
-    std::vector<int> cuts = outer.convex;
-    if(cuts.size() < 3) {
-      const int k = std::max(3, std::min(8, std::min(No, Ni) / 4));
-      cuts.clear();
-      for(int j = 0; j < k; j++)
-        cuts.push_back((int)std::lround((double)No * j / k) % No);
-    }
-    const int k = (int)cuts.size();
-    // inner ends: the hole's node nearest in angle, each sector's two arcs of
-    // one parity
-    std::vector<int> bi(k + 1), ai(k + 1);
-    for(int j = 0; j < k; j++) bi[j] = cuts[j];
-    bi[k] = cuts[0] + No;
-    int previous = -1;
-    for(int j = 0; j < k; j++) {
-      const double t = angle(outer.uv[cuts[j]]);
-      int best = 0;
-      double gap = 1e300;
-      for(int q = 0; q < Ni; q++) {
-        double d = std::abs(std::remainder(angle(inner.uv[q]) - t, 2 * M_PI));
-        if(d < gap) {
-          gap = d;
-          best = q;
-        }
-      }
-      if(j == 0)
-        ai[0] = best;
-      else if(No == Ni)
-        ai[j] = ai[0] + (bi[j] - bi[0]); // equal arcs: quad4 sectors
-      else {
-        // ascending from ai[0], at least 3 segments after the previous end
-        int at = best;
-        while(at < previous) at += Ni;
-        if(at < previous + 3) at = previous + 3;
-        if(((bi[j] - bi[j - 1]) - (at - previous)) % 2) at += 1;
-        ai[j] = at;
-      }
-      previous = ai[j];
-    }
-    ai[k] = ai[0] + Ni;
-    if(ai[k] - ai[k - 1] < 1) return skip("a hole too small for the sectors");
-    for(int j = 0; j < k; j++)
-      if(((bi[j + 1] - bi[j]) - (ai[j + 1] - ai[j])) % 2)
-        return skip("sectors of odd differences (a bug)");
+    std::vector<int> bi, ai;
+    if(std::string why = ringSectorEnds(outer, inner, bi, ai); !why.empty())
+      return skip(why);
+    const int k = (int)bi.size() - 1;
     // the hole runs counter-clockwise like the outer loop: Ar walks it, from
     // ai[0] on
     std::vector<MVertex *> Ar(Ni);
