@@ -295,6 +295,222 @@ namespace {
     return a.empty() ? 0. : sum / (double)a.size();
   }
 
+  // A candidate thin band: its two sides' curves (an annulus's loops, in
+  // order, or a tube's two circles), their nodes and counts, its width and
+  // mean segment, the common count N and each side's curve counts
+  struct ThinBand {
+    std::vector<GEdge *> side[2];
+    std::vector<GEdgeSigned> loops[2]; // an annulus's loops, empty for a tube
+    std::vector<MVertex *> nodes[2];
+    int n[2] = {0, 0};
+    double width = 0., h = 0.;
+    int N = 0;
+    std::vector<std::pair<GEdge *, int>> counts[2];
+  };
+
+  // The curves that are periodic copies, or have copies: left alone
+  std::set<GEdge *> periodicCurves(const std::vector<GFace *> &faces)
+  {
+    std::set<GEdge *> periodic;
+    if(!faces.empty())
+      for(auto it = faces[0]->model()->firstEdge();
+          it != faces[0]->model()->lastEdge(); ++it)
+        if(masterOf(*it) != *it) {
+          periodic.insert(*it);
+          periodic.insert(masterOf(*it));
+        }
+    return periodic;
+  }
+
+  // The band's two sides: the loops of a face with one hole, each smooth, or
+  // a tube's two circles (the loop A, S, B, S^-1 with a seam S)
+  bool bandSides(GFace *gf, ThinBand &b)
+  {
+    if(gf->edgeLoops.size() == 2) {
+      for(int l = 0; l < 2; l++) {
+        b.loops[l] = loopCurves(gf->edgeLoops[l]);
+        const bool ok = !b.loops[l].empty() && loopIsSmooth(b.loops[l]);
+        for(const GEdgeSigned &es : b.loops[l])
+          b.side[l].push_back(es.getEdge());
+        if(!ok) return false;
+      }
+      return true;
+    }
+    GEdge *a, *c;
+    if(!tubeCircles(gf, a, c)) return false;
+    b.side[0] = {a};
+    b.side[1] = {c};
+    return true;
+  }
+
+  // Each curve in one band at most, once; none locked or periodic
+  bool bandCurvesFree(const ThinBand &b, const std::set<GEdge *> &periodic,
+                      const std::set<GEdge *> &taken)
+  {
+    std::set<GEdge *> mine;
+    for(int l = 0; l < 2; l++)
+      for(GEdge *ge : b.side[l])
+        if(isLocked(ge) || periodic.count(ge) || taken.count(ge) ||
+           !mine.insert(ge).second)
+          return false;
+    return true;
+  }
+
+  // Thin: the two sides' counts within 20% of each other, and one layer of
+  // quads across (the ring pattern's count of segments across rounds to 1).
+  // Then both sides get the count between theirs that deviates least from what
+  // the size field asks for (N).
+  bool bandIsThin(ThinBand &b)
+  {
+    double length[2];
+    for(int l = 0; l < 2; l++) {
+      b.nodes[l] = meshNodes(b.side[l], length[l]);
+      b.n[l] = (int)b.nodes[l].size();
+    }
+    const int *n = b.n;
+    if(!n[0] || !n[1]) return false;
+    if(std::abs(n[0] - n[1]) > std::max(2., 0.2 * 0.5 * (n[0] + n[1])))
+      return false;
+    b.h = (length[0] + length[1]) / (n[0] + n[1]);
+    b.width = std::max(meanGap(b.nodes[0], b.nodes[1]),
+                       meanGap(b.nodes[1], b.nodes[0]));
+    if(!(b.width < 1.5 * b.h)) return false;
+    double target[2] = {0., 0.};
+    for(int l = 0; l < 2; l++)
+      for(GEdge *ge : b.side[l]) target[l] += targetSegments(ge);
+    auto deviation = [&](int N) {
+      return std::abs(N - target[0]) / target[0] +
+             std::abs(N - target[1]) / target[1];
+    };
+    b.N = (n[0] + n[1]) / 2;
+    if((n[0] + n[1]) % 2 && deviation(b.N + 1) < deviation(b.N)) b.N++;
+    return true;
+  }
+
+  // Each side's change to N spread over its longest curves, one segment each
+  // in turn; false when the curves' minimum counts forbid it
+  bool spreadBandCounts(ThinBand &b)
+  {
+    for(int l = 0; l < 2; l++) {
+      std::vector<GEdge *> order = b.side[l];
+      std::stable_sort(order.begin(), order.end(), [](GEdge *x, GEdge *y) {
+        return x->length() > y->length();
+      });
+      std::vector<int> c;
+      for(GEdge *ge : order) c.push_back((int)ge->lines.size());
+      int delta = b.N - b.n[l];
+      for(int pass = 0; delta && pass < 2 * b.N + 2; pass++)
+        for(std::size_t i = 0; i < order.size() && delta; i++) {
+          const int step = delta > 0 ? 1 : -1;
+          if(c[i] + step < std::max(1, order[i]->minimumMeshSegments()))
+            continue;
+          c[i] += step;
+          delta -= step;
+        }
+      if(delta != 0) return false;
+      for(std::size_t i = 0; i < order.size(); i++)
+        b.counts[l].push_back({order[i], c[i]});
+    }
+    return true;
+  }
+
+  // Each curve meshed again with its count (its surfaces lose their mesh)
+  void applyBandCounts(const std::vector<std::pair<GEdge *, int>> &counts,
+                       std::set<GEdge *> &taken)
+  {
+    for(auto &gc : counts) {
+      if((int)gc.first->lines.size() != gc.second) {
+        for(GFace *f : gc.first->faces()) {
+          deMeshGFace dem;
+          dem(f);
+        }
+        remeshCurve(gc.first, gc.second);
+      }
+      taken.insert(gc.first);
+    }
+  }
+
+  // Where the first side's nodes face an annulus's second side: the first
+  // side's loop nodes (ref), for each curve of the second side the node of
+  // ref nearest its start (at), and the way round the second side runs against
+  // ref (dir)
+  struct FacingNodes {
+    std::vector<MVertex *> ref;
+    std::vector<int> at;
+    int dir = 1;
+  };
+
+  FacingNodes facingNodes(const ThinBand &b)
+  {
+    FacingNodes f;
+    f.ref = loopNodes(b.loops[0]);
+    const int M = (int)f.ref.size();
+    auto nearest = [&](const SPoint3 &p) {
+      int best = 0;
+      for(int i = 1; i < M; i++)
+        if(f.ref[i]->point().distance(p) < f.ref[best]->point().distance(p))
+          best = i;
+      return best;
+    };
+    for(const GEdgeSigned &es : b.loops[1])
+      f.at.push_back(nearest(es.getBeginVertex()->xyz()));
+    // the loops may run either way round: the way the middle node of the
+    // second side's first curve says
+    const std::vector<MVertex *> own = loopNodes(b.loops[1]);
+    const int middle =
+      std::min((int)own.size() - 1, (int)b.side[1][0]->lines.size() / 2);
+    const int ahead = ((nearest(own[middle]->point()) - f.at[0]) % M + M) % M;
+    f.dir = ahead <= M / 2 ? 1 : -1;
+    return f;
+  }
+
+  // On each curve of an annulus's second side, as many segments as the first
+  // side has between the nodes nearest to that curve's ends, when that adds
+  // up (facing arcs of 11 and 12 segments had drifted a whole segment apart,
+  // folding the quads between them)
+  void facingCounts(ThinBand &b, const FacingNodes &f)
+  {
+    const int M = (int)f.ref.size(), K = (int)b.loops[1].size();
+    if(K <= 1) return;
+    std::vector<std::pair<GEdge *, int>> facing;
+    int total = 0;
+    for(int i = 0; i < K; i++) {
+      GEdge *ge = b.loops[1][i].getEdge();
+      const int m = (((f.at[(i + 1) % K] - f.at[i]) * f.dir) % M + M) % M;
+      if(m < std::max(1, ge->minimumMeshSegments())) return;
+      facing.push_back({ge, m});
+      total += m;
+    }
+    if(total == M) b.counts[1] = facing;
+  }
+
+  // The second side's nodes where the first side's nodes project onto it: a
+  // phase between the two sides' nodes, or arcs cut at other angles, shear the
+  // quads across the band
+  void placeFacingNodes(const ThinBand &b, const FacingNodes &f)
+  {
+    const int M = (int)f.ref.size(), K = (int)b.loops[1].size();
+    for(int i = 0; i < K; i++) {
+      GEdge *ge = b.loops[1][i].getEdge();
+      const int m = (int)ge->lines.size();
+      const Range<double> r = ge->parBounds(0);
+      const double margin = 1e-9 * (r.high() - r.low());
+      std::vector<double> ts;
+      for(int j = 1; j < m; j++) {
+        const MVertex *v = f.ref[((f.at[i] + f.dir * j) % M + M) % M];
+        ts.push_back(nearestParameter(ge, v->point(), 32 * m));
+      }
+      // in the curve's own direction, strictly inside its range: else the
+      // size field's nodes stay
+      if(b.loops[1][i].getSign() < 0) std::reverse(ts.begin(), ts.end());
+      bool ok = true;
+      for(std::size_t j = 0; j < ts.size(); j++)
+        ok &= ts[j] > r.low() + margin && ts[j] < r.high() - margin &&
+              (j == 0 || ts[j] > ts[j - 1] + margin);
+      if(ok && (int)ts.size() == m - 1) meshCurveThrough(ge, ts);
+    }
+  }
+
 } // namespace
 
 std::set<GEdge *> quadflowEqualizeThinBands(const std::vector<GFace *> &faces,
@@ -303,183 +519,33 @@ std::set<GEdge *> quadflowEqualizeThinBands(const std::vector<GFace *> &faces,
 {
   std::set<GEdge *> fixed, taken;
   bands = 0;
-  // curves that are periodic copies, or have copies: left alone
-  std::set<GEdge *> periodic;
-  if(!faces.empty())
-    for(auto it = faces[0]->model()->firstEdge();
-        it != faces[0]->model()->lastEdge(); ++it)
-      if(masterOf(*it) != *it) {
-        periodic.insert(*it);
-        periodic.insert(masterOf(*it));
-      }
+  const std::set<GEdge *> periodic = periodicCurves(faces);
   for(GFace *gf : faces) {
-    // the band's two sides: the loops of a face with one hole, or a tube's two
-    // circles (the loop A, S, B, S^-1 with a seam S)
-    std::vector<GEdge *> side[2];
-    std::vector<GEdgeSigned> loops[2]; // an annulus's loops, in order
-    if(gf->edgeLoops.size() == 2) {
-      bool ok = true;
-      for(int l = 0; l < 2 && ok; l++) {
-        loops[l] = loopCurves(gf->edgeLoops[l]);
-        ok = !loops[l].empty() && loopIsSmooth(loops[l]);
-        for(const GEdgeSigned &es : loops[l]) side[l].push_back(es.getEdge());
-      }
-      if(!ok) continue;
-    }
-    else {
-      GEdge *a, *b;
-      if(!tubeCircles(gf, a, b)) continue;
-      side[0] = {a};
-      side[1] = {b};
-    }
-
-    // each curve in one band at most, once
-    bool usable = true;
-    std::set<GEdge *> mine;
-    for(int l = 0; l < 2; l++)
-      for(GEdge *ge : side[l])
-        usable &= !isLocked(ge) && !periodic.count(ge) && !taken.count(ge) &&
-                  mine.insert(ge).second;
-    if(!usable) continue;
-    // thin: the two sides' counts within 20% of each other, and one layer of
-    // quads across (the ring pattern's count of segments across rounds to 1)
-    double length[2];
-    const std::vector<MVertex *> nodes[2] = {meshNodes(side[0], length[0]),
-                                             meshNodes(side[1], length[1])};
-    const int n[2] = {(int)nodes[0].size(), (int)nodes[1].size()};
-    if(!n[0] || !n[1]) continue;
-    if(std::abs(n[0] - n[1]) > std::max(2., 0.2 * 0.5 * (n[0] + n[1])))
+    ThinBand b;
+    if(!bandSides(gf, b) || !bandCurvesFree(b, periodic, taken) ||
+       !bandIsThin(b) || !spreadBandCounts(b))
       continue;
-    const double h = (length[0] + length[1]) / (n[0] + n[1]);
-    const double width =
-      std::max(meanGap(nodes[0], nodes[1]), meanGap(nodes[1], nodes[0]));
-    if(!(width < 1.5 * h)) continue;
-
-    // both sides get the count between theirs that deviates least from what
-    // the size field asks for
-    double target[2] = {0., 0.};
-    for(int l = 0; l < 2; l++)
-      for(GEdge *ge : side[l]) target[l] += targetSegments(ge);
-    auto deviation = [&](int N) {
-      return std::abs(N - target[0]) / target[0] +
-             std::abs(N - target[1]) / target[1];
-    };
-    int N = (n[0] + n[1]) / 2;
-    if((n[0] + n[1]) % 2 && deviation(N + 1) < deviation(N)) N++;
-
-    // each side's change spread over its longest curves, one segment each in
-    // turn
-    bool feasible = true;
-    std::vector<std::pair<GEdge *, int>> counts[2];
-    for(int l = 0; l < 2 && feasible; l++) {
-      std::vector<GEdge *> order = side[l];
-      std::stable_sort(order.begin(), order.end(), [](GEdge *a, GEdge *b) {
-        return a->length() > b->length();
-      });
-      std::vector<int> c;
-      for(GEdge *ge : order) c.push_back((int)ge->lines.size());
-      int delta = N - n[l];
-      for(int pass = 0; delta && pass < 2 * N + 2; pass++)
-        for(std::size_t i = 0; i < order.size() && delta; i++) {
-          const int step = delta > 0 ? 1 : -1;
-          if(c[i] + step < std::max(1, order[i]->minimumMeshSegments()))
-            continue;
-          c[i] += step;
-          delta -= step;
-        }
-      feasible = (delta == 0);
-      for(std::size_t i = 0; i < order.size(); i++)
-        counts[l].push_back({order[i], c[i]});
+    applyBandCounts(b.counts[0], taken);
+    // an annulus's second side then gets counts and nodes that face the
+    // first side's
+    FacingNodes facing;
+    if(!b.loops[0].empty()) {
+      facing = facingNodes(b);
+      facingCounts(b, facing);
     }
-    if(!feasible) continue;
-    auto apply = [&](const std::vector<std::pair<GEdge *, int>> &cs) {
-      for(auto &gc : cs) {
-        if((int)gc.first->lines.size() != gc.second) {
-          for(GFace *f : gc.first->faces()) {
-            deMeshGFace dem;
-            dem(f);
-          }
-          remeshCurve(gc.first, gc.second);
-        }
-        taken.insert(gc.first);
-      }
-    };
-    apply(counts[0]);
-    // an annulus's second side then gets, on each of its curves, as many
-    // segments as the first side has between the nodes nearest to that curve's
-    // ends (facing arcs of 11 and 12 segments had drifted a whole segment
-    // apart, folding the quads between them), and its nodes where the first
-    // side's nodes project onto it: a phase between the two sides' nodes, or
-    // arcs cut at other angles, shear the quads across the band
-    std::vector<int> at;
-    std::vector<MVertex *> ref;
-    int dir = 1;
-    if(!loops[0].empty()) {
-      ref = loopNodes(loops[0]);
-      const int M = (int)ref.size(), K = (int)loops[1].size();
-      auto nearest = [&](const SPoint3 &p) {
-        int best = 0;
-        for(int i = 1; i < M; i++)
-          if(ref[i]->point().distance(p) < ref[best]->point().distance(p))
-            best = i;
-        return best;
-      };
-      for(const GEdgeSigned &es : loops[1])
-        at.push_back(nearest(es.getBeginVertex()->xyz()));
-      // the loops may run either way round: the way the middle node of the
-      // second side's first curve says
-      const std::vector<MVertex *> own = loopNodes(loops[1]);
-      const int middle =
-        std::min((int)own.size() - 1, (int)side[1][0]->lines.size() / 2);
-      const int ahead = ((nearest(own[middle]->point()) - at[0]) % M + M) % M;
-      dir = ahead <= M / 2 ? 1 : -1;
-      if(K > 1) {
-        std::vector<std::pair<GEdge *, int>> facing;
-        int total = 0;
-        for(int i = 0; i < K; i++) {
-          GEdge *ge = loops[1][i].getEdge();
-          const int m = (((at[(i + 1) % K] - at[i]) * dir) % M + M) % M;
-          if(m < std::max(1, ge->minimumMeshSegments())) break;
-          facing.push_back({ge, m});
-          total += m;
-        }
-        if((int)facing.size() == K && total == M) counts[1] = facing;
-      }
-    }
-    apply(counts[1]);
-    if(!at.empty()) {
-      const int M = (int)ref.size(), K = (int)loops[1].size();
-      for(int i = 0; i < K; i++) {
-        GEdge *ge = loops[1][i].getEdge();
-        const int m = (int)ge->lines.size();
-        const Range<double> r = ge->parBounds(0);
-        const double margin = 1e-9 * (r.high() - r.low());
-        std::vector<double> ts;
-        for(int j = 1; j < m; j++) {
-          const MVertex *v = ref[((at[i] + dir * j) % M + M) % M];
-          ts.push_back(nearestParameter(ge, v->point(), 32 * m));
-        }
-        // in the curve's own direction, strictly inside its range: else the
-        // size field's nodes stay
-        if(loops[1][i].getSign() < 0) std::reverse(ts.begin(), ts.end());
-        bool ok = true;
-        for(std::size_t j = 0; j < ts.size(); j++)
-          ok &= ts[j] > r.low() + margin && ts[j] < r.high() - margin &&
-                (j == 0 || ts[j] > ts[j - 1] + margin);
-        if(ok && (int)ts.size() == m - 1) meshCurveThrough(ge, ts);
-      }
-    }
+    applyBandCounts(b.counts[1], taken);
+    if(!facing.at.empty()) placeFacingNodes(b, facing);
     // two single curves: tied, so that the parity pass may flip both; the
     // curves of other sides are fixed as they are
-    if(side[0].size() == 1 && side[1].size() == 1)
-      tie[side[1][0]] = side[0][0];
+    if(b.side[0].size() == 1 && b.side[1].size() == 1)
+      tie[b.side[1][0]] = b.side[0][0];
     else
       for(int l = 0; l < 2; l++)
-        for(auto &gc : counts[l]) fixed.insert(gc.first);
+        for(auto &gc : b.counts[l]) fixed.insert(gc.first);
     bands++;
     Msg::Debug("Quadflow: surface %d: a thin band (width %g, segments %g): "
                "%d and %d segments made %d and %d",
-               gf->tag(), width, h, n[0], n[1], N, N);
+               gf->tag(), b.width, b.h, b.n[0], b.n[1], b.N, b.N);
   }
   return fixed;
 }
