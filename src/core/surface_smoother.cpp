@@ -100,139 +100,208 @@ namespace {
       return largest;
     }
 
-    double smooth_patch(int seed, double floor, std::vector<char> &done,
-                        std::vector<char> &moved, SurfaceSmoothingReport &report)
+    // A patch of the mesh around a seed: its nodes and elements (mesh indices),
+    // which of its nodes stay (fixed, in the order of nodes) and how many move
+    struct Patch {
+      std::vector<int> nodes, elements;
+      std::vector<char> fixed;
+      int n_free = 0;
+    };
+
+    // The plane a patch is smoothed in: through its centroid, normal to its
+    // nodes' mean normal m
+    struct MeanPlane {
+      Eigen::Vector3d origin, m, e1, e2;
+    };
+
+    // The positions a patch's nodes had before they moved, to undo a patch
+    struct PatchUndo {
+      std::vector<int> changed;
+      std::vector<Eigen::Vector3d> points, normals;
+      std::vector<Eigen::Vector2d> params;
+    };
+
+    // Grows a patch from seed: an element joins when all its nodes face within
+    // the angle of the seed (the seed's own ring always: a coarse mesh of a
+    // curved surface may have no element flat within the angle), up to
+    // max_patch_nodes. Leaves local_ set for the patch's nodes (their position
+    // in nodes) and element_stamp_ for its elements.
+    Patch grow_patch(int seed, const std::vector<char> &done)
     {
       const double cos_max = std::cos(options_.max_normal_angle * kPi / 180.);
       const Eigen::Vector3d n0 = normals_[seed];
-      // grow: an element joins when all its nodes face within the angle of the seed
       // stamps instead of per-patch arrays: a patch costs its own size, not the mesh's
       stamp_++;
-      std::vector<int> nodes, elements;
-      auto in_patch_element = [&](int el) { return element_stamp_[el] == stamp_; };
-      std::vector<int> &local = local_;
+      Patch p;
       std::deque<int> queue{seed};
-      local[seed] = 0;
-      nodes.push_back(seed);
-      while(!queue.empty() && (int)nodes.size() < options_.max_patch_nodes) {
+      local_[seed] = 0;
+      p.nodes.push_back(seed);
+      while(!queue.empty() && (int)p.nodes.size() < options_.max_patch_nodes) {
         const int at = queue.front();
         queue.pop_front();
         for(int el : around_[at]) {
-          if(in_patch_element(el)) continue;
+          if(in_patch(el)) continue;
           const auto &e = mesh_.elements[el];
-          // the seed's own ring always (a coarse mesh of a curved surface may have no
-          // element flat within the angle), within a quarter turn
           const double limit = at == seed ? 0. : cos_max;
           bool flat = true;
           for(int k = 0; k < corners(e) && flat; k++) flat = normals_[e[k]].dot(n0) > limit;
           if(!flat) continue;
           element_stamp_[el] = stamp_;
-          elements.push_back(el);
+          p.elements.push_back(el);
           for(int k = 0; k < corners(e); k++) {
             const int v = e[k];
-            if(local[v] >= 0) continue;
-            local[v] = (int)nodes.size();
-            nodes.push_back(v);
+            if(local_[v] >= 0) continue;
+            local_[v] = (int)p.nodes.size();
+            p.nodes.push_back(v);
             // nodes smoothed already in this sweep belong to the border: not grown from
             if(!done[v] && !mesh_.locked[v]) queue.push_back(v);
           }
         }
       }
-      // free: unlocked, not yet smoothed in this sweep, all its elements in the patch
-      std::vector<char> fixed(nodes.size(), 1);
-      int n_free = 0;
-      for(std::size_t i = 0; i < nodes.size(); i++) {
-        const int v = nodes[i];
+      return p;
+    }
+
+    bool in_patch(int element) const { return element_stamp_[element] == stamp_; }
+
+    // Free: unlocked, not yet smoothed in this sweep, all its elements in the patch
+    void mark_free_nodes(Patch &p, const std::vector<char> &done) const
+    {
+      p.fixed.assign(p.nodes.size(), 1);
+      for(std::size_t i = 0; i < p.nodes.size(); i++) {
+        const int v = p.nodes[i];
         if(mesh_.locked[v] || done[v]) continue;
         bool inside = true;
-        for(int el : around_[v]) inside = inside && in_patch_element(el);
+        for(int el : around_[v]) inside = inside && in_patch(el);
         if(inside) {
-          fixed[i] = 0;
-          n_free++;
+          p.fixed[i] = 0;
+          p.n_free++;
         }
       }
-      done[seed] = 1;
-      std::vector<std::array<int, 4>> patch_elements;
-      patch_elements.reserve(elements.size());
-      for(int el : elements) {
+    }
+
+    // The patch's elements on its own node numbers (local_)
+    std::vector<std::array<int, 4>> local_elements(const Patch &p) const
+    {
+      std::vector<std::array<int, 4>> out;
+      out.reserve(p.elements.size());
+      for(int el : p.elements) {
         std::array<int, 4> e = mesh_.elements[el];
-        for(int k = 0; k < corners(e); k++) e[k] = local[e[k]];
-        patch_elements.push_back(e);
+        for(int k = 0; k < corners(e); k++) e[k] = local_[e[k]];
+        out.push_back(e);
       }
-      for(int v : nodes) local[v] = -1;
-      if(n_free == 0) return 0.;
-      for(std::size_t i = 0; i < nodes.size(); i++)
-        if(!fixed[i]) done[nodes[i]] = 1;
+      return out;
+    }
 
-      // the mean plane
-      Eigen::Vector3d origin = Eigen::Vector3d::Zero(), m = Eigen::Vector3d::Zero();
-      for(int v : nodes) {
-        origin += mesh_.points[v];
-        m += normals_[v];
+    // The mean plane of a patch; false when its normals cancel
+    bool mean_plane(const Patch &p, MeanPlane &plane) const
+    {
+      plane.origin = Eigen::Vector3d::Zero();
+      plane.m = Eigen::Vector3d::Zero();
+      for(int v : p.nodes) {
+        plane.origin += mesh_.points[v];
+        plane.m += normals_[v];
       }
-      origin /= (double)nodes.size();
-      if(m.norm() == 0.) return 0.;
-      m.normalize();
-      const Eigen::Vector3d e1 = m.unitOrthogonal(), e2 = m.cross(e1);
-      std::vector<Eigen::Vector2d> flat(nodes.size());
-      std::vector<double> height(nodes.size());
-      for(std::size_t i = 0; i < nodes.size(); i++) {
-        const Eigen::Vector3d d = mesh_.points[nodes[i]] - origin;
-        flat[i] = Eigen::Vector2d(d.dot(e1), d.dot(e2));
-        height[i] = d.dot(m);
-      }
-      double before = 1.;
-      for(int el : elements) before = std::min(before, quality(el));
-      // the patch's smoothing stops with the surface's budget too (one patch of
-      // max_patch_nodes could otherwise run for minutes: Pump_Nut.brep, OCCT's test data)
-      WinslowOptions winslow = options_.winslow;
-      if(options_.time_budget > 0.)
-        winslow.time_budget = std::max(kMinPatchSeconds, budget_.left());
-      winslow_smooth(flat, patch_elements, fixed, winslow);
-      report.patches++;
+      plane.origin /= (double)p.nodes.size();
+      if(plane.m.norm() == 0.) return false;
+      plane.m.normalize();
+      plane.e1 = plane.m.unitOrthogonal();
+      plane.e2 = plane.m.cross(plane.e1);
+      return true;
+    }
 
-      // back onto the surface
-      std::vector<Eigen::Vector3d> old_points;
-      std::vector<Eigen::Vector2d> old_params;
-      std::vector<Eigen::Vector3d> old_normals;
-      std::vector<int> changed;
+    double worst_of(const std::vector<int> &elements) const
+    {
+      double worst = 1.;
+      for(int el : elements) worst = std::min(worst, quality(el));
+      return worst;
+    }
+
+    // The free nodes, smoothed in the plane (flat, with their heights above it),
+    // projected back onto the surface; what they were goes to undo. Returns the
+    // largest displacement.
+    double project_back(const Patch &p, const MeanPlane &plane,
+                        const std::vector<Eigen::Vector2d> &flat,
+                        const std::vector<double> &height, PatchUndo &undo)
+    {
       double largest = 0.;
-      for(std::size_t i = 0; i < nodes.size(); i++) {
-        if(fixed[i]) continue;
-        const int v = nodes[i];
-        const Eigen::Vector3d target =
-          origin + flat[i].x() * e1 + flat[i].y() * e2 + height[i] * m;
+      for(std::size_t i = 0; i < p.nodes.size(); i++) {
+        if(p.fixed[i]) continue;
+        const int v = p.nodes[i];
+        const Eigen::Vector3d target = plane.origin + flat[i].x() * plane.e1 +
+                                       flat[i].y() * plane.e2 + height[i] * plane.m;
         Eigen::Vector3d closest;
         Eigen::Vector2d uv;
         if(!target.allFinite() || !surface_.project(target, mesh_.params[v], closest, uv) ||
            !closest.allFinite() || !uv.allFinite())
           continue;
-        changed.push_back(v);
-        old_points.push_back(mesh_.points[v]);
-        old_params.push_back(mesh_.params[v]);
-        old_normals.push_back(normals_[v]);
+        undo.changed.push_back(v);
+        undo.points.push_back(mesh_.points[v]);
+        undo.params.push_back(mesh_.params[v]);
+        undo.normals.push_back(normals_[v]);
         largest = std::max(largest, (closest - mesh_.points[v]).norm());
         mesh_.points[v] = closest;
         mesh_.params[v] = uv;
         Eigen::Vector3d nv = surface_.normal(uv);
-        if(nv.dot(old_normals.back()) < 0.) nv = -nv;
+        if(nv.dot(undo.normals.back()) < 0.) nv = -nv;
         normals_[v] = nv;
       }
-      double after = 1.;
-      for(int el : elements) after = std::min(after, quality(el));
+      return largest;
+    }
+
+    void restore(const PatchUndo &undo)
+    {
+      for(std::size_t k = 0; k < undo.changed.size(); k++) {
+        mesh_.points[undo.changed[k]] = undo.points[k];
+        mesh_.params[undo.changed[k]] = undo.params[k];
+        normals_[undo.changed[k]] = undo.normals[k];
+      }
+    }
+
+    // One patch around seed smoothed in its mean plane (Winslow) and projected
+    // back; kept unless its worst element got worse (see below). Returns the
+    // largest displacement kept.
+    double smooth_patch(int seed, double floor, std::vector<char> &done,
+                        std::vector<char> &moved, SurfaceSmoothingReport &report)
+    {
+      Patch patch = grow_patch(seed, done);
+      mark_free_nodes(patch, done);
+      done[seed] = 1;
+      const std::vector<std::array<int, 4>> patch_elements = local_elements(patch);
+      for(int v : patch.nodes) local_[v] = -1;
+      if(patch.n_free == 0) return 0.;
+      for(std::size_t i = 0; i < patch.nodes.size(); i++)
+        if(!patch.fixed[i]) done[patch.nodes[i]] = 1;
+
+      MeanPlane plane;
+      if(!mean_plane(patch, plane)) return 0.;
+      std::vector<Eigen::Vector2d> flat(patch.nodes.size());
+      std::vector<double> height(patch.nodes.size());
+      for(std::size_t i = 0; i < patch.nodes.size(); i++) {
+        const Eigen::Vector3d d = mesh_.points[patch.nodes[i]] - plane.origin;
+        flat[i] = Eigen::Vector2d(d.dot(plane.e1), d.dot(plane.e2));
+        height[i] = d.dot(plane.m);
+      }
+      const double before = worst_of(patch.elements);
+      // the patch's smoothing stops with the surface's budget too (one patch of
+      // max_patch_nodes could otherwise run for minutes: Pump_Nut.brep, OCCT's test data)
+      WinslowOptions winslow = options_.winslow;
+      if(options_.time_budget > 0.)
+        winslow.time_budget = std::max(kMinPatchSeconds, budget_.left());
+      winslow_smooth(flat, patch_elements, patch.fixed, winslow);
+      report.patches++;
+
+      PatchUndo undo;
+      const double largest = project_back(patch, plane, flat, height, undo);
+      const double after = worst_of(patch.elements);
       // never worse: the patch's worst element may not get worse, except above the face's
       // own worst before smoothing and a comfortable level
       const bool keep = std::isfinite(after) && (after >= before || (after >= 0.5 && after >= floor));
       if(!keep) {
-        for(std::size_t k = 0; k < changed.size(); k++) {
-          mesh_.points[changed[k]] = old_points[k];
-          mesh_.params[changed[k]] = old_params[k];
-          normals_[changed[k]] = old_normals[k];
-        }
+        restore(undo);
         report.patches_rejected++;
         return 0.;
       }
-      for(int v : changed) moved[v] = 1;
+      for(int v : undo.changed) moved[v] = 1;
       return largest;
     }
 
