@@ -103,9 +103,9 @@ namespace {
   // of it, quadflowMeshGFace), the size of the nearest one, which may be a
   // small feature's far away. A plate around a hole (Pump_Nut.brep) so got
   // 4951 segments on its outer loop and 3017 on its hole (the hole's circle: 12
-  // without the field), and a ring pattern of 1.3 million quads. Such a curve is meshed again with the
-  // model's sizes when the field made it kUnguidedOverRefinement times finer;
-  // returns how many were.
+  // without the field), and a ring pattern of 1.3 million quads. Such a curve
+  // is meshed again with the model's sizes when the field made it
+  // kUnguidedOverRefinement times finer; returns how many were.
   int remeshUnguidedCurves(GModel *m)
   {
     if(!backgroundMeshAndGuidingFieldExists(m)) return 0;

@@ -575,7 +575,13 @@ namespace {
       gf->meshStatistics.status = GFace::PENDING;
       return true;
     }
-    // the surface keeps a triangle: the post-pass's warning says so, and why
+    // with the parity pass off, the post-pass's Info line names it (the user's
+    // choice)
+    if(run.parity.method != QUADFLOW_PARITY_NONE)
+      Msg::Warning(
+        "Quadflow: surface %d has an odd number of boundary segments (%d) "
+        "after %d parity repairs: it cannot be meshed with quads only",
+        gf->tag(), boundary, run.repairs);
     return false;
   }
 

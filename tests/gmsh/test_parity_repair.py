@@ -23,7 +23,7 @@ repairs = re.findall(r"Quadflow: parity repaired: (\d+) curves split, (\d+) surf
                      r"again", log)
 check(any(int(split) > 0 for split, _ in repairs),
       "crankshaft: the parity repair split a curve (%s)" % repairs)
-check("odd number of segments" not in log, "crankshaft: no surface left odd")
+check("cannot be meshed with quads only" not in log, "crankshaft: no surface left odd")
 gmsh.initialize(readConfigFiles=False)
 gmsh.option.setNumber("General.Terminal", 0)
 gmsh.open(out)
