@@ -481,11 +481,18 @@ namespace {
           "Quadflow: surface %d has an invalid element in its final mesh "
           "(min SICN %g, %s)",
           gf->tag(), q.min_sicn, r.method.c_str());
-      // nothing usable on it: an error, so that gmsh exits non-zero
-      if(q.elements() == 0 && !compoundHasElements(gf))
-        Msg::Error("Quadflow: surface %d has no element: every method failed "
-                   "on it (the warnings above say how)",
-                   r.tag);
+      // nothing usable on a surface quadflow tried: an error, so that gmsh
+      // exits non-zero; one it never got (a partition's surface, t21.geo) is
+      // only named
+      const bool tried = dispatched != run.reports.end();
+      if(q.elements() == 0 && !compoundHasElements(gf)) {
+        if(tried)
+          Msg::Error("Quadflow: surface %d has no element: every method "
+                     "failed on it (the warnings above say how)",
+                     r.tag);
+        else
+          Msg::Warning("Quadflow: surface %d has no element", r.tag);
+      }
       reports.push_back(r);
     }
     return reports;
