@@ -3,7 +3,7 @@
 Pump_Nut.brep (tests/data/cad/README.md): a plate with a hole and the hole's wall look fit for
 patterns, so they are not in the background mesh the guiding field lives on. Gmsh meshes every
 curve again with the field as size, which at a point outside the background mesh is the
-nearest triangle's: a small feature's, 3017 segments on a circle of 13. quadflow meshes such
+nearest triangle's: a small feature's, 3017 segments on a circle of 12. quadflow meshes such
 curves again with the model's sizes (Info line). The run must end within 60 s (it ran past
 300 s before; QQS takes 26 s here), all-quad, valid, with a quad count of the order of QQS's,
 at Gmsh's default size and at 2.5% of the diagonal."""
