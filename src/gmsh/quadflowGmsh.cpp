@@ -86,18 +86,6 @@ namespace {
     return true;
   }
 
-  // The curves that are, or have, a periodic copy
-  std::set<GEdge *> periodicCurves(GModel *m)
-  {
-    std::set<GEdge *> periodic;
-    for(GEdge *ge : m->getEdges())
-      if(ge->getMeshMaster() != ge) {
-        periodic.insert(ge);
-        periodic.insert(dynamic_cast<GEdge *>(ge->getMeshMaster()));
-      }
-    return periodic;
-  }
-
   // Gmsh meshes the curves after the guiding field with the field as size: at
   // a point no background triangle holds (a curve between surfaces left out
   // of it, quadflowMeshGFace), the size of the nearest one, which may be a
@@ -111,7 +99,7 @@ namespace {
     if(!backgroundMeshAndGuidingFieldExists(m)) return 0;
     FieldManager *fields = m->getFields();
     const int background = fields->getBackgroundField();
-    const std::set<GEdge *> periodic = periodicCurves(m);
+    const std::set<GEdge *> periodic = quadflowPeriodicCurves(m);
     int remeshed = 0;
     for(GEdge *ge : m->getEdges()) {
       if(!unguidedCurve(ge, periodic)) continue;

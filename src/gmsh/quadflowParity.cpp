@@ -186,6 +186,17 @@ using qfparity::tubeCircles;
 
 bool quadflowCurveLocked(GEdge *ge) { return isLocked(ge); }
 
+std::set<GEdge *> quadflowPeriodicCurves(GModel *m)
+{
+  std::set<GEdge *> periodic;
+  for(GEdge *ge : m->getEdges())
+    if(masterOf(ge) != ge) {
+      periodic.insert(ge);
+      periodic.insert(masterOf(ge));
+    }
+  return periodic;
+}
+
 int quadflowBoundarySegments(GFace *gf)
 {
   int n = 0;

@@ -10,6 +10,7 @@
 
 class GEdge;
 class GFace;
+class GModel;
 
 // What the pass did, for the log and the run summary.
 struct QuadflowParityReport {
@@ -72,5 +73,9 @@ int quadflowBoundarySegments(GFace *gf);
 // mesh is made from the curve's nodes), or it has no mesh or parametrization to
 // put nodes on
 bool quadflowCurveLocked(GEdge *ge);
+
+// The curves of m that are a periodic copy of another, or have one: their mesh
+// is the master's, so neither may be meshed again alone
+std::set<GEdge *> quadflowPeriodicCurves(GModel *m);
 
 #endif

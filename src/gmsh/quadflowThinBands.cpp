@@ -24,7 +24,6 @@
 #include "meshGFace.h"
 
 using qfparity::isLocked;
-using qfparity::masterOf;
 using qfparity::remeshCurve;
 using qfparity::targetSegments;
 using qfparity::tubeCircles;
@@ -164,20 +163,6 @@ namespace {
     int N = 0;
     std::vector<std::pair<GEdge *, int>> counts[2];
   };
-
-  // The curves that are periodic copies, or have copies: left alone
-  std::set<GEdge *> periodicCurves(const std::vector<GFace *> &faces)
-  {
-    std::set<GEdge *> periodic;
-    if(!faces.empty())
-      for(auto it = faces[0]->model()->firstEdge();
-          it != faces[0]->model()->lastEdge(); ++it)
-        if(masterOf(*it) != *it) {
-          periodic.insert(*it);
-          periodic.insert(masterOf(*it));
-        }
-    return periodic;
-  }
 
   // The band's two sides: the loops of a face with one hole, each smooth, or
   // a tube's two circles (the loop A, S, B, S^-1 with a seam S)
@@ -376,7 +361,10 @@ std::set<GEdge *> quadflowEqualizeThinBands(const std::vector<GFace *> &faces,
 {
   std::set<GEdge *> fixed, taken;
   bands = 0;
-  const std::set<GEdge *> periodic = periodicCurves(faces);
+  // periodic copies and their masters are left alone
+  const std::set<GEdge *> periodic =
+    faces.empty() ? std::set<GEdge *>() :
+                    quadflowPeriodicCurves(faces[0]->model());
   for(GFace *gf : faces) {
     ThinBand b;
     if(!bandSides(gf, b) || !bandCurvesFree(b, periodic, taken) ||
