@@ -197,7 +197,6 @@ namespace {
       _rules.all_quad = settings.allQuad;
       // an odd boundary leaves one triangle at least
       _rules.triangle_floor = boundary % 2;
-      _boundary = boundary;
       _deadline = settings.timeBudget > 0. ? _start + settings.timeBudget : 0.;
       _report.tag = gf->tag();
       _report.attempts = 0;
@@ -221,7 +220,6 @@ namespace {
     QuadflowRun &_run;
     const double _start;
     double _deadline = 0.;
-    int _boundary = 0;
     quadflow::ChoiceRules _rules;
     QuadflowNodePool _pool;
     std::optional<Candidate> _held; // the best candidate so far, if any
@@ -440,15 +438,12 @@ namespace {
     _report.triangles = _kept->quality.triangles;
     _report.min_sicn = _kept->quality.min_sicn;
     _report.sum_sicn = _kept->quality.sum_sicn;
+    // (an odd boundary is not said here: waitsForParityRepair warns, or the
+    // post-pass names it among the user's settings)
     if(_kept->quality.triangles == 0 || !quadflowSettings().allQuad) return;
-    if(_rules.triangle_floor)
-      _report.triangles_kept = "its boundary has an odd number of segments (" +
-                               std::to_string(_boundary) +
-                               "), which no all-quad mesh has";
-    else
-      _report.triangles_kept = _kept->trianglesKept.empty() ?
-                                 "no triangle-free finish ran" :
-                                 _kept->trianglesKept;
+    _report.triangles_kept = _kept->trianglesKept.empty() ?
+                               "no triangle-free finish ran" :
+                               _kept->trianglesKept;
     _report.triangles_kept += "; kept the mesh of " + _kept->method + " (" +
                               std::to_string(_report.attempts) +
                               (_report.attempts > 1 ? " methods" : " method") +
