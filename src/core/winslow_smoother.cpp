@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "quadflow/winslow_smoother.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -184,9 +183,8 @@ WinslowReport winslow_smooth(std::vector<Eigen::Vector2d> &points,
   // boundary no placement of the free nodes can make valid, a cusp of the CAD say)
   std::vector<double> worst;
   const TimeBudget budget(options.time_budget);
-  auto out_of_time = [&] { return budget.spent(); };
   for(int outer = 0; outer < options.max_outer; outer++) {
-    if(out_of_time()) {
+    if(budget.spent()) {
       report.out_of_time = true;
       break;
     }
