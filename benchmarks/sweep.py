@@ -115,10 +115,16 @@ def classify_mesh(stats):
     return "ok", ""
 
 
+def output_stem(out, label):
+    """Where a sweep writing into out puts the files of the CAD file labelled label (add
+    ".msh", "-qqs.msh" or ".log")."""
+    return os.path.join(out, "meshes", re.sub(r"\W", "_", label))
+
+
 def mesh_file(label, path, args, work, gmsh):
     """Runs quadflow (and QQS with --qqs) on one file; the row without the mesh measures."""
     model = readable_copy(path, work)
-    stem = os.path.join(work, re.sub(r"\W", "_", label))
+    stem = output_stem(args.out, label)
     size = None
     if args.size:
         read = compare.diagonal(gmsh, model) if gmsh else None

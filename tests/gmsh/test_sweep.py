@@ -90,9 +90,8 @@ def check_same_as(rows, args, reference):
     for r in rows:
         if r["outcome"] not in ("ok", "triangles"):
             continue
-        stem = re.sub(r"\W", "_", r["file"]) + ".msh"
-        mine = os.path.join(args.out, "meshes", stem)
-        ref = os.path.join(ref_out, "meshes", stem)
+        mine = sweep.output_stem(args.out, r["file"]) + ".msh"
+        ref = sweep.output_stem(ref_out, r["file"]) + ".msh"
         if not os.path.exists(ref):
             os.makedirs(os.path.dirname(ref), exist_ok=True)
             model = sweep.readable_copy(os.path.join(qftest.BENCHMARKS, r["file"]),
