@@ -16,4 +16,5 @@ set(QUADFLOW_CORE_SOURCES
   src/core/pattern_catalogue.cpp
   src/core/chord_quantizer.cpp
   src/core/pattern_mesh.cpp
+  src/core/quad_valence.cpp
 )

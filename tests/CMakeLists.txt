@@ -10,6 +10,7 @@ add_executable(test_core
   core/test_parity_solver.cpp
   core/test_parity_groups.cpp
   core/test_patterns.cpp
+  core/test_quad_valence.cpp
   core/test_quality_polisher.cpp
   core/test_surface_finish.cpp
   core/test_triangle_removal.cpp
