@@ -3,6 +3,7 @@
 #pragma once
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace quadflow {
 
@@ -106,5 +107,47 @@ bool keep_polish(const CandidateQuality &before, const CandidateQuality &after);
 /// Whether a smoothing of a finished mesh (Gmsh's optimize "QuadflowWinslow") replaces it:
 /// valid, as many triangles, no lower minimum.
 bool keep_smoothing(const CandidateQuality &before, const CandidateQuality &after);
+
+/// A topology pass (cavity remeshing) may lower a model's minimum SICN by this much at most:
+/// the structure issue's bound on what the pass may cost.
+constexpr double kTopologySICNLoss = 0.02;
+
+/// Below this minimum SICN a surface's topology pass may not go unless the surface was lower
+/// already, where the model's minimum is lower still (a mesh this good is fit for simulation;
+/// Gmsh's own cavity remeshing, in its most conservative mode, takes a cavity from 0.3 up).
+constexpr double kTopologyFairSICN = 0.4;
+
+/// The least minimum SICN a topology pass may leave on a surface whose minimum is surface_min,
+/// in a model whose minimum is model_min: kTopologySICNLoss below the smaller of surface_min and
+/// max(model_min, kTopologyFairSICN). So the model's minimum falls by kTopologySICNLoss at most,
+/// and a surface above kTopologyFairSICN stays above it.
+double topology_floor(double surface_min, double model_min);
+
+/// A quad mesh as the topology pass sees it: its quality and its interior irregular vertices
+/// (quad_valence.h).
+struct StructuredQuality {
+  CandidateQuality quality;
+  int irregular = 0;
+};
+
+/// Whether a topology pass's result may replace its input: fewer interior irregular vertices,
+/// as many triangles, above min_quality and min_sicn_floor (topology_floor).
+bool keep_topology(const StructuredQuality &before, const StructuredQuality &after,
+                   double min_sicn_floor, double min_quality);
+
+/// What one surface's topology change would do to the model.
+struct TopologyChange {
+  int irregular_removed = 0;  ///< interior irregular vertices fewer
+  double sum_sicn_change = 0.;  ///< change of the sum of SICN over its elements
+  int element_change = 0;     ///< change of its number of elements
+};
+
+/// Which changes to make so that the model's mean SICN (sum_sicn over elements, before any
+/// change) does not fall: every change that keeps the mean or raises it, then those that lower
+/// it, most irregular vertices removed per unit of mean lost first, while the changes made so
+/// far keep the mean at least where it was.
+/// @return #C flags, 1 for the changes to make
+std::vector<char> select_topology_changes(const std::vector<TopologyChange> &changes,
+                                          double sum_sicn, int elements);
 
 }  // namespace quadflow

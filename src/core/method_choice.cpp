@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "quadflow/method_choice.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace quadflow {
@@ -96,6 +97,63 @@ bool keep_smoothing(const CandidateQuality &before, const CandidateQuality &afte
 {
   return after.min_sicn >= before.min_sicn && after.min_sicn > 0. &&
          after.triangles == before.triangles;
+}
+
+double topology_floor(double surface_min, double model_min)
+{
+  return std::min(surface_min, std::max(model_min, kTopologyFairSICN)) - kTopologySICNLoss;
+}
+
+bool keep_topology(const StructuredQuality &before, const StructuredQuality &after,
+                   double min_sicn_floor, double min_quality)
+{
+  const CandidateQuality &a = after.quality;
+  return a.elements() > 0 && after.irregular < before.irregular &&
+         a.triangles == before.quality.triangles && a.min_sicn > min_quality &&
+         a.min_sicn >= min_sicn_floor;
+}
+
+namespace {
+
+  // A change's effect on the model's sum of SICN minus mean x elements: the mean stays where
+  // it was while the sum of these over the changes made is not negative
+  double mean_margin(const TopologyChange &c, double mean)
+  {
+    return c.sum_sicn_change - mean * c.element_change;
+  }
+
+}  // namespace
+
+std::vector<char> select_topology_changes(const std::vector<TopologyChange> &changes,
+                                          double sum_sicn, int elements)
+{
+  std::vector<char> made(changes.size(), 0);
+  if(elements <= 0) return made;
+  const double mean = sum_sicn / elements;
+  double margin = 0.;
+  std::vector<std::size_t> lowering;
+  for(std::size_t i = 0; i < changes.size(); i++) {
+    const double m = mean_margin(changes[i], mean);
+    if(m >= 0.) {
+      made[i] = 1;
+      margin += m;
+    }
+    else
+      lowering.push_back(i);
+  }
+  // most irregular vertices removed per unit of margin spent first; ties by index
+  auto gain = [&](std::size_t i) {
+    return changes[i].irregular_removed / -mean_margin(changes[i], mean);
+  };
+  std::stable_sort(lowering.begin(), lowering.end(),
+                   [&](std::size_t a, std::size_t b) { return gain(a) > gain(b); });
+  for(std::size_t i : lowering) {
+    const double m = mean_margin(changes[i], mean);
+    if(margin + m < 0.) continue;
+    made[i] = 1;
+    margin += m;
+  }
+  return made;
 }
 
 }  // namespace quadflow

@@ -209,3 +209,63 @@ TEST_CASE("keep_polish and keep_smoothing: the same elements, no lower minimum",
   CHECK_FALSE(keep_smoothing(quality(100, 2, 0.3), quality(100, 1, 0.4)));
   CHECK_FALSE(keep_smoothing(quality(100, 2, -0.3), quality(100, 2, -0.2)));
 }
+
+TEST_CASE("topology_floor: the model's minimum falls by 0.02 at most, a fair surface stays fair",
+          "[method_choice]")
+{
+  using quadflow::topology_floor;
+  // a model whose minimum is high: no surface below it, less 0.02
+  CHECK(topology_floor(0.9, 0.685) == Approx(0.665));
+  // a model whose minimum is low: a surface may go down to the fair SICN, less 0.02
+  CHECK(topology_floor(0.646, 0.152) == Approx(0.38));
+  // a surface below the fair SICN already: 0.02 below its own minimum
+  CHECK(topology_floor(0.3, 0.152) == Approx(0.28));
+  CHECK(topology_floor(0.152, 0.152) == Approx(0.132));
+}
+
+TEST_CASE("keep_topology: fewer irregular vertices, valid, above the floor", "[method_choice]")
+{
+  using quadflow::keep_topology;
+  using quadflow::StructuredQuality;
+  const double valid = quadflow::kDegenerateSICN;
+  const StructuredQuality before{quality(100, 0, 0.5), 20};
+  // fewer irregular vertices above the floor
+  CHECK(keep_topology(before, {quality(96, 0, 0.5), 8}, 0.48, valid));
+  CHECK(keep_topology(before, {quality(96, 0, 0.48), 8}, 0.48, valid));
+  CHECK_FALSE(keep_topology(before, {quality(96, 0, 0.47), 8}, 0.48, valid));
+  // not fewer: nothing gained, whatever the quality
+  CHECK_FALSE(keep_topology(before, {quality(96, 0, 0.6), 20}, 0.48, valid));
+  // never triangles where there were none, never at or below Mesh.QuadflowMinQuality
+  CHECK_FALSE(keep_topology(before, {quality(95, 2, 0.5), 8}, 0.48, valid));
+  CHECK_FALSE(keep_topology(before, {quality(96, 0, 0.001), 8}, -1., 0.002));
+  CHECK_FALSE(keep_topology(before, {quality(96, 0, -0.005), 8}, -1., valid));
+  // an empty result is not a mesh
+  CHECK_FALSE(keep_topology(before, {quality(0, 0, 1.), 0}, 0.48, valid));
+}
+
+TEST_CASE("select_topology_changes: the model's mean SICN does not fall", "[method_choice]")
+{
+  using quadflow::select_topology_changes;
+  using quadflow::TopologyChange;
+  // a model of 1000 elements of mean 0.9
+  const double sum = 900.;
+  const int elements = 1000;
+  // margins (sum change - 0.9 x element change): 14, 0, -12, -3, -10; irregular vertices
+  // removed per unit of margin: -, -, 1/6, 10, 2
+  const std::vector<TopologyChange> changes{
+    {10, 5., -10}, {4, -0.9, -1}, {2, -12., 0}, {30, -3., 0}, {20, -10., 0}};
+  const std::vector<char> made = select_topology_changes(changes, sum, elements);
+  // those that keep the mean first (margin 14), then 30 for 3, then 20 for 10; 2 for 12 would
+  // take the mean below 0.9 (taken first, in index order, it would have left room for nothing)
+  CHECK(made == std::vector<char>{1, 1, 0, 1, 1});
+  double s = sum;
+  int n = elements;
+  for(std::size_t i = 0; i < changes.size(); i++)
+    if(made[i]) {
+      s += changes[i].sum_sicn_change;
+      n += changes[i].element_change;
+    }
+  CHECK(s / n >= sum / elements);
+  // nothing to make in a model without elements
+  CHECK(select_topology_changes(changes, 0., 0) == std::vector<char>(5, 0));
+}
