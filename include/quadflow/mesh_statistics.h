@@ -58,4 +58,8 @@ KeptTriangles describe_kept_triangles(
     const std::vector<SurfaceMeshReport> &reports,
     const std::function<std::string(const SurfaceMeshReport &report)> &reason_of);
 
+/// Tags as ascending ranges of consecutive tags, e.g. {9, 1, 2, 3, 6, 10} -> "1-3, 6, 9-10";
+/// a tag given twice counts once; empty for none.
+std::string describe_tag_ranges(std::vector<int> tags);
+
 }  // namespace quadflow

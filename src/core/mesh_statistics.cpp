@@ -75,4 +75,20 @@ KeptTriangles describe_kept_triangles(
   return kept;
 }
 
+std::string describe_tag_ranges(std::vector<int> tags)
+{
+  std::sort(tags.begin(), tags.end());
+  tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
+  std::string text;
+  for(std::size_t first = 0; first < tags.size();) {
+    std::size_t last = first;
+    while(last + 1 < tags.size() && tags[last + 1] == tags[last] + 1) last++;
+    if(!text.empty()) text += ", ";
+    text += std::to_string(tags[first]);
+    if(last > first) text += "-" + std::to_string(tags[last]);
+    first = last + 1;
+  }
+  return text;
+}
+
 }  // namespace quadflow

@@ -82,3 +82,11 @@ TEST_CASE("describe_kept_triangles: an all-quad surface of such a method is not 
   CHECK(kept.surfaces == 0);
   CHECK(kept.text.empty());
 }
+
+TEST_CASE("describe_tag_ranges: ascending ranges of consecutive tags", "[mesh_statistics]")
+{
+  CHECK(quadflow::describe_tag_ranges({}) == "");
+  CHECK(quadflow::describe_tag_ranges({7}) == "7");
+  CHECK(quadflow::describe_tag_ranges({9, 1, 2, 3, 6, 10, 2}) == "1-3, 6, 9-10");
+  CHECK(quadflow::describe_tag_ranges({4, 6, 8}) == "4, 6, 8");
+}
