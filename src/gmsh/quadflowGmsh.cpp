@@ -38,6 +38,7 @@
 #include "quadflowRun.h"
 #include "quadflowSurface.h"
 #include "quadflowSurfaceMesh.h"
+#include "quadflowTopology.h"
 #include "quadflow/mesh_statistics.h"
 
 namespace {
@@ -325,6 +326,7 @@ void quadflowBeforeMesh2D(GModel *m)
   renumberNodesOfPointsAndCurves(m);
   current = std::make_unique<QuadflowRun>();
   QuadflowRun &run = *current;
+  if(quadflowSettings().topology) quadflowPrepareTopology();
   if(quadflowSettings().patterns)
     for(const std::string &e : quadflowPatternErrors())
       Msg::Error("Quadflow: pattern catalogue: %s", e.c_str());
@@ -500,6 +502,28 @@ namespace {
       f.polished_nodes, f.undone, f.surfaces, f.seconds);
   }
 
+  // The surfaces a whole-face pattern meshed, by tag: compare.py counts the
+  // irregular vertices of these and of the others apart
+  void
+  printPatternSurfaces(const std::vector<quadflow::SurfaceMeshReport> &reports)
+  {
+    std::vector<int> tags;
+    for(const quadflow::SurfaceMeshReport &r : reports)
+      if(r.method.rfind(kPatternMethodPrefix, 0) == 0) tags.push_back(r.tag);
+    if(tags.empty()) return;
+    Msg::Info("Quadflow: surfaces meshed by a whole-face pattern: %s",
+              quadflow::describe_tag_ranges(tags).c_str());
+  }
+
+  void printTopology(const QuadflowTopologyTotals &t)
+  {
+    if(!t.surfaces) return;
+    Msg::Info("Quadflow: cavity remeshing: %d of %d surfaces changed, interior "
+              "irregular vertices %d -> %d on the %d (%.3g s)",
+              t.kept, t.surfaces, t.irregularBefore, t.irregularAfter,
+              t.surfaces, t.seconds);
+  }
+
   void printPatterns(const QuadflowPatternTotals &p)
   {
     if(!quadflowSettings().patterns) return;
@@ -525,6 +549,11 @@ void quadflowAfterMesh2D(GModel *m)
   const std::unique_ptr<QuadflowRun> ended = std::move(current);
   const QuadflowRun &run = *ended;
   const double surfacesSeconds = TimeOfDay() - run.surfacesStart;
+  const double topologyStart = TimeOfDay();
+  QuadflowTopologyTotals topology;
+  if(quadflowSettings().topology)
+    topology = quadflowImproveTopology(m, run.reports);
+  topology.seconds = TimeOfDay() - topologyStart;
   const double postStart = TimeOfDay();
   const std::vector<quadflow::SurfaceMeshReport> reports = finalReports(m, run);
   const quadflow::MeshSummary s = quadflow::summarize_meshes(reports);
@@ -537,6 +566,8 @@ void quadflowAfterMesh2D(GModel *m)
             s.fallbacks);
   printFinish(run.finished);
   printPatterns(run.patterns);
+  printPatternSurfaces(reports);
+  printTopology(topology);
   Msg::Info(
     "Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
     "post-pass %.3g s; surfaces on %d thread%s, at most %d at once",

@@ -66,6 +66,12 @@ double opt_mesh_quadflow_pattern_quality(int num, int action, double val)
   return settings().patternQuality;
 }
 
+double opt_mesh_quadflow_topology(int num, int action, double val)
+{
+  if(action & GMSH_SET) settings().topology = val != 0.;
+  return settings().topology ? 1. : 0.;
+}
+
 double opt_mesh_quadflow_time_budget(int num, int action, double val)
 {
   if(action & GMSH_SET) {

@@ -34,3 +34,9 @@
     "best valid mesh it has, no further method of the fallback chain is tried, and the "
     "triangle-free finish and the smoother stop where they are (a method of Gmsh that is "
     "running is not interrupted)" },
+  { F|O, "QuadflowTopology" , opt_mesh_quadflow_topology , 1. ,
+    "QuadFlow: on each surface that no whole-face pattern meshes, remesh cavities of its "
+    "all-quad mesh around irregular vertices (Gmsh's cavity remeshing, as the last stage of "
+    "the quasi-structured quad algorithm does), keeping the irregular vertices at the "
+    "guiding cross field's singularities; the result is kept only if it has fewer interior "
+    "irregular vertices, is valid and its SICN is not lower (0: off)" },

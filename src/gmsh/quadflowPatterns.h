@@ -10,6 +10,10 @@
 class GFace;
 class GModel;
 
+// The method name of a surface a pattern meshed begins with this, then the
+// pattern's name ("pattern quad4", "pattern periodic grid (tube)", ...)
+constexpr const char *kPatternMethodPrefix = "pattern ";
+
 // What quadflowMeshWithPattern found and did.
 struct QuadflowPatternAttempt {
   bool meshed =

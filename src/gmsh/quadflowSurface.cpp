@@ -290,7 +290,7 @@ namespace {
       return;
     }
     _report.attempts++;
-    _patternName = "pattern " + _pattern.pattern;
+    _patternName = kPatternMethodPrefix + _pattern.pattern;
     Candidate c{quadflowTakeMesh(_gf, _pool), {}, _patternName};
     c.quality = quadflowMeasure(c.mesh);
     bool chords = false;

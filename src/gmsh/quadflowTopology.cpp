@@ -1,0 +1,292 @@
+// quadflow - cavity remeshing of the surfaces' quad meshes (see
+// quadflowTopology.h)
+// SPDX-License-Identifier: GPL-2.0-or-later
+
+#include "quadflowTopology.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <set>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "GFace.h"
+#include "GModel.h"
+#include "GmshConfig.h"
+#include "GmshMessage.h"
+#include "MVertex.h"
+#include "OS.h"
+#include "SPoint3.h"
+#include "meshQuadQuasiStructured.h"
+#include "quadflowOptions.h"
+#include "quadflowPatterns.h"
+#include "quadflowSurfaceMesh.h"
+#include "quadflow/method_choice.h"
+#include "quadflow/quad_valence.h"
+#if defined(HAVE_QUADMESHINGTOOLS)
+#include "qmtQuadCavityRemeshing.h"
+#endif
+
+namespace {
+
+  // The boldnesses of cavity remeshing tried on a surface, in turn: Gmsh's
+  // default (Mesh.QuadqsRemeshingBoldness), which removes the most irregular
+  // vertices, then none (no cavity's quality lowered) where the first took the
+  // surface below its floor (on i11o_s1 at diagonal / 40, 0.66 alone left 173
+  // irregular vertices, 0 alone 215, 0.33 alone 151)
+  const double kBoldness[] = {0.66, 0.};
+
+  // One surface's pass: its mesh as the dispatcher left it, and the remeshed
+  // copy keep_topology took, if any
+  struct SurfaceWork {
+    GFace *gf = nullptr;
+    QuadflowNodePool pool;
+    QuadflowSurfaceMesh mesh;
+    quadflow::StructuredQuality before;
+    std::optional<QuadflowSurfaceMesh> remeshed;
+    quadflow::StructuredQuality after;
+    double seconds = 0.;
+  };
+
+  // A copy of m whose surface nodes are new Gmsh nodes at the same places
+  // (owned by the pool), so that what cavity remeshing deletes is not m's
+  QuadflowSurfaceMesh copyWithOwnNodes(GFace *gf, const QuadflowSurfaceMesh &m,
+                                       QuadflowNodePool &pool)
+  {
+    QuadflowSurfaceMesh copy = m;
+    std::unordered_map<MVertex *, MVertex *> fresh;
+    copy.own.clear();
+    for(MVertex *v : m.own) {
+      double u = 0., w = 0.;
+      v->getParameter(0, u);
+      v->getParameter(1, w);
+      MVertex *c = new MFaceVertex(v->x(), v->y(), v->z(), gf, u, w);
+      pool.own(c);
+      fresh[v] = c;
+      copy.own.push_back(c);
+    }
+    for(MVertex *&v : copy.vertices) {
+      const auto it = fresh.find(v);
+      if(it != fresh.end()) v = it->second;
+    }
+    quadflowAdoptNewNodes(gf, copy, pool);
+    return copy;
+  }
+
+  // Cavity remeshing of a copy of w's mesh with one boldness, gf left without
+  // mesh after
+  QuadflowSurfaceMesh remeshCopy(SurfaceWork &w, double boldness)
+  {
+    GFace *gf = w.gf;
+    quadflowCommitMesh(gf, copyWithOwnNodes(gf, w.mesh, w.pool), w.pool);
+    std::vector<std::pair<SPoint3, int>> singularities;
+    getSingularitiesFromBackgroundField(gf, singularities);
+    // in one order whatever the order the guiding field's threads found them
+    std::sort(
+      singularities.begin(), singularities.end(),
+      [](const std::pair<SPoint3, int> &a, const std::pair<SPoint3, int> &b) {
+        for(int k = 0; k < 3; k++)
+          if(a.first[k] != b.first[k]) return a.first[k] < b.first[k];
+        return a.second < b.second;
+      });
+    const double budget = quadflowSettings().timeBudget;
+    optimizeFaceTopologyWithCavityRemeshing(
+      gf, singularities, budget > 0. ? budget : DBL_MAX, boldness, false);
+    return quadflowTakeMesh(gf, w.pool);
+  }
+
+  // The smoother and the polish (as the dispatcher runs them on the mesh a
+  // surface keeps) on a mesh cavity remeshing made, whose own smoothing is
+  // local to each cavity; kept when keep_smoothing says so
+  void smoothRemeshed(GFace *gf, QuadflowSurfaceMesh &m,
+                      quadflow::CandidateQuality &q, QuadflowNodePool &pool)
+  {
+    const QuadflowSettings &settings = quadflowSettings();
+    if(!settings.smoothing && !settings.polish) return;
+    quadflow::SurfaceFinishOptions options;
+    options.smooth = settings.smoothing;
+    options.polish = settings.polish;
+    options.time_budget = quadflowSettings().timeBudget;
+    QuadflowFinished f = quadflowFinish(gf, m, options, pool);
+    if(!f.report.error.empty()) return;
+    const quadflow::CandidateQuality after = quadflowMeasure(f.mesh);
+    if(!quadflow::keep_smoothing(q, after)) return;
+    m = std::move(f.mesh);
+    q = after;
+  }
+
+  double meanSICN(const quadflow::CandidateQuality &q)
+  {
+    return q.elements() ? q.sum_sicn / q.elements() : 0.;
+  }
+
+  // Each boldness in turn until keep_topology takes the result
+  void remeshSurface(SurfaceWork &w, double modelMin)
+  {
+    const double start = TimeOfDay();
+    const double floor =
+      quadflow::topology_floor(w.before.quality.min_sicn, modelMin);
+    const double minQuality =
+      std::max(quadflowSettings().minQuality, quadflow::kDegenerateSICN);
+    for(double boldness : kBoldness) {
+      const double t0 = TimeOfDay();
+      QuadflowSurfaceMesh m = remeshCopy(w, boldness);
+      quadflow::CandidateQuality q = quadflowMeasure(m);
+      smoothRemeshed(w.gf, m, q, w.pool);
+      const quadflow::StructuredQuality after{
+        q, quadflow::interior_valences(m.mesh).irregular()};
+      const bool kept =
+        quadflow::keep_topology(w.before, after, floor, minQuality);
+      Msg::Debug("Quadflow: surface %d: cavity remeshing (boldness %g) %s (%d "
+                 "-> %d irregular vertices, SICN min %g -> %g, floor %g, mean "
+                 "%g -> %g, %.3g s)",
+                 w.gf->tag(), boldness, kept ? "taken" : "undone",
+                 w.before.irregular, after.irregular, w.before.quality.min_sicn,
+                 q.min_sicn, floor, meanSICN(w.before.quality), meanSICN(q),
+                 TimeOfDay() - t0);
+      // a bolder pass that removed nothing leaves nothing for a more
+      // careful one to remove
+      if(!kept && after.irregular >= w.before.irregular) break;
+      if(!kept) continue;
+      w.remeshed = std::move(m);
+      w.after = after;
+      break;
+    }
+    w.seconds = TimeOfDay() - start;
+  }
+
+  // The surfaces the pass may change: meshed by the dispatcher without a
+  // whole-face pattern, all-quad, neither a periodic copy nor the master of
+  // one (a copy's mesh is the master's, made before this pass)
+  std::vector<GFace *>
+  surfacesToRemesh(GModel *m,
+                   const std::map<int, quadflow::SurfaceMeshReport> &reports)
+  {
+    std::set<GFace *> periodic;
+    for(GFace *gf : m->getFaces())
+      if(gf->getMeshMaster() != gf) {
+        periodic.insert(gf);
+        periodic.insert(dynamic_cast<GFace *>(gf->getMeshMaster()));
+      }
+    std::vector<GFace *> faces;
+    for(GFace *gf : m->getFaces()) {
+      const auto r = reports.find(gf->tag());
+      if(r == reports.end() || periodic.count(gf)) continue;
+      if(r->second.method.rfind(kPatternMethodPrefix, 0) == 0) continue;
+      if(gf->quadrangles.empty() || !gf->triangles.empty() ||
+         !gf->polygons.empty())
+        continue;
+      faces.push_back(gf);
+    }
+    return faces;
+  }
+
+  // The pass on every surface of work, one after the other: cavity remeshing
+  // tries its cavities in an order that depends on where its nodes lie in
+  // memory, so that surfaces remeshed on two threads at once came out
+  // differently from run to run (i12o_s5 at diagonal / 40: 208, 226 and 298
+  // irregular vertices left in three runs). A surface whose pass throws keeps
+  // its mesh, with a warning.
+  void remeshSurfaces(std::vector<std::unique_ptr<SurfaceWork>> &work,
+                      double modelMin)
+  {
+    for(auto &item : work) {
+      SurfaceWork &w = *item;
+      try {
+        w.mesh = quadflowTakeMesh(w.gf, w.pool);
+        w.before = {quadflowMeasure(w.mesh),
+                    quadflow::interior_valences(w.mesh.mesh).irregular()};
+        if(w.before.irregular) remeshSurface(w, modelMin);
+      } catch(const std::exception &e) {
+        Msg::Warning("Quadflow: surface %d: cavity remeshing failed (%s)",
+                     w.gf->tag(), e.what());
+        w.remeshed.reset();
+      }
+      w.gf->deleteMesh();
+    }
+  }
+
+  // The changes select_topology_changes makes, committed (the others' meshes
+  // put back)
+  QuadflowTopologyTotals
+  commitSelected(std::vector<std::unique_ptr<SurfaceWork>> &work,
+                 const quadflow::CandidateQuality &model)
+  {
+    std::vector<quadflow::TopologyChange> changes;
+    std::vector<std::size_t> index;
+    QuadflowTopologyTotals t;
+    for(std::size_t i = 0; i < work.size(); i++) {
+      const SurfaceWork &w = *work[i];
+      t.seconds += w.seconds;
+      if(!w.before.irregular) continue;
+      t.surfaces++;
+      t.irregularBefore += w.before.irregular;
+      if(!w.remeshed) continue;
+      const quadflow::CandidateQuality &a = w.after.quality,
+                                       &b = w.before.quality;
+      changes.push_back({w.before.irregular - w.after.irregular,
+                         a.sum_sicn - b.sum_sicn, a.elements() - b.elements()});
+      index.push_back(i);
+    }
+    const std::vector<char> made = quadflow::select_topology_changes(
+      changes, model.sum_sicn, model.elements());
+    for(std::size_t k = 0; k < made.size(); k++)
+      if(!made[k]) work[index[k]]->remeshed.reset();
+    for(auto &w : work) {
+      const bool kept = w->remeshed.has_value();
+      quadflowCommitMesh(w->gf, kept ? *w->remeshed : w->mesh, w->pool);
+      if(!w->before.irregular) continue;
+      t.kept += kept;
+      t.irregularAfter += kept ? w->after.irregular : w->before.irregular;
+    }
+    return t;
+  }
+
+} // namespace
+
+bool quadflowPrepareTopology()
+{
+#if defined(HAVE_QUADMESHINGTOOLS)
+  initQuadPatterns();
+  return true;
+#else
+  return false;
+#endif
+}
+
+QuadflowTopologyTotals quadflowImproveTopology(
+  GModel *m, const std::map<int, quadflow::SurfaceMeshReport> &reports)
+{
+  QuadflowTopologyTotals totals;
+#if defined(HAVE_QUADMESHINGTOOLS)
+  const std::vector<GFace *> faces = surfacesToRemesh(m, reports);
+  if(faces.empty()) return totals;
+  // cavity remeshing orders nodes and elements by their numbers, which
+  // surfaces meshed in parallel drew in an order that changes from run to
+  // run: numbered again, in the model's order, as Gmsh numbers them for a file
+  m->renumberMeshVertices();
+  m->renumberMeshElements();
+  // the model's minimum and sum of SICN, over every surface with elements
+  quadflow::CandidateQuality model;
+  for(GFace *gf : m->getFaces()) {
+    if(!gf->getNumMeshElements()) continue;
+    const quadflow::CandidateQuality q = quadflowMeasureFace(gf);
+    model.min_sicn = std::min(model.min_sicn, q.min_sicn);
+    model.sum_sicn += q.sum_sicn;
+    model.quads += q.quads;
+    model.triangles += q.triangles;
+  }
+  std::vector<std::unique_ptr<SurfaceWork>> work;
+  for(GFace *gf : faces) {
+    work.push_back(std::make_unique<SurfaceWork>());
+    work.back()->gf = gf;
+  }
+  remeshSurfaces(work, model.min_sicn);
+  totals = commitSelected(work, model);
+#endif
+  return totals;
+}

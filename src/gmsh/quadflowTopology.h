@@ -1,0 +1,44 @@
+// quadflow - fewer irregular vertices on the quad meshes of the surfaces that
+// no whole-face pattern took: Gmsh's cavity remeshing (QuadMeshingTools;
+// Reberol et al. 2021, "Quasi-structured quadrilateral meshing in Gmsh - a
+// robust pipeline for complex CAD models", section 3.4) on a copy of each such
+// surface's mesh, once every surface is meshed, kept where the core's rules
+// say (quadflow::keep_topology, quadflow::select_topology_changes)
+// SPDX-License-Identifier: GPL-2.0-or-later
+
+#ifndef QUADFLOW_TOPOLOGY_H
+#define QUADFLOW_TOPOLOGY_H
+
+#include <map>
+
+#include "quadflow/mesh_statistics.h"
+
+class GModel;
+
+// Loads the quad patterns cavity remeshing uses, once per process (not
+// thread-safe: from a serial pass). False when Gmsh was built without
+// QuadMeshingTools.
+bool quadflowPrepareTopology();
+
+// What the pass did over a model: the surfaces it ran on, those whose mesh it
+// changed, and their interior irregular vertices before and after (on the
+// surfaces it ran on, changed or not).
+struct QuadflowTopologyTotals {
+  int surfaces = 0, kept = 0;
+  int irregularBefore = 0, irregularAfter = 0;
+  double seconds = 0.;
+};
+
+// Cavity remeshing on every surface of m that the dispatcher meshed (reports,
+// by tag) without a whole-face pattern, all-quad, not periodic: each in turn
+// with each boldness of cavity remeshing until keep_topology takes one (the
+// floor from the model's minimum SICN, topology_floor), one surface after the
+// other; then the changes that keep the model's mean SICN
+// (select_topology_changes) are committed. The irregular vertices kept are
+// those at the singularities of the guiding field on a surface (none when it
+// was left out of it). Each surface's remeshing stops trying cavities after
+// Mesh.QuadflowTimeBudget.
+QuadflowTopologyTotals quadflowImproveTopology(
+  GModel *m, const std::map<int, quadflow::SurfaceMeshReport> &reports);
+
+#endif
