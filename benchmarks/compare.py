@@ -130,8 +130,21 @@ def boundary_bound(elements, xyz):
     return bound
 
 
-def measure(gmsh, msh):
-    """Counts and qualities of a written mesh; names as QQS's statistics where they apply."""
+def tag_ranges(text):
+    """The tags of a line such as "1-3, 6, 9-10" (quadflow's pattern surfaces)."""
+    tags = set()
+    for part in text.split(","):
+        a, _, b = part.strip().partition("-")
+        if a:
+            tags.update(range(int(a), int(b or a) + 1))
+    return tags
+
+
+def measure(gmsh, msh, pattern_tags=()):
+    """Counts and qualities of a written mesh; names as QQS's statistics where they apply.
+    Interior irregular vertices (valence other than 4 at a node inside a surface) are counted
+    over all surfaces, and apart on the surfaces of pattern_tags (quadflow's whole-face
+    pattern meshes) and on the others."""
     gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.open(msh)
@@ -139,12 +152,15 @@ def measure(gmsh, msh):
     sicn = []
     valence = Counter()
     interior = set()
+    in_pattern = set()
     tags, coords, _ = gmsh.model.mesh.getNodes()
     xyz = {int(t): coords[3 * i:3 * i + 3] for i, t in enumerate(tags)}
     bound = 1.
     for _, tag in gmsh.model.getEntities(2):
         node_tags, _, _ = gmsh.model.mesh.getNodes(2, tag)
         interior.update(int(t) for t in node_tags)
+        if tag in pattern_tags:
+            in_pattern.update(int(t) for t in node_tags)
         types, elements, nodes = gmsh.model.mesh.getElements(2, tag)
         if sum(len(e) for e in elements) == 0:
             empty += 1
@@ -167,7 +183,15 @@ def measure(gmsh, msh):
     gmsh.finalize()
     sicn.sort()
     val = Counter(valence[v] for v in interior)
-    return {"quads": quads, "triangles": tris, "invalid": invalid, "unmeshed": empty,
+    used = [v for v in interior if valence[v] > 0]
+    irregular_in = lambda nodes: sum(1 for v in nodes if valence[v] != 4)
+    pattern_nodes = [v for v in used if v in in_pattern]
+    other_nodes = [v for v in used if v not in in_pattern]
+    return {"n_interior": len(used),
+            "n_irregular_pattern": irregular_in(pattern_nodes),
+            "n_interior_pattern": len(pattern_nodes),
+            "n_irregular_other": irregular_in(other_nodes), "n_interior_other": len(other_nodes),
+            "quads": quads, "triangles": tris, "invalid": invalid, "unmeshed": empty,
             "sicn_min": sicn[0] if sicn else float("nan"),
             "sicn_avg": sum(sicn) / len(sicn) if sicn else float("nan"),
             "sicn_p5": sicn[len(sicn) // 20] if sicn else float("nan"),
@@ -203,6 +227,15 @@ def quadflow_log(log):
     fin = re.findall(r"Quadflow: finish: .*\(([\d.e+-]+) s\)", log)
     if fin:
         row["t_finish"] = float(fin[-1])
+    tags = re.findall(r"Quadflow: surfaces meshed by a whole-face pattern: (.*)", log)
+    row["pattern_tags"] = tag_ranges(tags[-1]) if tags else set()
+    cav = re.findall(r"Quadflow: cavity remeshing: (\d+) of (\d+) surfaces changed, interior "
+                     r"irregular vertices (\d+) -> (\d+) on the \d+ \(([\d.e+-]+) s\)", log)
+    if cav:
+        k, n, before, after, t = cav[-1]
+        row.update({"topology_kept": int(k), "topology_surfaces": int(n),
+                    "irregular_before_topology": int(before),
+                    "irregular_after_topology": int(after), "t_topology": float(t)})
     return row
 
 
@@ -279,6 +312,59 @@ def plots(rows, sicn, out):
     plt.close(fig)
 
 
+def structure_summary(rows, methods):
+    """Lines on irregular vertices: per method, per kind of quadflow face, what quadflow's
+    cavity remeshing changed, and quadflow against QQS model by model, per quad, with the
+    ratio of quad counts beside every figure."""
+    ok = [r for r in rows if r["status"] == "ok" and r.get("quads")]
+    per_quad = lambda r: r["n_irregular"] / r["quads"]
+    share = lambda irr, n: 100. * irr / n if n else float("nan")
+    lines = []
+    for method, _, _ in methods:
+        rs = [r for r in ok if r["method"] == method]
+        if rs:
+            lines.append("%s: interior irregular vertices per quad median %.4f, %% of interior "
+                         "nodes median %.1f%% (%d models)" % (
+                             method, median([per_quad(r) for r in rs]),
+                             median([share(r["n_irregular"], r["n_interior"]) for r in rs]),
+                             len(rs)))
+    qf = [r for r in ok if r["method"] == "quadflow"]
+    for kind in ("pattern", "other"):
+        rs = [r for r in qf if r.get("n_interior_" + kind)]
+        if rs:
+            irr = sum(r["n_irregular_" + kind] for r in rs)
+            n = sum(r["n_interior_" + kind] for r in rs)
+            lines.append("quadflow, %s faces: %d irregular of %d interior nodes (%.1f%%), median "
+                         "over models %.1f%% (%d models)" % (
+                             "whole-face pattern" if kind == "pattern" else "other", irr, n,
+                             share(irr, n), median([share(r["n_irregular_" + kind],
+                                                          r["n_interior_" + kind]) for r in rs]),
+                             len(rs)))
+    topo = [r for r in qf if "topology_surfaces" in r]
+    if topo:
+        lines.append("quadflow cavity remeshing: changed %d of the %d surfaces it ran on, interior "
+                     "irregular vertices there %d -> %d, %.1f s in all (%d models)" % (
+                         sum(r["topology_kept"] for r in topo),
+                         sum(r["topology_surfaces"] for r in topo),
+                         sum(r["irregular_before_topology"] for r in topo),
+                         sum(r["irregular_after_topology"] for r in topo),
+                         sum(r["t_topology"] for r in topo), len(topo)))
+    qqs = {r["model"]: r for r in ok if r["method"].startswith("QQS")}
+    pairs = [(r, qqs[r["model"]]) for r in qf if r["model"] in qqs and qqs[r["model"]]["n_irregular"]]
+    if pairs:
+        ratio = [per_quad(a) / per_quad(b) for a, b in pairs]
+        quads = [a["quads"] / b["quads"] for a, b in pairs]
+        more = ["%s %.2f (quads %.2f)" % (a["model"], x, q)
+                for (a, b), x, q in zip(pairs, ratio, quads) if x > 1.]
+        lines.append("quadflow / QQS, irregular vertices per quad: median %.2f, at most 0.8 on %d "
+                     "of %d models, at most 1 on %d; quad ratio median %.2f (%.2f to %.2f); "
+                     "quadflow has more per quad on %d: %s" % (
+                         median(ratio), sum(1 for x in ratio if x <= 0.8), len(ratio),
+                         sum(1 for x in ratio if x <= 1.), median(quads), min(quads), max(quads),
+                         len(more), "; ".join(more) if more else "none"))
+    return lines
+
+
 def median(values):
     values = sorted(v for v in values if v == v)
     return values[len(values) // 2] if values else float("nan")
@@ -301,6 +387,10 @@ def main():
                     help="a Gmsh number option for the quadflow runs only, e.g. "
                          "--quadflow-set Mesh.QuadflowPolish 0 (repeatable): to measure what "
                          "one stage does")
+    ap.add_argument("--quadflow-size", type=float, default=1.0, metavar="FACTOR",
+                    help="quadflow's size as a multiple of --size (e.g. 0.75 for about as many "
+                         "quads as QQS at the default size, to compare structure and time at "
+                         "comparable quad counts)")
     ap.add_argument("--quick", action="store_true",
                     help="6 models of the Gmsh benchmarks and ../shared/models only")
     ap.add_argument("models", nargs="*")
@@ -341,8 +431,8 @@ def main():
     methods = [m for m in METHODS if not args.methods or any(
         m[0].lower().startswith(x.strip().lower()) for x in args.methods.split(","))]
     quadflow_set = [a for name, value in args.quadflow_set for a in ("-setnumber", name, value)]
-    methods = [(name, margs + quadflow_set if name == "quadflow" else margs, mult)
-               for name, margs, mult in methods]
+    methods = [(name, margs + quadflow_set, mult * args.quadflow_size) if name == "quadflow"
+               else (name, margs, mult) for name, margs, mult in methods]
 
     rows, sicn = [], {}
     for k, model in enumerate(models):
@@ -378,7 +468,7 @@ def main():
                 row.update(quadflow_log(log))
             if os.path.exists(out):
                 try:
-                    stats, values = measure(gmsh, out)
+                    stats, values = measure(gmsh, out, row.get("pattern_tags", ()))
                     row.update(stats)
                     sicn.setdefault(method, []).extend(values)
                 except Exception as e:
@@ -399,7 +489,10 @@ def main():
 
     keys = ["model", "surfaces", "curves", "method", "status", "seconds", "peak_mb", "quads",
             "triangles", "invalid", "unmeshed", "sicn_min", "sicn_avg", "sicn_p5",
-            "sicn_bound", "n_irregular", "n_val3", "n_val5", "n_val_other", "parity_flips",
+            "sicn_bound", "n_irregular", "n_val3", "n_val5", "n_val_other", "n_interior",
+            "n_irregular_pattern", "n_interior_pattern", "n_irregular_other", "n_interior_other",
+            "topology_surfaces", "topology_kept", "irregular_before_topology",
+            "irregular_after_topology", "t_topology", "parity_flips",
             "polished_nodes", "faces_by_method", "faces_pattern", "pattern_candidates", "pattern_sicn_min",
             "pattern_sicn_avg", "pattern_faces_below_target", "t_mesh_1D", "t_mesh_2D",
             "t_guiding_field", "t_parity", "t_surfaces", "t_finish", "t_post"]
@@ -514,6 +607,7 @@ def main():
                                median(q), len(loses),
                                "; ".join(loses) if loses else "none"))
             summary.append("")
+    summary += structure_summary(rows, methods) + [""]
     text = "\n".join(md) + "\n\n" + "\n".join(summary) + "\n"
     with open(os.path.join(args.out, "benchmark.md"), "w") as f:
         f.write("Target size %g of the diagonal (x2 for QQS and subdivision), timeout %g s, "

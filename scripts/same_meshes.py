@@ -3,7 +3,7 @@
 one gmsh executable into a folder, then compares two such folders file by file.
 
   python3 scripts/same_meshes.py mesh --gmsh build/gmsh-build/gmsh --out DIR [--jobs 2]
-                                       [--timeout 600] [MODEL ...]
+                                       [--timeout 600] [--set OPTION VALUE ...] [MODEL ...]
   python3 scripts/same_meshes.py compare DIR_BEFORE DIR_AFTER
 
 Default models: every CAD file of the Gmsh source's benchmarks/ folder (--benchmarks; the
@@ -85,8 +85,9 @@ def diagonal(gmsh_exe, model, timeout):
         return None
 
 
-def mesh_one(gmsh_exe, model, out, timeout):
-    """Both runs of one model; returns the rows of runs.csv."""
+def mesh_one(gmsh_exe, model, out, timeout, options=()):
+    """Both runs of one model, with the Gmsh number options given (name, value); returns the
+    rows of runs.csv."""
     name = model_name(model)
     path = unpacked(model, out)
     diag = diagonal(gmsh_exe, path, timeout)
@@ -98,7 +99,8 @@ def mesh_one(gmsh_exe, model, out, timeout):
         msh = os.path.join(out, "%s-%s.msh" % (name, label))
         if os.path.exists(msh):
             os.remove(msh)
-        cmd = [gmsh_exe, path, "-2", "-algo", "quadflow", "-nt", "1", "-o", msh] + extra
+        cmd = [gmsh_exe, path, "-2", "-algo", "quadflow", "-nt", "1", "-o", msh] + extra + \
+            [a for name, value in options for a in ("-setnumber", name, value)]
         try:
             p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                text=True, errors="replace", timeout=timeout,
@@ -120,7 +122,8 @@ def mesh(args):
     models = args.models or default_models(args.benchmarks)
     rows = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = [pool.submit(mesh_one, args.gmsh, m, args.out, args.timeout) for m in models]
+        futures = [pool.submit(mesh_one, args.gmsh, m, args.out, args.timeout, args.set)
+                   for m in models]
         for k, f in enumerate(futures):
             for r in f.result():
                 rows.append(r)
@@ -199,6 +202,9 @@ def main():
                    help="the Gmsh source's benchmarks folder")
     m.add_argument("--jobs", type=int, default=2)
     m.add_argument("--timeout", type=float, default=600)
+    m.add_argument("--set", nargs=2, action="append", default=[], metavar=("OPTION", "VALUE"),
+                   help="a Gmsh number option for every run, e.g. --set Mesh.QuadflowTopology 0 "
+                        "(repeatable): to prove that a new stage, switched off, changes nothing")
     m.add_argument("models", nargs="*")
     c = sub.add_parser("compare", help="compare two folders made by mesh")
     c.add_argument("before")

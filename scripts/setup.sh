@@ -53,4 +53,8 @@ else
   echo "setup: warning: $(command -v python3) does not find gmsh.py; use" \
        "PYTHONPATH=$prefix/${relative:-lib/python3/dist-packages}"
 fi
+# its structure: how many interior nodes are not of valence 4
+if (cd /tmp && python3 -c "import gmsh" 2> /dev/null); then
+  python3 benchmarks/structure.py mambo_s34.msh | sed 's/^/setup: /'
+fi
 echo "setup: wrote mambo_s34.msh; run gmsh mambo_s34.msh to look at it"
