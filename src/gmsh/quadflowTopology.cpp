@@ -77,6 +77,24 @@ namespace {
     return copy;
   }
 
+  // Every interior node of m onto gf's surface: cavity remeshing places its
+  // nodes on a triangulation of the surface (its SurfaceProjector), up to 1e-5
+  // of the diagonal away from it on mambo_s34
+  void projectOntoSurface(GFace *gf, QuadflowSurfaceMesh &m)
+  {
+    const quadflow::SurfaceGeometry surface = quadflowGeometry(gf, m);
+    quadflow::MixedMesh &mesh = m.mesh;
+    for(std::size_t i = 0; i < mesh.points.size(); i++) {
+      if(mesh.locked[i]) continue;
+      Eigen::Vector3d closest;
+      Eigen::Vector2d uv;
+      if(!surface.project(mesh.points[i], mesh.params[i], closest, uv))
+        continue;
+      mesh.points[i] = closest;
+      mesh.params[i] = uv;
+    }
+  }
+
   // Cavity remeshing of a copy of w's mesh with one boldness, gf left without
   // mesh after
   QuadflowSurfaceMesh remeshCopy(SurfaceWork &w, double boldness)
@@ -96,7 +114,9 @@ namespace {
     const double budget = quadflowSettings().timeBudget;
     optimizeFaceTopologyWithCavityRemeshing(
       gf, singularities, budget > 0. ? budget : DBL_MAX, boldness, false);
-    return quadflowTakeMesh(gf, w.pool);
+    QuadflowSurfaceMesh m = quadflowTakeMesh(gf, w.pool);
+    projectOntoSurface(gf, m);
+    return m;
   }
 
   // The smoother and the polish (as the dispatcher runs them on the mesh a
