@@ -48,6 +48,7 @@ quadflow_gmsh_test("all quad" test_all_quad.py
   step/U_Joint_2.stp@0.02)
 quadflow_gmsh_test("winslow smoothing" test_smoothing.py step/mambo_s34.step)
 quadflow_gmsh_test("polish" test_polish.py step/mambo_s34.step step/part.step)
+quadflow_gmsh_test("topology" test_topology.py step/mambo_s34.step step/part.step)
 quadflow_gmsh_test("time budget" test_time_budget.py step/part.step)
 quadflow_gmsh_test("threads" test_threads.py step/cube_filet.stp brep/cylinder.brep
                    step/mambo_s34.step step/part.step)

@@ -22,6 +22,8 @@ def mesh(model, polish):
     x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(-1, -1)
     diag = math.dist((x0, y0, z0), (x1, y1, z1))
     gmsh.option.setNumber("Mesh.QuadflowPolish", polish)
+    # the polish alone: cavity remeshing after it would remesh the two meshes differently
+    gmsh.option.setNumber("Mesh.QuadflowTopology", 0)
     gmsh.option.setNumber("Mesh.Algorithm", 13)
     gmsh.option.setNumber("Mesh.MeshSizeMax", 0.02 * diag)
     gmsh.logger.start()

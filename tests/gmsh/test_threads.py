@@ -20,7 +20,12 @@ mends them:
 - with surfaces meshed in parallel: the initial triangulation's perturbation came from the
   shared rand(), boundary recovery split curves (and un-meshed other surfaces) while other
   threads read them, and one thread switched the model's background field off while another
-  looked whether PoP had a guiding field.
+  looked whether PoP had a guiding field;
+- cavity remeshing (Mesh.QuadflowTopology) sorted nodes and elements by address, knew the
+  cavities it had tried by their quads' addresses (which the allocator reuses), broke ties by
+  the order of hash maps keyed by addresses, and stopped its smoothing by CPU time (i12o_s5
+  came out with 164 to 300 irregular vertices left from run to run on two threads). The
+  models below include ones whose meshes it changes, which the test checks in the log.
 
 usage: test_threads.py MODEL... (relative to the Gmsh source's benchmarks/ folder)
 """
@@ -69,8 +74,15 @@ def pop_surfaces(log):
     return int(counts[0]) if counts else 0
 
 
+def cavities_changed(log):
+    """Surfaces whose mesh cavity remeshing changed, from the run's cavity line."""
+    m = re.findall(r"Quadflow: cavity remeshing: (\d+) of \d+ surfaces changed", log)
+    return int(m[-1]) if m else 0
+
+
 kinds = set()
 most_at_once = 0
+remeshed = 0
 for model in sys.argv[1:]:
     one, log = mesh(model, 1)
     again, _ = mesh(model, 1, "-again")
@@ -88,6 +100,7 @@ for model in sys.argv[1:]:
         check(pop_surfaces(log) > 0, "%s: some surface keeps Packing of Parallelograms' mesh "
               "(%d in the summary)" % (model, pop_surfaces(log)))
     kinds.add(kind)
+    remeshed += cavities_changed(log)
     check(same(one, again, "two -nt 1 runs"), "%s (%s): two runs with -nt 1 write the same "
           "mesh" % (model, kind))
     check(same(one, two, "-nt 1 and -nt 2"), "%s (%s): -nt 1 and -nt 2 write the same mesh" %
@@ -95,4 +108,5 @@ for model in sys.argv[1:]:
 
 check(len(kinds) == 2, "the models include both kinds (with and without a guiding field)")
 check(most_at_once == 2, "some model had two surfaces meshed at once with -nt 2")
+check(remeshed > 0, "cavity remeshing changed some surface's mesh (%d surfaces)" % remeshed)
 qftest.finish()

@@ -1,0 +1,184 @@
+"""Mesh.QuadflowTopology: cavity remeshing of the surfaces no whole-face pattern meshes, on
+benchmark models at 2% of the diagonal, meshed with it off and on, and on a square whose
+patterns are switched off (its ideal quad mesh, a grid, has no irregular vertex at all).
+
+With the pass off, the mesh is the one quadflow made before the pass existed: byte for byte
+the file of commit 9739ee0 (its md5 below, from `gmsh MODEL -2 -algo quadflow -nt 1
+-setnumber Mesh.MeshSizeMax <0.02 x diagonal> -o x.msh`), and the log has no cavity line.
+
+With it on:
+- every surface is still all-quad and valid, no node on a curve or a point moved (a cavity
+  is remeshed inside its boundary, node for node), and every interior node lies on its CAD
+  surface (within 1e-6 of the diagonal: cavity remeshing places nodes on a triangulation of
+  the surface, and quadflow projects them);
+- interior irregular vertices (valence other than 4) are fewer, by what the log's cavity line
+  says, and per quad at most BOUND x QQS's figure for the same model (QQS at twice the size, as
+  compare.py runs it; measured when this test was written with
+  `python3 benchmarks/compare.py --methods quadflow,QQS MODEL` at commit 9739ee0 + this work:
+  mambo_s34 0.0180 irregular vertices per quad, part 0.0179), so that losing the pass fails;
+- the model's minimum SICN is at most 0.02 lower, its mean SICN not lower (the rules of
+  quadflow::topology_floor and select_topology_changes);
+- on the square: at most 2 irregular vertices left of the unstructured mesh's.
+"""
+import hashlib
+import math
+import os
+import re
+import sys
+from collections import Counter
+
+import qftest
+from qftest import check, gmsh
+
+# model: (md5 of the mesh with the pass off at commit 9739ee0, QQS's irregular vertices per
+# quad, see above)
+MODELS = {
+    "step/mambo_s34.step": ("f2caf26177894c3f70cff9fc8fb84d5c", 0.0180),
+    "step/part.step": ("4739df8c7b1cbcd182a62f41a491c902", 0.0179),
+}
+# quadflow's irregular vertices per quad may be at most this multiple of QQS's
+BOUND = 2.0
+SIZE = 0.02
+SICN_LOSS = 0.02
+CAVITY_LINE = (r"Quadflow: cavity remeshing: (\d+) of (\d+) surfaces changed, interior "
+               r"irregular vertices (\d+) -> (\d+)")
+
+
+def diagonal(path):
+    gmsh.clear()
+    gmsh.open(path)
+    x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(-1, -1)
+    return math.dist((x0, y0, z0), (x1, y1, z1))
+
+
+def run(path, topology, out):
+    """The gmsh executable on path, as the md5 above was made; returns (exit code, log)."""
+    if os.path.exists(out):
+        os.remove(out)
+    return qftest.run_gmsh([path, "-2", "-algo", "quadflow", "-nt", "1", "-o", out,
+                            "-setnumber", "Mesh.MeshSizeMax", repr(SIZE * diagonal(path)),
+                            "-setnumber", "Mesh.QuadflowTopology", str(topology)])
+
+
+def off_surface(path, msh, tolerance):
+    """Interior nodes of a written mesh farther than tolerance from their CAD surface."""
+    gmsh.clear()
+    gmsh.open(path)
+    gmsh.merge(msh)
+    far = 0
+    for _, tag in gmsh.model.getEntities(2):
+        _, coords, _ = gmsh.model.mesh.getNodes(2, tag)
+        for i in range(0, len(coords), 3):
+            xyz = list(coords[i:i + 3])
+            closest, _ = gmsh.model.getClosestPoint(2, tag, xyz)
+            far += math.dist(xyz, closest) > tolerance
+    return far
+
+
+def measure(msh):
+    """Counts, qualities and boundary nodes of a written mesh."""
+    gmsh.clear()
+    gmsh.open(msh)
+    quads = triangles = 0
+    sicn = []
+    valence = Counter()
+    interior = set()
+    for _, tag in gmsh.model.getEntities(2):
+        node_tags, _, _ = gmsh.model.mesh.getNodes(2, tag)
+        interior.update(int(t) for t in node_tags)
+        types, tags, nodes = gmsh.model.mesh.getElements(2, tag)
+        for t, ts, ns in zip(types, tags, nodes):
+            quads += len(ts) if t == qftest.MSH_QUA_4 else 0
+            triangles += len(ts) if t == qftest.MSH_TRI_3 else 0
+            sicn += list(gmsh.model.mesh.getElementQualities(list(ts), "minSICN"))
+            for n in ns:
+                valence[int(n)] += 1
+    boundary = set()
+    for dim in (0, 1):
+        _, coords, _ = gmsh.model.mesh.getNodes(dim, -1, includeBoundary=True)
+        boundary.update(tuple(coords[i:i + 3]) for i in range(0, len(coords), 3))
+    irregular = sum(1 for v in interior if valence[v] != 4)
+    return {"quads": quads, "triangles": triangles, "irregular": irregular,
+            "min": min(sicn), "mean": sum(sicn) / len(sicn), "boundary": boundary}
+
+
+def md5(path):
+    with open(path, "rb") as f:
+        return hashlib.md5(f.read()).hexdigest()
+
+
+def check_model(model, expected_md5, qqs_per_quad):
+    path = os.path.join(qftest.BENCHMARKS, model)
+    name = os.path.basename(model).split(".")[0]
+    off_msh = os.path.join(qftest.OUT, name + "-topology0.msh")
+    on_msh = os.path.join(qftest.OUT, name + "-topology1.msh")
+    rc0, log0 = run(path, 0, off_msh)
+    rc1, log1 = run(path, 1, on_msh)
+    check(rc0 == 0 and rc1 == 0, "%s: gmsh exits with 0 (%d, %d)" % (name, rc0, rc1))
+    check(not re.search(CAVITY_LINE, log0), "%s: no cavity remeshing with the option at 0"
+          % name)
+    check(md5(off_msh) == expected_md5, "%s: with the option at 0, the mesh of 9739ee0 byte "
+          "for byte (md5 %s, expected %s)" % (name, md5(off_msh), expected_md5))
+    off, on = measure(off_msh), measure(on_msh)
+    line = re.findall(CAVITY_LINE, log1)
+    check(len(line) == 1, "%s: one cavity line in the log" % name)
+    changed, surfaces, before, after = (int(x) for x in line[0]) if line else (0, 0, 0, 0)
+    print("%s: irregular vertices %d -> %d (log: %d of %d surfaces changed, %d -> %d); "
+          "quads %d -> %d; SICN min %.4f -> %.4f, mean %.4f -> %.4f; per quad %.4f, QQS %.4f"
+          % (name, off["irregular"], on["irregular"], changed, surfaces, before, after,
+             off["quads"], on["quads"], off["min"], on["min"], off["mean"], on["mean"],
+             on["irregular"] / on["quads"], qqs_per_quad))
+    check(changed > 0 and on["irregular"] < off["irregular"],
+          "%s: fewer irregular vertices with the pass" % name)
+    check(off["irregular"] - on["irregular"] == before - after,
+          "%s: the model lost the irregular vertices the log says (%d, log %d)"
+          % (name, off["irregular"] - on["irregular"], before - after))
+    check(on["triangles"] == 0 and off["triangles"] == 0, "%s: all-quad" % name)
+    check(on["min"] > 0., "%s: no invalid element" % name)
+    check(on["min"] >= off["min"] - SICN_LOSS - 1e-9, "%s: min SICN at most %g lower"
+          % (name, SICN_LOSS))
+    check(on["mean"] >= off["mean"] - 1e-9, "%s: mean SICN not lower" % name)
+    check(on["boundary"] == off["boundary"], "%s: the nodes on curves and points unchanged"
+          % name)
+    far = off_surface(path, on_msh, 1e-6 * diagonal(path))
+    check(far == 0, "%s: every interior node on its surface (%d off)" % (name, far))
+    check(on["irregular"] / on["quads"] <= BOUND * qqs_per_quad,
+          "%s: irregular vertices per quad at most %g x QQS's" % (name, BOUND))
+
+
+def check_square():
+    """A square meshed without patterns: PoP or Frontal-Delaunay + Blossom leave irregular
+    vertices that a grid does not have; the pass removes all but 2 at most."""
+    counts = {}
+    for topology in (0, 1):
+        gmsh.clear()
+        gmsh.model.occ.addRectangle(0, 0, 0, 1, 1)
+        gmsh.model.occ.synchronize()
+        gmsh.option.setNumber("Mesh.Algorithm", 13)
+        gmsh.option.setNumber("Mesh.QuadflowPatterns", 0)
+        gmsh.option.setNumber("Mesh.QuadflowTopology", topology)
+        gmsh.option.setNumber("Mesh.MeshSizeMax", 0.05)
+        gmsh.model.mesh.generate(2)
+        msh = os.path.join(qftest.OUT, "square-topology%d.msh" % topology)
+        gmsh.write(msh)
+        counts[topology] = measure(msh)
+    gmsh.option.setNumber("Mesh.QuadflowPatterns", 1)
+    gmsh.option.setNumber("Mesh.QuadflowTopology", 1)
+    off, on = counts[0], counts[1]
+    print("square without patterns: irregular vertices %d -> %d, quads %d -> %d, min SICN "
+          "%.3f -> %.3f" % (off["irregular"], on["irregular"], off["quads"], on["quads"],
+                            off["min"], on["min"]))
+    check(off["irregular"] > 2, "square: the unstructured mesh has irregular vertices (%d)"
+          % off["irregular"])
+    check(on["irregular"] <= 2, "square: at most 2 left after the pass (%d)" % on["irregular"])
+    check(on["triangles"] == 0 and on["min"] > 0., "square: all-quad and valid")
+    check(on["boundary"] == off["boundary"], "square: the boundary nodes unchanged")
+
+
+gmsh.initialize(readConfigFiles=False)
+gmsh.option.setNumber("General.Terminal", 0)
+for model in sys.argv[1:] or MODELS:
+    check_model(model, *MODELS[model])
+check_square()
+gmsh.finalize()
+qftest.finish()
