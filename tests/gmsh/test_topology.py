@@ -12,10 +12,14 @@ With it on:
   surface (within 1e-6 of the diagonal: cavity remeshing places nodes on a triangulation of
   the surface, and quadflow projects them);
 - interior irregular vertices (valence other than 4) are fewer, by what the log's cavity line
-  says, and per quad at most BOUND x QQS's figure for the same model (QQS at twice the size, as
-  compare.py runs it; measured when this test was written with
-  `python3 benchmarks/compare.py --methods quadflow,QQS MODEL` at commit 9739ee0 + this work:
-  mambo_s34 0.0180 irregular vertices per quad, part 0.0179), so that losing the pass fails;
+  says, and per quad at most a bound set from QQS's figure for the same model, so that losing
+  the pass, or much of what it removes, fails. QQS's figure: QQS at twice the size (as
+  compare.py runs it), measured with the build of commit 89d7d36 (`gmsh MODEL -2 -algo quadqs
+  -setnumber Mesh.MeshSizeMax <0.04 x diagonal>`, then benchmarks/structure.py): mambo_s34
+  134 irregular vertices of 10500 quads (0.0128 per quad), part 80 of 5135 (0.0156).
+  quadflow at that commit: mambo_s34 217 of 7466 (0.0291, 2.27 x QQS's), part 82 of 4707
+  (0.0174, 1.12 x); the bounds are these ratios with about 10% to spare, not the structure
+  target (at most QQS's), which quadflow does not reach on mambo_s34;
 - the model's minimum SICN is at most 0.02 lower, its mean SICN not lower (the rules of
   quadflow::topology_floor and select_topology_changes);
 - on the square: at most 2 irregular vertices left of the unstructured mesh's.
@@ -31,13 +35,11 @@ import qftest
 from qftest import check, gmsh
 
 # model: (md5 of the mesh with the pass off at commit 9739ee0, QQS's irregular vertices per
-# quad, see above)
+# quad, the most quadflow's may be as a multiple of it; see above)
 MODELS = {
-    "step/mambo_s34.step": ("f2caf26177894c3f70cff9fc8fb84d5c", 0.0180),
-    "step/part.step": ("4739df8c7b1cbcd182a62f41a491c902", 0.0179),
+    "step/mambo_s34.step": ("f2caf26177894c3f70cff9fc8fb84d5c", 0.0128, 2.5),
+    "step/part.step": ("4739df8c7b1cbcd182a62f41a491c902", 0.0156, 1.25),
 }
-# quadflow's irregular vertices per quad may be at most this multiple of QQS's
-BOUND = 2.0
 SIZE = 0.02
 SICN_LOSS = 0.02
 CAVITY_LINE = (r"Quadflow: cavity remeshing: (\d+) of (\d+) surfaces changed, interior "
@@ -107,7 +109,7 @@ def md5(path):
         return hashlib.md5(f.read()).hexdigest()
 
 
-def check_model(model, expected_md5, qqs_per_quad):
+def check_model(model, expected_md5, qqs_per_quad, bound):
     path = os.path.join(qftest.BENCHMARKS, model)
     name = os.path.basename(model).split(".")[0]
     off_msh = os.path.join(qftest.OUT, name + "-topology0.msh")
@@ -142,8 +144,8 @@ def check_model(model, expected_md5, qqs_per_quad):
           % name)
     far = off_surface(path, on_msh, 1e-6 * diagonal(path))
     check(far == 0, "%s: every interior node on its surface (%d off)" % (name, far))
-    check(on["irregular"] / on["quads"] <= BOUND * qqs_per_quad,
-          "%s: irregular vertices per quad at most %g x QQS's" % (name, BOUND))
+    check(on["irregular"] / on["quads"] <= bound * qqs_per_quad,
+          "%s: irregular vertices per quad at most %g x QQS's" % (name, bound))
 
 
 def check_square():
