@@ -472,14 +472,19 @@ namespace {
           "(min SICN %g, %s)",
           gf->tag(), q.min_sicn, r.method.c_str());
       // nothing usable on a surface quadflow tried: an error, so that gmsh
-      // exits non-zero; one it never got (a partition's surface, t21.geo) is
-      // only named
+      // exits non-zero, unless the user goes on (Mesh.QuadflowUnmeshedError
+      // 0); one it never got (a partition's surface, t21.geo) is only named
       const bool tried = dispatched != run.reports.end();
       if(q.elements() == 0 && !compoundHasElements(gf)) {
-        if(tried)
+        if(tried && quadflowSettings().unmeshedError)
           Msg::Error("Quadflow: surface %d has no element: every method "
                      "failed on it (the warnings above say how)",
                      r.tag);
+        else if(tried)
+          Msg::Warning("Quadflow: surface %d has no element: every method "
+                       "failed on it (the warnings above say how); going on, "
+                       "as Mesh.QuadflowUnmeshedError is 0",
+                       r.tag);
         else
           Msg::Warning("Quadflow: surface %d has no element", r.tag);
       }

@@ -72,6 +72,12 @@ double opt_mesh_quadflow_topology(int num, int action, double val)
   return settings().topology ? 1. : 0.;
 }
 
+double opt_mesh_quadflow_unmeshed_error(int num, int action, double val)
+{
+  if(action & GMSH_SET) settings().unmeshedError = val != 0.;
+  return settings().unmeshedError ? 1. : 0.;
+}
+
 double opt_mesh_quadflow_time_budget(int num, int action, double val)
 {
   if(action & GMSH_SET) {

@@ -20,6 +20,7 @@ struct QuadflowSettings {
   double patternQuality = 0.5; // a pattern mesh this good is kept without PoP
   double timeBudget = 300.; // seconds per surface, 0: none
   bool topology = true; // cavity remeshing where no whole-face pattern took
+  bool unmeshedError = true; // a surface every method failed on: an error
 };
 const QuadflowSettings &quadflowSettings();
 
@@ -33,6 +34,7 @@ double opt_mesh_quadflow_patterns(int num, int action, double val);
 double opt_mesh_quadflow_pattern_quality(int num, int action, double val);
 double opt_mesh_quadflow_time_budget(int num, int action, double val);
 double opt_mesh_quadflow_topology(int num, int action, double val);
+double opt_mesh_quadflow_unmeshed_error(int num, int action, double val);
 
 // Mesh.Algorithm as a string: a 2D algorithm's name, as -algo spells it
 std::string opt_mesh_algo2d_name(int num, int action, const std::string &val);

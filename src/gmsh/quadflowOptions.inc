@@ -40,3 +40,7 @@
     "the quasi-structured quad algorithm does), keeping the irregular vertices at the "
     "guiding cross field's singularities; the result is kept only if it has fewer interior "
     "irregular vertices, is valid and its SICN is not lower (0: off)" },
+  { F|O, "QuadflowUnmeshedError" , opt_mesh_quadflow_unmeshed_error , 1. ,
+    "QuadFlow: a surface left without any element once every method of the fallback chain "
+    "and the curve splits have failed on it is an error, named, and gmsh exits with 1 (0: "
+    "a warning naming it; the rest of the mesh is kept and written, and gmsh exits with 0)" },

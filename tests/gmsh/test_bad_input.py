@@ -110,4 +110,18 @@ check(any("falling back to Frontal-Delaunay triangles" in l for l in tried) and
 named = [l for l in log.splitlines() if l.startswith("Error") and "surface 1 has no element" in l]
 print("\n".join(named))
 check(len(named) == 1, "a face every method fails on: one error names it")
+# the same, going on past it (Mesh.QuadflowUnmeshedError 0): a warning names the surface, the
+# mesh is written, exit 0
+going_on = os.path.join(qftest.OUT, "bug25013-going-on.msh")
+if os.path.exists(going_on):
+    os.remove(going_on)
+rc, log = qftest.run_gmsh([unmeshable, "-2", "-algo", "quadflow", "-setnumber",
+                           "Mesh.QuadflowUnmeshedError", "0", "-o", going_on], timeout=120)
+check(rc == 0, "going on past a face every method fails on: exit 0 (got %s)" % rc)
+named = [l for l in log.splitlines() if l.startswith("Warning") and
+         "surface 1 has no element" in l and "Mesh.QuadflowUnmeshedError is 0" in l]
+print("\n".join(named))
+check(len(named) == 1 and not any(l.startswith("Error") for l in log.splitlines()),
+      "going on: one warning names the surface, no error")
+check(os.path.exists(going_on), "going on: the mesh is written")
 qftest.finish()
