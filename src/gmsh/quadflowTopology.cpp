@@ -36,8 +36,9 @@ namespace {
   // The boldnesses of cavity remeshing tried on a surface, in turn: Gmsh's
   // default (Mesh.QuadqsRemeshingBoldness), which removes the most irregular
   // vertices, then none (no cavity's quality lowered) where the first took the
-  // surface below its floor (on i11o_s1 at diagonal / 40, 0.66 alone left 173
-  // irregular vertices, 0 alone 215, 0.33 alone 151)
+  // surface below its floor. (A first version, which judged each surface on
+  // its own, left on i11o_s1 at diagonal / 40 173 irregular vertices with 0.66
+  // alone, 215 with 0 alone, 151 with 0.33 alone: no one boldness is best.)
   const double kBoldness[] = {0.66, 0.};
 
   // One surface's pass: its mesh as the dispatcher left it, and the remeshed

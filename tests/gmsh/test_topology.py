@@ -13,13 +13,13 @@ With it on:
   the surface, and quadflow projects them);
 - interior irregular vertices (valence other than 4) are fewer, by what the log's cavity line
   says, and per quad at most a bound set from QQS's figure for the same model, so that losing
-  the pass, or much of what it removes, fails. QQS's figure: QQS at twice the size (as
-  compare.py runs it), measured with the build of commit 89d7d36 (`gmsh MODEL -2 -algo quadqs
-  -setnumber Mesh.MeshSizeMax <0.04 x diagonal>`, then benchmarks/structure.py): mambo_s34
-  134 irregular vertices of 10500 quads (0.0128 per quad), part 80 of 5135 (0.0156).
-  quadflow at that commit: mambo_s34 217 of 7466 (0.0291, 2.27 x QQS's), part 82 of 4707
-  (0.0174, 1.12 x); the bounds are these ratios with about 10% to spare, not the structure
-  target (at most QQS's), which quadflow does not reach on mambo_s34;
+  the pass, or much of what it removes, fails. QQS's figure: QQS at twice the size, one
+  thread, in `python3 benchmarks/compare.py --methods quadflow,QQS --quadflow-size 0.85`
+  (binaries of commit 89d7d36, 2026-12-18): mambo_s34 151 irregular vertices of 10487 quads
+  (0.0144 per quad), part 90 of 5102 (0.0176). quadflow here (2%, one thread): mambo_s34 217
+  of 7466 (0.0291, 2.02 x QQS's), part 82 of 4707 (0.0174, 0.99 x); the bounds are these
+  ratios with about 10% to spare, not the structure target (at most QQS's), which quadflow
+  does not reach on mambo_s34;
 - the model's minimum SICN is at most 0.02 lower, its mean SICN not lower (the rules of
   quadflow::topology_floor and select_topology_changes);
 - on the square: at most 2 irregular vertices left of the unstructured mesh's.
@@ -37,8 +37,8 @@ from qftest import check, gmsh
 # model: (md5 of the mesh with the pass off at commit 9739ee0, QQS's irregular vertices per
 # quad, the most quadflow's may be as a multiple of it; see above)
 MODELS = {
-    "step/mambo_s34.step": ("f2caf26177894c3f70cff9fc8fb84d5c", 0.0128, 2.5),
-    "step/part.step": ("4739df8c7b1cbcd182a62f41a491c902", 0.0156, 1.25),
+    "step/mambo_s34.step": ("f2caf26177894c3f70cff9fc8fb84d5c", 0.0144, 2.25),
+    "step/part.step": ("4739df8c7b1cbcd182a62f41a491c902", 0.0176, 1.1),
 }
 SIZE = 0.02
 SICN_LOSS = 0.02
