@@ -18,6 +18,13 @@ static QuadflowSettings &settings()
 
 const QuadflowSettings &quadflowSettings() { return settings(); }
 
+// An on/off option: set from any non-zero value, read as 1 or 0
+static double boolOption(bool &field, int action, double val)
+{
+  if(action & GMSH_SET) field = val != 0.;
+  return field ? 1. : 0.;
+}
+
 double opt_mesh_quadflow_min_quality(int num, int action, double val)
 {
   if(action & GMSH_SET) settings().minQuality = val;
@@ -38,26 +45,22 @@ double opt_mesh_quadflow_parity(int num, int action, double val)
 
 double opt_mesh_quadflow_all_quad(int num, int action, double val)
 {
-  if(action & GMSH_SET) settings().allQuad = val != 0.;
-  return settings().allQuad ? 1. : 0.;
+  return boolOption(settings().allQuad, action, val);
 }
 
 double opt_mesh_quadflow_smoothing(int num, int action, double val)
 {
-  if(action & GMSH_SET) settings().smoothing = val != 0.;
-  return settings().smoothing ? 1. : 0.;
+  return boolOption(settings().smoothing, action, val);
 }
 
 double opt_mesh_quadflow_polish(int num, int action, double val)
 {
-  if(action & GMSH_SET) settings().polish = val != 0.;
-  return settings().polish ? 1. : 0.;
+  return boolOption(settings().polish, action, val);
 }
 
 double opt_mesh_quadflow_patterns(int num, int action, double val)
 {
-  if(action & GMSH_SET) settings().patterns = val != 0.;
-  return settings().patterns ? 1. : 0.;
+  return boolOption(settings().patterns, action, val);
 }
 
 double opt_mesh_quadflow_pattern_quality(int num, int action, double val)
@@ -68,14 +71,12 @@ double opt_mesh_quadflow_pattern_quality(int num, int action, double val)
 
 double opt_mesh_quadflow_topology(int num, int action, double val)
 {
-  if(action & GMSH_SET) settings().topology = val != 0.;
-  return settings().topology ? 1. : 0.;
+  return boolOption(settings().topology, action, val);
 }
 
 double opt_mesh_quadflow_unmeshed_error(int num, int action, double val)
 {
-  if(action & GMSH_SET) settings().unmeshedError = val != 0.;
-  return settings().unmeshedError ? 1. : 0.;
+  return boolOption(settings().unmeshedError, action, val);
 }
 
 double opt_mesh_quadflow_time_budget(int num, int action, double val)

@@ -22,6 +22,7 @@
 #include "OS.h"
 #include "SPoint3.h"
 #include "meshQuadQuasiStructured.h"
+#include "quadflowHooks.h"
 #include "quadflowOptions.h"
 #include "quadflowPatterns.h"
 #include "quadflowSurfaceMesh.h"
@@ -97,8 +98,8 @@ namespace {
   }
 
   // Cavity remeshing of a copy of w's mesh with one boldness, gf left without
-  // mesh after
-  QuadflowSurfaceMesh remeshCopy(SurfaceWork &w, double boldness)
+  // mesh after; failed: the remeshing reported an error
+  QuadflowSurfaceMesh remeshCopy(SurfaceWork &w, double boldness, bool &failed)
   {
     GFace *gf = w.gf;
     quadflowCommitMesh(gf, copyWithOwnNodes(gf, w.mesh, w.pool), w.pool);
@@ -113,8 +114,15 @@ namespace {
         return a.second < b.second;
       });
     const double budget = quadflowSettings().timeBudget;
-    optimizeFaceTopologyWithCavityRemeshing(
-      gf, singularities, budget > 0. ? budget : DBL_MAX, boldness, false);
+    const int errors = MsgDemotedErrorCount();
+    {
+      // an error of the remeshing is a reason to keep the surface's mesh, not
+      // gmsh's exit code 1
+      const QuadflowDemotedErrors demoted(true);
+      optimizeFaceTopologyWithCavityRemeshing(
+        gf, singularities, budget > 0. ? budget : DBL_MAX, boldness, false);
+    }
+    failed = MsgDemotedErrorCount() > errors;
     QuadflowSurfaceMesh m = quadflowTakeMesh(gf, w.pool);
     projectOntoSurface(gf, m);
     return m;
@@ -155,7 +163,14 @@ namespace {
       std::max(quadflowSettings().minQuality, quadflow::kDegenerateSICN);
     for(double boldness : kBoldness) {
       const double t0 = TimeOfDay();
-      QuadflowSurfaceMesh m = remeshCopy(w, boldness);
+      bool failed = false;
+      QuadflowSurfaceMesh m = remeshCopy(w, boldness, failed);
+      if(failed) {
+        Msg::Warning("Quadflow: surface %d: cavity remeshing reported errors "
+                     "(above, as warnings): its mesh is kept as it was",
+                     w.gf->tag());
+        break;
+      }
       quadflow::CandidateQuality q = quadflowMeasure(m);
       smoothRemeshed(w.gf, m, q, w.pool);
       const quadflow::StructuredQuality after{
@@ -197,6 +212,10 @@ namespace {
     for(GFace *gf : m->getFaces()) {
       const auto r = reports.find(gf->tag());
       if(r == reports.end() || periodic.count(gf)) continue;
+      // a discrete surface's parametrization is Gmsh's own, from a
+      // classification: the remeshing's smoothing evaluates it outside its
+      // domain (tutorials/t13.geo: 211 errors, "CAD evaluation failed")
+      if(gf->geomType() == GEntity::DiscreteSurface) continue;
       if(r->second.method.rfind(kPatternMethodPrefix, 0) == 0) continue;
       if(gf->quadrangles.empty() || !gf->triangles.empty() ||
          !gf->polygons.empty())

@@ -30,7 +30,8 @@ struct QuadflowTopologyTotals {
 };
 
 // Cavity remeshing on every surface of m that the dispatcher meshed (reports,
-// by tag) without a whole-face pattern, all-quad, not periodic: each in turn
+// by tag) without a whole-face pattern, all-quad, not periodic, not discrete:
+// each in turn
 // with each boldness of cavity remeshing until keep_topology takes one (the
 // floor from the model's minimum SICN, topology_floor), one surface after the
 // other; then the changes that keep the model's mean SICN
