@@ -42,6 +42,28 @@ namespace {
   // alone, 215 with 0 alone, 151 with 0.33 alone: no one boldness is best.)
   const double kBoldness[] = {0.66, 0.};
 
+  // Gmsh's remeshing prints an Info line per surface it smooths (QQS's log
+  // has them); quadflow's has one line for the whole pass. While the scope
+  // lives, Info lines are not printed, warnings and errors are, and at
+  // verbosity 99 (debugging) everything is. The pass runs on one thread, so the
+  // global verbosity is not changed under another thread's feet.
+  class QuietInfoLines {
+  public:
+    QuietInfoLines() : _verbosity(Msg::GetVerbosity())
+    {
+      if(_verbosity < kDebugVerbosity)
+        Msg::SetVerbosity(std::min(_verbosity, kWarningsOnly));
+    }
+    ~QuietInfoLines() { Msg::SetVerbosity(_verbosity); }
+    QuietInfoLines(const QuietInfoLines &) = delete;
+    QuietInfoLines &operator=(const QuietInfoLines &) = delete;
+
+  private:
+    static constexpr int kDebugVerbosity = 99; // Gmsh's -v 99
+    static constexpr int kWarningsOnly = 3; // Info lines print from 4 on
+    const int _verbosity;
+  };
+
   // One surface's pass: its mesh as the dispatcher left it, and the remeshed
   // copy keep_topology took, if any
   struct SurfaceWork {
@@ -119,6 +141,7 @@ namespace {
       // an error of the remeshing is a reason to keep the surface's mesh, not
       // gmsh's exit code 1
       const QuadflowDemotedErrors demoted(true);
+      const QuietInfoLines quiet;
       optimizeFaceTopologyWithCavityRemeshing(
         gf, singularities, budget > 0. ? budget : DBL_MAX, boldness, false);
     }
