@@ -102,8 +102,9 @@ namespace {
   }
 
   // Every interior node of m onto gf's surface: cavity remeshing places its
-  // nodes on a triangulation of the surface (its SurfaceProjector), up to 1e-5
-  // of the diagonal away from it on mambo_s34
+  // nodes on a triangulation of the surface (its SurfaceProjector), which left
+  // 17 nodes of mambo_s34 at 2% of the diagonal more than 1e-6 of the diagonal
+  // away from it
   void projectOntoSurface(GFace *gf, QuadflowSurfaceMesh &m)
   {
     const quadflow::SurfaceGeometry surface = quadflowGeometry(gf, m);
@@ -162,7 +163,7 @@ namespace {
     quadflow::SurfaceFinishOptions options;
     options.smooth = settings.smoothing;
     options.polish = settings.polish;
-    options.time_budget = quadflowSettings().timeBudget;
+    options.time_budget = settings.timeBudget;
     QuadflowFinished f = quadflowFinish(gf, m, options, pool);
     if(!f.report.error.empty()) return;
     const quadflow::CandidateQuality after = quadflowMeasure(f.mesh);
