@@ -312,6 +312,19 @@ def plots(rows, sicn, out):
     plt.close(fig)
 
 
+def method_pairs(rows, method):
+    """(quadflow's row, method's row) for each model run, in the order of the runs: two files
+    of the same name (statreport/A319.brep, brep/A319.brep.gz) are two models, not one."""
+    pairs, last = [], None
+    for r in rows:
+        if r["method"] == "quadflow":
+            last = r
+        elif r["method"] == method and last is not None and last["model"] == r["model"]:
+            pairs.append((last, r))
+            last = None
+    return pairs
+
+
 def structure_summary(rows, methods):
     """Lines on irregular vertices: per method, per kind of quadflow face, what quadflow's
     cavity remeshing changed, and quadflow against QQS model by model, per quad, with the
@@ -349,8 +362,9 @@ def structure_summary(rows, methods):
                          sum(r["irregular_before_topology"] for r in topo),
                          sum(r["irregular_after_topology"] for r in topo),
                          sum(r["t_topology"] for r in topo), len(topo)))
-    qqs = {r["model"]: r for r in ok if r["method"].startswith("QQS")}
-    pairs = [(r, qqs[r["model"]]) for r in qf if r["model"] in qqs and qqs[r["model"]]["n_irregular"]]
+    qqs = next((m for m, _, _ in methods if m.startswith("QQS")), None)
+    pairs = [(a, b) for a, b in method_pairs(rows, qqs) if a in ok and b in ok and
+             b["n_irregular"]] if qqs else []
     if pairs:
         ratio = [per_quad(a) / per_quad(b) for a, b in pairs]
         quads = [a["quads"] / b["quads"] for a, b in pairs]
@@ -577,14 +591,13 @@ def main():
     summary.append("Failures (crash, timeout, non-zero exit, unmeshed surfaces): " +
                    ("; ".join(failures) if failures else "none"))
     summary.append("")
-    by = {(r["model"], r["method"]): r for r in rows}
     for method, _, _ in methods:
         if method == "quadflow":
             continue
         t, q, loses, sums = [], [], [], [0., 0.]
-        for name in sorted({r["model"] for r in rows}):
-            a, b = by.get((name, "quadflow")), by.get((name, method))
-            if not a or not b or a["status"] != "ok" or b["status"] != "ok":
+        for a, b in method_pairs(rows, method):
+            name = a["model"]
+            if a["status"] != "ok" or b["status"] != "ok":
                 continue
             t.append(a["seconds"] / b["seconds"])
             sums[0] += a["seconds"]
