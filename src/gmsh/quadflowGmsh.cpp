@@ -514,7 +514,7 @@ namespace {
   {
     std::vector<int> tags;
     for(const quadflow::SurfaceMeshReport &r : reports)
-      if(r.method.rfind(kPatternMethodPrefix, 0) == 0) tags.push_back(r.tag);
+      if(quadflowIsPatternMethod(r.method)) tags.push_back(r.tag);
     if(tags.empty()) return;
     Msg::Info("Quadflow: surfaces meshed by a whole-face pattern: %s",
               quadflow::describe_tag_ranges(tags).c_str());

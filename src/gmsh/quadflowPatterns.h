@@ -14,6 +14,12 @@ class GModel;
 // pattern's name ("pattern quad4", "pattern periodic grid (tube)", ...)
 constexpr const char *kPatternMethodPrefix = "pattern ";
 
+// Whether a surface's method name is a whole-face pattern's
+inline bool quadflowIsPatternMethod(const std::string &method)
+{
+  return method.rfind(kPatternMethodPrefix, 0) == 0;
+}
+
 // What quadflowMeshWithPattern found and did.
 struct QuadflowPatternAttempt {
   bool meshed =

@@ -240,7 +240,7 @@ namespace {
       // classification: the remeshing's smoothing evaluates it outside its
       // domain (tutorials/t13.geo: 211 errors, "CAD evaluation failed")
       if(gf->geomType() == GEntity::DiscreteSurface) continue;
-      if(r->second.method.rfind(kPatternMethodPrefix, 0) == 0) continue;
+      if(quadflowIsPatternMethod(r->second.method)) continue;
       if(gf->quadrangles.empty() || !gf->triangles.empty() ||
          !gf->polygons.empty())
         continue;
