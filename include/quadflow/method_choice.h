@@ -143,11 +143,11 @@ struct TopologyChange {
 };
 
 /// Which changes to make so that the model's mean SICN (sum_sicn over elements, before any
-/// change) does not fall: every change that keeps the mean or raises it, then those that lower
-/// it, most irregular vertices removed per unit of mean lost first, while the changes made so
-/// far keep the mean at least where it was.
+/// change) falls by mean_loss at most (0: does not fall): every change that keeps the mean at
+/// that least value or raises it, then those that lower it, most irregular vertices removed per
+/// unit of mean lost first, while the changes made so far keep the mean at least there.
 /// @return #C flags, 1 for the changes to make
 std::vector<char> select_topology_changes(const std::vector<TopologyChange> &changes,
-                                          double sum_sicn, int elements);
+                                          double sum_sicn, int elements, double mean_loss = 0.);
 
 }  // namespace quadflow

@@ -125,15 +125,18 @@ namespace {
 }  // namespace
 
 std::vector<char> select_topology_changes(const std::vector<TopologyChange> &changes,
-                                          double sum_sicn, int elements)
+                                          double sum_sicn, int elements, double mean_loss)
 {
   std::vector<char> made(changes.size(), 0);
   if(elements <= 0) return made;
-  const double mean = sum_sicn / elements;
-  double margin = 0.;
+  // the least mean allowed: the changes made keep sum + their sum changes at least least x
+  // (elements + their element changes), i.e. the sum of their margins at least -loss x elements
+  const double loss = std::max(0., mean_loss);
+  const double least = sum_sicn / elements - loss;
+  double margin = loss * elements;
   std::vector<std::size_t> lowering;
   for(std::size_t i = 0; i < changes.size(); i++) {
-    const double m = mean_margin(changes[i], mean);
+    const double m = mean_margin(changes[i], least);
     if(m >= 0.) {
       made[i] = 1;
       margin += m;
@@ -143,12 +146,12 @@ std::vector<char> select_topology_changes(const std::vector<TopologyChange> &cha
   }
   // most irregular vertices removed per unit of margin spent first; ties by index
   auto gain = [&](std::size_t i) {
-    return changes[i].irregular_removed / -mean_margin(changes[i], mean);
+    return changes[i].irregular_removed / -mean_margin(changes[i], least);
   };
   std::stable_sort(lowering.begin(), lowering.end(),
                    [&](std::size_t a, std::size_t b) { return gain(a) > gain(b); });
   for(std::size_t i : lowering) {
-    const double m = mean_margin(changes[i], mean);
+    const double m = mean_margin(changes[i], least);
     if(margin + m < 0.) continue;
     made[i] = 1;
     margin += m;

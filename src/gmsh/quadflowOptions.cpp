@@ -74,6 +74,18 @@ double opt_mesh_quadflow_topology(int num, int action, double val)
   return boolOption(settings().topology, action, val);
 }
 
+double opt_mesh_quadflow_topology_mean_loss(int num, int action, double val)
+{
+  if(action & GMSH_SET) {
+    if(val < 0. || val > 1.)
+      Msg::Error(
+        "Mesh.QuadflowTopologyMeanLoss must be between 0 and 1 (got %g)", val);
+    else
+      settings().topologyMeanLoss = val;
+  }
+  return settings().topologyMeanLoss;
+}
+
 double opt_mesh_quadflow_unmeshed_error(int num, int action, double val)
 {
   return boolOption(settings().unmeshedError, action, val);

@@ -20,6 +20,7 @@ struct QuadflowSettings {
   double patternQuality = 0.5; // a pattern mesh this good is kept without PoP
   double timeBudget = 300.; // seconds per surface, 0: none
   bool topology = true; // cavity remeshing where no whole-face pattern took
+  double topologyMeanLoss = 0.01; // the model's mean SICN may fall that much
   bool unmeshedError = true; // a surface every method failed on: an error
 };
 const QuadflowSettings &quadflowSettings();
@@ -34,6 +35,7 @@ double opt_mesh_quadflow_patterns(int num, int action, double val);
 double opt_mesh_quadflow_pattern_quality(int num, int action, double val);
 double opt_mesh_quadflow_time_budget(int num, int action, double val);
 double opt_mesh_quadflow_topology(int num, int action, double val);
+double opt_mesh_quadflow_topology_mean_loss(int num, int action, double val);
 double opt_mesh_quadflow_unmeshed_error(int num, int action, double val);
 
 // Mesh.Algorithm as a string: a 2D algorithm's name, as -algo spells it

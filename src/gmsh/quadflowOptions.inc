@@ -39,7 +39,13 @@
     "all-quad mesh around irregular vertices (Gmsh's cavity remeshing, as the last stage of "
     "the quasi-structured quad algorithm does), keeping the irregular vertices at the "
     "guiding cross field's singularities; the result is kept only if it has fewer interior "
-    "irregular vertices, is valid and its SICN is not lower (0: off)" },
+    "irregular vertices and is valid, the model's minimum SICN at most 0.02 lower and its mean SICN at most Mesh.QuadflowTopologyMeanLoss lower (0: off)" },
+  { F|O, "QuadflowTopologyMeanLoss" , opt_mesh_quadflow_topology_mean_loss , 0.01 ,
+    "QuadFlow: how much lower the model's mean SICN may end after cavity remeshing "
+    "(Mesh.QuadflowTopology) than before it: the surfaces' changes are made, most irregular "
+    "vertices removed per unit of mean SICN lost first, while the mean stays above that (0: "
+    "only changes that keep the mean; a structured mesh trades a little of its mean SICN, "
+    "the shape freedom of irregular vertices, for its rows of quads)" },
   { F|O, "QuadflowUnmeshedError" , opt_mesh_quadflow_unmeshed_error , 1. ,
     "QuadFlow: a surface left without any element once every method of the fallback chain "
     "and the curve splits have failed on it is an error, named, and gmsh exits with 1 (0: "

@@ -297,7 +297,8 @@ namespace {
       index.push_back(i);
     }
     const std::vector<char> made = quadflow::select_topology_changes(
-      changes, model.sum_sicn, model.elements());
+      changes, model.sum_sicn, model.elements(),
+      quadflowSettings().topologyMeanLoss);
     for(std::size_t k = 0; k < made.size(); k++)
       if(!made[k]) work[index[k]]->remeshed.reset();
     for(auto &w : work) {

@@ -269,3 +269,32 @@ TEST_CASE("select_topology_changes: the model's mean SICN does not fall", "[meth
   // nothing to make in a model without elements
   CHECK(select_topology_changes(changes, 0., 0) == std::vector<char>(5, 0));
 }
+
+TEST_CASE("select_topology_changes: a mean loss allowed is spent, not exceeded", "[method_choice]")
+{
+  using quadflow::select_topology_changes;
+  using quadflow::TopologyChange;
+  // a model of 1000 elements of mean 0.9, whose mean may fall to 0.89: a slack of 10
+  const double sum = 900.;
+  const int elements = 1000;
+  const double loss = 0.01;
+  // margins against 0.89 (sum change - 0.89 x element change): -6, -5, -3, 0.1; irregular
+  // vertices removed per unit: 5, 4, 1, -
+  const std::vector<TopologyChange> changes{{30, -6., 0}, {20, -5., 0}, {3, -3., 0}, {1, 9., 10}};
+  const std::vector<char> made = select_topology_changes(changes, sum, elements, loss);
+  // 0.1 + 10 of slack: 30 for 6, then 3 for 3 (20 for 5 would spend more than is left)
+  CHECK(made == std::vector<char>{1, 0, 1, 1});
+  double s = sum;
+  int n = elements;
+  for(std::size_t i = 0; i < changes.size(); i++)
+    if(made[i]) {
+      s += changes[i].sum_sicn_change;
+      n += changes[i].element_change;
+    }
+  CHECK(s / n >= sum / elements - loss);
+  CHECK(s / n < sum / elements);
+  // without a loss allowed, only the change that raises the mean
+  CHECK(select_topology_changes(changes, sum, elements) == std::vector<char>{0, 0, 0, 1});
+  // a negative loss is none
+  CHECK(select_topology_changes(changes, sum, elements, -1.) == std::vector<char>{0, 0, 0, 1});
+}

@@ -20,9 +20,16 @@ With it on:
   of 7466 (0.0291, 2.02 x QQS's), part 82 of 4707 (0.0174, 0.99 x); the bounds are these
   ratios with about 10% to spare, not the structure target (at most QQS's), which quadflow
   does not reach on mambo_s34;
-- the model's minimum SICN is at most 0.02 lower, its mean SICN not lower (the rules of
+- the model's minimum SICN is at most 0.02 lower, its mean SICN at most
+  Mesh.QuadflowTopologyMeanLoss (0.01 by default) lower (the rules of
   quadflow::topology_floor and select_topology_changes);
 - on the square: at most 2 irregular vertices left of the unstructured mesh's.
+
+Mesh.QuadflowTopologyMeanLoss, on capot (Gmsh benchmarks, 2%): at 0, the mean SICN is not
+lower than with the pass off; at its default, at most 0.01 lower, and irregular vertices fewer
+than at 0, so that an option that changes nothing fails (this commit's build: 57 irregular
+vertices with the pass off, 49 at 0, the rule of commit 9592432, 37 at the default; mean SICN
+0.9336, 0.9362, 0.9291).
 """
 import hashlib
 import math
@@ -42,6 +49,8 @@ MODELS = {
 }
 SIZE = 0.02
 SICN_LOSS = 0.02
+MEAN_LOSS = 0.01  # Mesh.QuadflowTopologyMeanLoss's default
+MEAN_LOSS_MODEL = "brep/capot.brep"
 CAVITY_LINE = (r"Quadflow: cavity remeshing: (\d+) of (\d+) surfaces changed, interior "
                r"irregular vertices (\d+) -> (\d+)")
 
@@ -53,13 +62,16 @@ def diagonal(path):
     return math.dist((x0, y0, z0), (x1, y1, z1))
 
 
-def run(path, topology, out):
-    """The gmsh executable on path, as the md5 above was made; returns (exit code, log)."""
+def run(path, topology, out, options=()):
+    """The gmsh executable on path, as the md5 above was made, with options (pairs of a
+    number option and its value); returns (exit code, log)."""
     if os.path.exists(out):
         os.remove(out)
+    settings = [["-setnumber", name, str(value)] for name, value in options]
     return qftest.run_gmsh([path, "-2", "-algo", "quadflow", "-nt", "1", "-o", out,
                             "-setnumber", "Mesh.MeshSizeMax", repr(SIZE * diagonal(path)),
-                            "-setnumber", "Mesh.QuadflowTopology", str(topology)])
+                            "-setnumber", "Mesh.QuadflowTopology", str(topology)] +
+                           sum(settings, []))
 
 
 def off_surface(path, msh, tolerance):
@@ -139,13 +151,37 @@ def check_model(model, expected_md5, qqs_per_quad, bound):
     check(on["min"] > 0., "%s: no invalid element" % name)
     check(on["min"] >= off["min"] - SICN_LOSS - 1e-9, "%s: min SICN at most %g lower"
           % (name, SICN_LOSS))
-    check(on["mean"] >= off["mean"] - 1e-9, "%s: mean SICN not lower" % name)
+    check(on["mean"] >= off["mean"] - MEAN_LOSS - 1e-9, "%s: mean SICN at most %g lower"
+          % (name, MEAN_LOSS))
     check(on["boundary"] == off["boundary"], "%s: the nodes on curves and points unchanged"
           % name)
     far = off_surface(path, on_msh, 1e-6 * diagonal(path))
     check(far == 0, "%s: every interior node on its surface (%d off)" % (name, far))
     check(on["irregular"] / on["quads"] <= bound * qqs_per_quad,
           "%s: irregular vertices per quad at most %g x QQS's" % (name, bound))
+
+
+def check_mean_loss():
+    """Mesh.QuadflowTopologyMeanLoss: how much of the mean SICN the pass may spend."""
+    path = os.path.join(qftest.BENCHMARKS, MEAN_LOSS_MODEL)
+    meshes = {}
+    for name, topology, loss in (("off", 0, None), ("keep", 1, 0), ("default", 1, None)):
+        msh = os.path.join(qftest.OUT, "capot-mean-loss-%s.msh" % name)
+        options = [] if loss is None else [("Mesh.QuadflowTopologyMeanLoss", loss)]
+        rc, _ = run(path, topology, msh, options)
+        check(rc == 0, "capot (%s): gmsh exits with 0 (%d)" % (name, rc))
+        meshes[name] = measure(msh)
+    off, keep, default = meshes["off"], meshes["keep"], meshes["default"]
+    print("capot: irregular vertices %d off, %d with the mean kept, %d with the default loss; "
+          "mean SICN %.4f, %.4f, %.4f" % (off["irregular"], keep["irregular"],
+                                         default["irregular"], off["mean"], keep["mean"],
+                                         default["mean"]))
+    check(keep["mean"] >= off["mean"] - 1e-9, "capot: at loss 0, mean SICN not lower")
+    check(default["mean"] >= off["mean"] - MEAN_LOSS - 1e-9,
+          "capot: at the default loss, mean SICN at most %g lower" % MEAN_LOSS)
+    check(default["irregular"] < keep["irregular"],
+          "capot: the default loss removes more irregular vertices than loss 0")
+    check(default["triangles"] == 0 and default["min"] > 0., "capot: all-quad and valid")
 
 
 def check_square():
@@ -181,6 +217,7 @@ gmsh.initialize(readConfigFiles=False)
 gmsh.option.setNumber("General.Terminal", 0)
 for model in sys.argv[1:] or MODELS:
     check_model(model, *MODELS[model])
+check_mean_loss()
 check_square()
 gmsh.finalize()
 qftest.finish()
