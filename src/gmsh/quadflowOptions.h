@@ -19,7 +19,7 @@ struct QuadflowSettings {
   bool patterns = true; // quad patterns for disk-like surfaces
   double patternQuality = 0.5; // a pattern mesh this good is kept without PoP
   double timeBudget = 300.; // seconds per surface, 0: none
-  bool topology = true; // cavity remeshing where no whole-face pattern took
+  bool topology = true; // cavity remeshing of the all-quad surfaces
   double topologyMeanLoss = 0.01; // the model's mean SICN may fall that much
   bool unmeshedError = true; // a surface every method failed on: an error
 };

@@ -35,11 +35,12 @@
     "triangle-free finish and the smoother stop where they are (a method of Gmsh that is "
     "running is not interrupted)" },
   { F|O, "QuadflowTopology" , opt_mesh_quadflow_topology , 1. ,
-    "QuadFlow: on each surface that no whole-face pattern meshes, remesh cavities of its "
-    "all-quad mesh around irregular vertices (Gmsh's cavity remeshing, as the last stage of "
-    "the quasi-structured quad algorithm does), keeping the irregular vertices at the "
-    "guiding cross field's singularities; the result is kept only if it has fewer interior "
-    "irregular vertices and is valid, the model's minimum SICN at most 0.02 lower and its mean SICN at most Mesh.QuadflowTopologyMeanLoss lower (0: off)" },
+    "QuadFlow: on each all-quad surface with interior irregular vertices (whole-face "
+    "pattern meshes too), remesh cavities of its mesh around them (Gmsh's cavity "
+    "remeshing, as the last stage of the quasi-structured quad algorithm does), keeping the "
+    "irregular vertices at the guiding cross field's singularities; the result is kept only "
+    "if it has fewer interior irregular vertices and is valid, the model's minimum SICN at "
+    "most 0.02 lower and its mean SICN at most Mesh.QuadflowTopologyMeanLoss lower (0: off)" },
   { F|O, "QuadflowTopologyMeanLoss" , opt_mesh_quadflow_topology_mean_loss , 0.01 ,
     "QuadFlow: how much lower the model's mean SICN may end after cavity remeshing "
     "(Mesh.QuadflowTopology) than before it: the surfaces' changes are made, most irregular "

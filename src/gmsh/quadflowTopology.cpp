@@ -24,7 +24,6 @@
 #include "meshQuadQuasiStructured.h"
 #include "quadflowHooks.h"
 #include "quadflowOptions.h"
-#include "quadflowPatterns.h"
 #include "quadflowSurfaceMesh.h"
 #include "quadflow/method_choice.h"
 #include "quadflow/quad_valence.h"
@@ -219,9 +218,12 @@ namespace {
     w.seconds = TimeOfDay() - start;
   }
 
-  // The surfaces the pass may change: meshed by the dispatcher without a
-  // whole-face pattern, all-quad, neither a periodic copy nor the master of
-  // one (a copy's mesh is the master's, made before this pass)
+  // The surfaces the pass may change: meshed by the dispatcher, all-quad,
+  // neither a periodic copy nor the master of one (a copy's mesh is the
+  // master's, made before this pass). Whole-face pattern meshes too: a pattern
+  // whose sides differ has irregular vertices where its layout puts them, and
+  // cavity remeshing moves or merges some (mambo_s34 at 2% of the diagonal: 207
+  // irregular vertices without them, 163 with); a grid has none and is skipped.
   std::vector<GFace *>
   surfacesToRemesh(GModel *m,
                    const std::map<int, quadflow::SurfaceMeshReport> &reports)
@@ -240,7 +242,6 @@ namespace {
       // classification: the remeshing's smoothing evaluates it outside its
       // domain (tutorials/t13.geo: 211 errors, "CAD evaluation failed")
       if(gf->geomType() == GEntity::DiscreteSurface) continue;
-      if(quadflowIsPatternMethod(r->second.method)) continue;
       if(gf->quadrangles.empty() || !gf->triangles.empty() ||
          !gf->polygons.empty())
         continue;

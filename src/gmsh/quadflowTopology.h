@@ -1,5 +1,5 @@
-// quadflow - fewer irregular vertices on the quad meshes of the surfaces that
-// no whole-face pattern took: Gmsh's cavity remeshing (QuadMeshingTools;
+// quadflow - fewer irregular vertices on the surfaces' quad meshes: Gmsh's
+// cavity remeshing (QuadMeshingTools;
 // Reberol et al. 2021, "Quasi-structured quadrilateral meshing in Gmsh - a
 // robust pipeline for complex CAD models", section 3.4) on a copy of each such
 // surface's mesh, once every surface is meshed, kept where the core's rules
@@ -30,11 +30,11 @@ struct QuadflowTopologyTotals {
 };
 
 // Cavity remeshing on every surface of m that the dispatcher meshed (reports,
-// by tag) without a whole-face pattern, all-quad, not periodic, not discrete:
-// each in turn
-// with each boldness of cavity remeshing until keep_topology takes one (the
-// floor from the model's minimum SICN, topology_floor), one surface after the
-// other; then the changes that keep the model's mean SICN
+// by tag), all-quad, not periodic, not discrete (whole-face pattern meshes
+// too), with interior irregular vertices: each in turn with each boldness of
+// cavity remeshing until keep_topology takes one (the floor from the model's
+// minimum SICN, topology_floor), one surface after the other; then the changes
+// that keep the model's mean SICN within Mesh.QuadflowTopologyMeanLoss
 // (select_topology_changes) are committed. The irregular vertices kept are
 // those at the singularities of the guiding field on a surface (none when it
 // was left out of it). Each surface's remeshing stops trying cavities after

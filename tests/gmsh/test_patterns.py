@@ -246,6 +246,9 @@ def mesh_and_check(label, size, expected, floor=0.5):
 def main():
     gmsh.initialize(readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
+    # the patterns' own meshes: cavity remeshing, after them, may merge or move the irregular
+    # vertices a pattern places (test_topology.py checks that it does)
+    gmsh.option.setNumber("Mesh.QuadflowTopology", 0)
     for label, (build, size, expected, *floor) in SHAPES.items():
         gmsh.clear()
         gmsh.model.add(label)

@@ -13,23 +13,23 @@ With it on:
   the surface, and quadflow projects them);
 - interior irregular vertices (valence other than 4) are fewer, by what the log's cavity line
   says, and per quad at most a bound set from QQS's figure for the same model, so that losing
-  the pass, or much of what it removes, fails. QQS's figure: QQS at twice the size, one
+  the pass, or much of what it removes (on pattern faces too), fails. QQS's figure: QQS at twice the size, one
   thread, in `python3 benchmarks/compare.py --methods quadflow,QQS --quadflow-size 0.85`
   (binaries of commit 89d7d36, 2026-12-18): mambo_s34 151 irregular vertices of 10487 quads
-  (0.0144 per quad), part 90 of 5102 (0.0176). quadflow here (2%, one thread): mambo_s34 217
-  of 7466 (0.0291, 2.02 x QQS's), part 82 of 4707 (0.0174, 0.99 x); the bounds are these
-  ratios with about 10% to spare, not the structure target (at most QQS's), which quadflow
-  does not reach on mambo_s34;
+  (0.0144 per quad), part 90 of 5102 (0.0176). quadflow here (2%, one thread, the build of the
+  commit that added pattern faces to the pass): mambo_s34 165 of 7396 (0.0223, 1.55 x QQS's),
+  part 74 of 4709 (0.0157, 0.89 x); the bounds are these ratios with about 10% to spare, not
+  the structure target (at most QQS's), which quadflow does not reach on mambo_s34;
 - the model's minimum SICN is at most 0.02 lower, its mean SICN at most
   Mesh.QuadflowTopologyMeanLoss (0.01 by default) lower (the rules of
   quadflow::topology_floor and select_topology_changes);
-- on the square: at most 2 irregular vertices left of the unstructured mesh's.
+- on the square: at most 2 irregular vertices left of the unstructured mesh's;
+- on a trapezoid meshed by a pattern (quad4-u, 4 irregular vertices): fewer after the pass.
 
 Mesh.QuadflowTopologyMeanLoss, on capot (Gmsh benchmarks, 2%): at 0, the mean SICN is not
 lower than with the pass off; at its default, at most 0.01 lower, and irregular vertices fewer
-than at 0, so that an option that changes nothing fails (this commit's build: 57 irregular
-vertices with the pass off, 49 at 0, the rule of commit 9592432, 37 at the default; mean SICN
-0.9336, 0.9362, 0.9291).
+than at 0, so that an option that changes nothing fails (57 irregular vertices with the pass off, 41 at 0, the rule of commit 9592432, 29
+at the default; mean SICN 0.9336, 0.9398, 0.9326, with pattern faces in the pass).
 """
 import hashlib
 import math
@@ -44,8 +44,8 @@ from qftest import check, gmsh
 # model: (md5 of the mesh with the pass off at commit 9739ee0, QQS's irregular vertices per
 # quad, the most quadflow's may be as a multiple of it; see above)
 MODELS = {
-    "step/mambo_s34.step": ("f2caf26177894c3f70cff9fc8fb84d5c", 0.0144, 2.25),
-    "step/part.step": ("4739df8c7b1cbcd182a62f41a491c902", 0.0176, 1.1),
+    "step/mambo_s34.step": ("f2caf26177894c3f70cff9fc8fb84d5c", 0.0144, 1.7),
+    "step/part.step": ("4739df8c7b1cbcd182a62f41a491c902", 0.0176, 1.0),
 }
 SIZE = 0.02
 SICN_LOSS = 0.02
@@ -184,6 +184,35 @@ def check_mean_loss():
     check(default["triangles"] == 0 and default["min"] > 0., "capot: all-quad and valid")
 
 
+def check_pattern_face():
+    """A trapezoid (sides 10, 5, 10 and 5 segments apart): its pattern, quad4-u, places 4
+    irregular vertices; cavity remeshing, which also runs on pattern meshes, leaves fewer."""
+    counts = {}
+    for topology in (0, 1):
+        gmsh.clear()
+        tags = [gmsh.model.occ.addPoint(x, y, 0) for x, y in
+                ((0, 0), (2, 0), (1.5, 1), (0.5, 1))]
+        lines = [gmsh.model.occ.addLine(tags[k], tags[(k + 1) % 4]) for k in range(4)]
+        gmsh.model.occ.addPlaneSurface([gmsh.model.occ.addCurveLoop(lines)])
+        gmsh.model.occ.synchronize()
+        gmsh.option.setNumber("Mesh.QuadflowTopology", topology)
+        log = qftest.mesh_surfaces(0.1)
+        msh = os.path.join(qftest.OUT, "trapezoid-topology%d.msh" % topology)
+        gmsh.write(msh)
+        counts[topology] = measure(msh)
+        check("pattern quad4-u" in log, "trapezoid: meshed by the quad4-u pattern")
+    gmsh.option.setNumber("Mesh.QuadflowTopology", 1)
+    gmsh.option.setNumber("Mesh.MeshSizeMin", 0)
+    off, on = counts[0], counts[1]
+    print("trapezoid: irregular vertices %d -> %d, min SICN %.3f -> %.3f"
+          % (off["irregular"], on["irregular"], off["min"], on["min"]))
+    check(off["irregular"] == 4, "trapezoid: the pattern's 4 irregular vertices without the "
+          "pass (%d)" % off["irregular"])
+    check(on["irregular"] < off["irregular"], "trapezoid: fewer after the pass")
+    check(on["triangles"] == 0 and on["min"] > 0., "trapezoid: all-quad and valid")
+    check(on["boundary"] == off["boundary"], "trapezoid: the boundary nodes unchanged")
+
+
 def check_square():
     """A square meshed without patterns: PoP or Frontal-Delaunay + Blossom leave irregular
     vertices that a grid does not have; the pass removes all but 2 at most."""
@@ -218,6 +247,7 @@ gmsh.option.setNumber("General.Terminal", 0)
 for model in sys.argv[1:] or MODELS:
     check_model(model, *MODELS[model])
 check_mean_loss()
+check_pattern_face()
 check_square()
 gmsh.finalize()
 qftest.finish()
