@@ -194,6 +194,7 @@ namespace {
                      w.gf->tag());
         break;
       }
+      const double remeshed = TimeOfDay() - t0;
       quadflow::CandidateQuality q = quadflowMeasure(m);
       smoothRemeshed(w.gf, m, q, w.pool);
       const quadflow::StructuredQuality after{
@@ -202,11 +203,11 @@ namespace {
         quadflow::keep_topology(w.before, after, floor, minQuality);
       Msg::Debug("Quadflow: surface %d: cavity remeshing (boldness %g) %s (%d "
                  "-> %d irregular vertices, SICN min %g -> %g, floor %g, mean "
-                 "%g -> %g, %.3g s)",
+                 "%g -> %g, %.3g s, of which %.3g s remeshing)",
                  w.gf->tag(), boldness, kept ? "taken" : "undone",
                  w.before.irregular, after.irregular, w.before.quality.min_sicn,
                  q.min_sicn, floor, meanSICN(w.before.quality), meanSICN(q),
-                 TimeOfDay() - t0);
+                 TimeOfDay() - t0, remeshed);
       // a bolder pass that removed nothing leaves nothing for a more
       // careful one to remove
       if(!kept && after.irregular >= w.before.irregular) break;
