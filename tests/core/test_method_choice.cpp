@@ -243,6 +243,22 @@ TEST_CASE("keep_topology: fewer irregular vertices, valid, above the floor", "[m
   CHECK_FALSE(keep_topology(before, {quality(0, 0, 1.), 0}, 0.48, valid));
 }
 
+namespace {
+
+// The model's mean SICN once the changes flagged in made are made
+double mean_after(const std::vector<quadflow::TopologyChange> &changes,
+                  const std::vector<char> &made, double sum, int elements)
+{
+  for(std::size_t i = 0; i < changes.size(); i++)
+    if(made[i]) {
+      sum += changes[i].sum_sicn_change;
+      elements += changes[i].element_change;
+    }
+  return sum / elements;
+}
+
+}  // namespace
+
 TEST_CASE("select_topology_changes: the model's mean SICN does not fall", "[method_choice]")
 {
   using quadflow::select_topology_changes;
@@ -258,14 +274,7 @@ TEST_CASE("select_topology_changes: the model's mean SICN does not fall", "[meth
   // those that keep the mean first (margin 14), then 30 for 3, then 20 for 10; 2 for 12 would
   // take the mean below 0.9 (taken first, in index order, it would have left room for nothing)
   CHECK(made == std::vector<char>{1, 1, 0, 1, 1});
-  double s = sum;
-  int n = elements;
-  for(std::size_t i = 0; i < changes.size(); i++)
-    if(made[i]) {
-      s += changes[i].sum_sicn_change;
-      n += changes[i].element_change;
-    }
-  CHECK(s / n >= sum / elements);
+  CHECK(mean_after(changes, made, sum, elements) >= sum / elements);
   // nothing to make in a model without elements
   CHECK(select_topology_changes(changes, 0., 0) == std::vector<char>(5, 0));
 }
@@ -284,15 +293,9 @@ TEST_CASE("select_topology_changes: a mean loss allowed is spent, not exceeded",
   const std::vector<char> made = select_topology_changes(changes, sum, elements, loss);
   // 0.1 + 10 of slack: 30 for 6, then 3 for 3 (20 for 5 would spend more than is left)
   CHECK(made == std::vector<char>{1, 0, 1, 1});
-  double s = sum;
-  int n = elements;
-  for(std::size_t i = 0; i < changes.size(); i++)
-    if(made[i]) {
-      s += changes[i].sum_sicn_change;
-      n += changes[i].element_change;
-    }
-  CHECK(s / n >= sum / elements - loss);
-  CHECK(s / n < sum / elements);
+  const double mean = mean_after(changes, made, sum, elements);
+  CHECK(mean >= sum / elements - loss);
+  CHECK(mean < sum / elements);
   // without a loss allowed, only the change that raises the mean
   CHECK(select_topology_changes(changes, sum, elements) == std::vector<char>{0, 0, 0, 1});
   // a negative loss is none
