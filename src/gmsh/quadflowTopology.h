@@ -1,8 +1,9 @@
 // quadflow - fewer irregular vertices on the surfaces' quad meshes: Gmsh's
 // cavity remeshing (QuadMeshingTools; Reberol et al. 2021, "Quasi-structured
 // quadrilateral meshing in Gmsh - a robust pipeline for complex CAD models",
-// section 3.4) on a copy of each all-quad surface's mesh, once every surface is meshed, kept where the core's rules
-// say (quadflow::keep_topology, quadflow::select_topology_changes)
+// section 3.4) on a copy of each all-quad surface's mesh, once every surface
+// is meshed, kept where the core's rules say (quadflow::keep_topology,
+// quadflow::select_topology_changes)
 // SPDX-License-Identifier: GPL-2.0-or-later
 
 #ifndef QUADFLOW_TOPOLOGY_H
