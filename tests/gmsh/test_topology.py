@@ -13,9 +13,10 @@ With it on:
   the surface, and quadflow projects them);
 - interior irregular vertices (valence other than 4) are fewer, by what the log's cavity line
   says, and per quad at most a bound set from QQS's figure for the same model, so that losing
-  the pass, or much of what it removes (on pattern faces too), fails. QQS's figure: QQS at twice the size, one
-  thread, in `python3 benchmarks/compare.py --methods quadflow,QQS --quadflow-size 0.85`
-  (binaries of commit 89d7d36, 2026-12-18): mambo_s34 151 irregular vertices of 10487 quads
+  the pass, or much of what it removes (on pattern faces too), fails. QQS's figure: QQS at
+  twice the size, one thread, in `python3 benchmarks/compare.py --methods quadflow,QQS
+  --quadflow-size 0.85` (binaries of commit 89d7d36, 2026-12-18; QQS's figures vary a little
+  from run to run: 145 of 10527 and 79 of 5042 in the run of 8493786): mambo_s34 151 irregular vertices of 10487 quads
   (0.0144 per quad), part 90 of 5102 (0.0176). quadflow here (2%, one thread, the build of the
   commit that added pattern faces to the pass): mambo_s34 165 of 7396 (0.0223, 1.55 x QQS's),
   part 74 of 4709 (0.0157, 0.89 x); the bounds are these ratios with about 10% to spare, not
@@ -28,8 +29,9 @@ With it on:
 
 Mesh.QuadflowTopologyMeanLoss, on capot (Gmsh benchmarks, 2%): at 0, the mean SICN is not
 lower than with the pass off; at its default, at most 0.01 lower, and irregular vertices fewer
-than at 0, so that an option that changes nothing fails (57 irregular vertices with the pass off, 41 at 0, the rule of commit 9592432, 29
-at the default; mean SICN 0.9336, 0.9398, 0.9326, with pattern faces in the pass).
+than at 0, so that an option that changes nothing fails (57 irregular vertices with the pass
+off, 41 at 0, the rule of commit 9592432, 29 at the default; mean SICN 0.9336, 0.9398, 0.9326,
+with pattern faces in the pass).
 """
 import hashlib
 import math
@@ -185,8 +187,9 @@ def check_mean_loss():
 
 
 def check_pattern_face():
-    """A trapezoid (sides 10, 5, 10 and 5 segments apart): its pattern, quad4-u, places 4
-    irregular vertices; cavity remeshing, which also runs on pattern meshes, leaves fewer."""
+    """A trapezoid (bases 2 and 1 long, 20 and 10 segments at size 0.1): its pattern, quad4-u,
+    places 4 irregular vertices; cavity remeshing, which also runs on pattern meshes, leaves
+    fewer."""
     counts = {}
     for topology in (0, 1):
         gmsh.clear()
