@@ -16,11 +16,12 @@ With it on:
   the pass, or much of what it removes (on pattern faces too), fails. QQS's figure: QQS at
   twice the size, one thread, in `python3 benchmarks/compare.py --methods quadflow,QQS
   --quadflow-size 0.85` (binaries of commit 89d7d36, 2026-12-18; QQS's figures vary a little
-  from run to run: 145 of 10527 and 79 of 5042 in the run of 8493786): mambo_s34 151
-  irregular vertices of 10487 quads (0.0144 per quad), part 90 of 5102 (0.0176). quadflow
-  here (2%, one thread, the build of the commit that added pattern faces to the pass):
-  mambo_s34 165 of 7396 (0.0223, 1.55 x QQS's), part 74 of 4709 (0.0157, 0.89 x); the bounds are these ratios with about 10% to spare, not
-  the structure target (at most QQS's), which quadflow does not reach on mambo_s34;
+  from run to run: 145 of 10527 and 79 of 5042 in the run of 8493786): mambo_s34 151 irregular
+  vertices of 10487 quads (0.0144 per quad), part 90 of 5102 (0.0176). quadflow here (2%, one
+  thread, the build of the commit that added pattern faces to the pass): mambo_s34 165 of 7396
+  (0.0223, 1.55 x QQS's), part 74 of 4709 (0.0157, 0.89 x); the bounds are these ratios with
+  about 10% to spare, not the structure target (at most QQS's), which quadflow does not reach
+  on mambo_s34;
 - the model's minimum SICN is at most 0.02 lower, its mean SICN at most
   Mesh.QuadflowTopologyMeanLoss (0.01 by default) lower (the rules of
   quadflow::topology_floor and select_topology_changes);
