@@ -63,6 +63,13 @@ def count_cad_surfaces(path):
     return n
 
 
+def polygon(occ, points):
+    """A plane surface bounded by the polygon of points (x, y) in z = 0; returns its tag."""
+    tags = [occ.addPoint(x, y, 0) for x, y in points]
+    lines = [occ.addLine(tags[k], tags[(k + 1) % len(tags)]) for k in range(len(tags))]
+    return occ.addPlaneSurface([occ.addCurveLoop(lines)])
+
+
 def mesh_surfaces(size):
     """Meshes the current model in 2D with quadflow at one target size; returns Gmsh's log."""
     gmsh.option.setNumber("Mesh.Algorithm", 13)

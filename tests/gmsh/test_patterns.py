@@ -8,7 +8,7 @@ import re
 import sys
 
 import qftest
-from qftest import check, gmsh
+from qftest import check, gmsh, polygon
 
 # irregular interior vertices each pattern prescribes (patterns/README.md)
 IRREGULAR = {"quad4": 0, "quad4-u": 4, "quad4-l": 2, "quad4-t": 2, "quad4-tu": 6, "tri3": 1,
@@ -24,12 +24,6 @@ IRREGULAR["cube sphere"] = 8
 # a cone: k sectors of tri3 around the apex, one valence-3 node each ("cone of k tri3"
 # counts as k "cone sector"); the apex (k quads) is a point of the CAD, not interior
 IRREGULAR["cone sector"] = 1
-
-
-def polygon(occ, points):
-    tags = [occ.addPoint(x, y, 0) for x, y in points]
-    lines = [occ.addLine(tags[k], tags[(k + 1) % len(tags)]) for k in range(len(tags))]
-    return occ.addPlaneSurface([occ.addCurveLoop(lines)])
 
 
 def half_disk(occ):

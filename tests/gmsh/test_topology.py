@@ -187,27 +187,33 @@ def check_mean_loss():
     check(default["triangles"] == 0 and default["min"] > 0., "capot: all-quad and valid")
 
 
+def off_and_on(name, build, mesh):
+    """The OpenCASCADE model build(occ) makes, meshed by mesh() (which returns Gmsh's log) with
+    the pass off, then on; returns the measures and logs of both, off first."""
+    measures, logs = [], []
+    for topology in (0, 1):
+        gmsh.clear()
+        build(gmsh.model.occ)
+        gmsh.model.occ.synchronize()
+        gmsh.option.setNumber("Mesh.QuadflowTopology", topology)
+        logs.append(mesh())
+        msh = os.path.join(qftest.OUT, "%s-topology%d.msh" % (name, topology))
+        gmsh.write(msh)
+        measures.append(measure(msh))
+    gmsh.option.setNumber("Mesh.QuadflowTopology", 1)
+    return measures, logs
+
+
 def check_pattern_face():
     """A trapezoid (bases 2 and 1 long, 20 and 10 segments at size 0.1): its pattern, quad4-u,
     places 4 irregular vertices; cavity remeshing, which also runs on pattern meshes, leaves
     fewer."""
-    counts = {}
-    for topology in (0, 1):
-        gmsh.clear()
-        tags = [gmsh.model.occ.addPoint(x, y, 0) for x, y in
-                ((0, 0), (2, 0), (1.5, 1), (0.5, 1))]
-        lines = [gmsh.model.occ.addLine(tags[k], tags[(k + 1) % 4]) for k in range(4)]
-        gmsh.model.occ.addPlaneSurface([gmsh.model.occ.addCurveLoop(lines)])
-        gmsh.model.occ.synchronize()
-        gmsh.option.setNumber("Mesh.QuadflowTopology", topology)
-        log = qftest.mesh_surfaces(0.1)
-        msh = os.path.join(qftest.OUT, "trapezoid-topology%d.msh" % topology)
-        gmsh.write(msh)
-        counts[topology] = measure(msh)
-        check("pattern quad4-u" in log, "trapezoid: meshed by the quad4-u pattern")
-    gmsh.option.setNumber("Mesh.QuadflowTopology", 1)
+    (off, on), logs = off_and_on(
+        "trapezoid", lambda occ: qftest.polygon(occ, [(0, 0), (2, 0), (1.5, 1), (0.5, 1)]),
+        lambda: qftest.mesh_surfaces(0.1))
     gmsh.option.setNumber("Mesh.MeshSizeMin", 0)
-    off, on = counts[0], counts[1]
+    for log in logs:
+        check("pattern quad4-u" in log, "trapezoid: meshed by the quad4-u pattern")
     print("trapezoid: irregular vertices %d -> %d, min SICN %.3f -> %.3f"
           % (off["irregular"], on["irregular"], off["min"], on["min"]))
     check(off["irregular"] == 4, "trapezoid: the pattern's 4 irregular vertices without the "
@@ -220,22 +226,15 @@ def check_pattern_face():
 def check_square():
     """A square meshed without patterns: PoP or Frontal-Delaunay + Blossom leave irregular
     vertices that a grid does not have; the pass removes all but 2 at most."""
-    counts = {}
-    for topology in (0, 1):
-        gmsh.clear()
-        gmsh.model.occ.addRectangle(0, 0, 0, 1, 1)
-        gmsh.model.occ.synchronize()
+    def mesh():
         gmsh.option.setNumber("Mesh.Algorithm", 13)
-        gmsh.option.setNumber("Mesh.QuadflowPatterns", 0)
-        gmsh.option.setNumber("Mesh.QuadflowTopology", topology)
         gmsh.option.setNumber("Mesh.MeshSizeMax", 0.05)
         gmsh.model.mesh.generate(2)
-        msh = os.path.join(qftest.OUT, "square-topology%d.msh" % topology)
-        gmsh.write(msh)
-        counts[topology] = measure(msh)
+        return ""
+
+    gmsh.option.setNumber("Mesh.QuadflowPatterns", 0)
+    (off, on), _ = off_and_on("square", lambda occ: occ.addRectangle(0, 0, 0, 1, 1), mesh)
     gmsh.option.setNumber("Mesh.QuadflowPatterns", 1)
-    gmsh.option.setNumber("Mesh.QuadflowTopology", 1)
-    off, on = counts[0], counts[1]
     print("square without patterns: irregular vertices %d -> %d, quads %d -> %d, min SICN "
           "%.3f -> %.3f" % (off["irregular"], on["irregular"], off["quads"], on["quads"],
                             off["min"], on["min"]))
