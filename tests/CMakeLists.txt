@@ -13,6 +13,7 @@ add_executable(test_core
   core/test_quad_valence.cpp
   core/test_quality_polisher.cpp
   core/test_surface_finish.cpp
+  core/test_time_budget.cpp
   core/test_triangle_removal.cpp
   core/test_winslow_smoother.cpp
 )

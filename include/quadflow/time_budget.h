@@ -28,4 +28,12 @@ class TimeBudget {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+/// What a stage may take within two budgets' left(): the smaller, 0 only when neither has a
+/// limit.
+inline double within(double left_a, double left_b) {
+  if (left_a <= 0.) return left_b;
+  if (left_b <= 0.) return left_a;
+  return std::min(left_a, left_b);
+}
+
 }  // namespace quadflow

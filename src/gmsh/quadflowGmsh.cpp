@@ -324,7 +324,7 @@ void quadflowBeforeMesh2D(GModel *m)
               "at least %g times finer)",
               remeshed, remeshed > 1 ? "s" : "", kUnguidedOverRefinement);
   renumberNodesOfPointsAndCurves(m);
-  current = std::make_unique<QuadflowRun>();
+  current = std::make_unique<QuadflowRun>(quadflowSettings().modelTimeBudget);
   QuadflowRun &run = *current;
   if(quadflowSettings().topology) quadflowPrepareTopology();
   if(quadflowSettings().patterns)
@@ -529,6 +529,30 @@ namespace {
               t.surfaces, t.seconds);
   }
 
+  // One warning for the surfaces the model's time budget cut short: meshed
+  // with the first valid mesh of their chain, or left out of cavity remeshing
+  void warnModelBudget(const QuadflowRun &run, const QuadflowTopologyTotals &t)
+  {
+    if(run.cutByModelBudget.empty() && t.skipped.empty()) return;
+    std::string what;
+    if(!run.cutByModelBudget.empty()) {
+      const std::vector<int> cut(run.cutByModelBudget.begin(),
+                                 run.cutByModelBudget.end());
+      what = std::to_string(cut.size()) +
+             " surfaces cut short, each keeping the first valid mesh of its "
+             "chain as far as its finish had gone (" +
+             quadflow::describe_tag_ranges(cut) + ")";
+    }
+    if(!t.skipped.empty())
+      what += (what.empty() ? "" : "; ") + std::to_string(t.skipped.size()) +
+              " surfaces left out of cavity remeshing (" +
+              quadflow::describe_tag_ranges(t.skipped) + ")";
+    Msg::Warning("Quadflow: the model's time budget "
+                 "(Mesh.QuadflowModelTimeBudget %g s) ran out after %.3g s: %s",
+                 quadflowSettings().modelTimeBudget, run.budget.elapsed(),
+                 what.c_str());
+  }
+
   void printPatterns(const QuadflowPatternTotals &p)
   {
     if(!quadflowSettings().patterns) return;
@@ -557,7 +581,7 @@ void quadflowAfterMesh2D(GModel *m)
   const double topologyStart = TimeOfDay();
   QuadflowTopologyTotals topology;
   if(quadflowSettings().topology)
-    topology = quadflowImproveTopology(m, run.reports);
+    topology = quadflowImproveTopology(m, run.reports, run.budget);
   topology.seconds = TimeOfDay() - topologyStart;
   const double postStart = TimeOfDay();
   const std::vector<quadflow::SurfaceMeshReport> reports = finalReports(m, run);
@@ -573,6 +597,7 @@ void quadflowAfterMesh2D(GModel *m)
   printPatterns(run.patterns);
   printPatternSurfaces(reports);
   printTopology(topology);
+  warnModelBudget(run, topology);
   Msg::Info(
     "Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
     "post-pass %.3g s; surfaces on %d thread%s, at most %d at once",

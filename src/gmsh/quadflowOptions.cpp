@@ -91,15 +91,32 @@ double opt_mesh_quadflow_unmeshed_error(int num, int action, double val)
   return boolOption(settings().unmeshedError, action, val);
 }
 
+namespace {
+
+  // A number of seconds (0: no limit), refused with an error when negative
+  double secondsOption(double &value, const char *name, int action, double val)
+  {
+    if(action & GMSH_SET) {
+      if(val < 0.)
+        Msg::Error("Mesh.%s must be >= 0 (got %g)", name, val);
+      else
+        value = val;
+    }
+    return value;
+  }
+
+} // namespace
+
 double opt_mesh_quadflow_time_budget(int num, int action, double val)
 {
-  if(action & GMSH_SET) {
-    if(val < 0.)
-      Msg::Error("Mesh.QuadflowTimeBudget must be >= 0 (got %g)", val);
-    else
-      settings().timeBudget = val;
-  }
-  return settings().timeBudget;
+  return secondsOption(settings().timeBudget, "QuadflowTimeBudget", action,
+                       val);
+}
+
+double opt_mesh_quadflow_model_time_budget(int num, int action, double val)
+{
+  return secondsOption(settings().modelTimeBudget, "QuadflowModelTimeBudget",
+                       action, val);
 }
 
 namespace {

@@ -18,7 +18,8 @@ struct QuadflowSettings {
   bool polish = true; // then the worst elements raised, node by node
   bool patterns = true; // quad patterns for disk-like surfaces
   double patternQuality = 0.5; // a pattern mesh this good is kept without PoP
-  double timeBudget = 300.; // seconds per surface, 0: none
+  double timeBudget = 120.; // seconds per surface, 0: none
+  double modelTimeBudget = 600.; // seconds for a model's surfaces, 0: none
   bool topology = true; // cavity remeshing of the all-quad surfaces
   double topologyMeanLoss = 0.01; // the model's mean SICN may fall that much
   bool unmeshedError = true; // a surface every method failed on: an error
@@ -34,6 +35,7 @@ double opt_mesh_quadflow_polish(int num, int action, double val);
 double opt_mesh_quadflow_patterns(int num, int action, double val);
 double opt_mesh_quadflow_pattern_quality(int num, int action, double val);
 double opt_mesh_quadflow_time_budget(int num, int action, double val);
+double opt_mesh_quadflow_model_time_budget(int num, int action, double val);
 double opt_mesh_quadflow_topology(int num, int action, double val);
 double opt_mesh_quadflow_topology_mean_loss(int num, int action, double val);
 double opt_mesh_quadflow_unmeshed_error(int num, int action, double val);

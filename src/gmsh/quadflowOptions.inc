@@ -29,11 +29,16 @@
     "QuadFlow: a pattern mesh (after smoothing) whose minimum SICN reaches this value is kept "
     "without trying Packing of Parallelograms; below it, both are made and the better kept "
     "(valid first, then fewer triangles, then the higher minimum SICN)" },
-  { F|O, "QuadflowTimeBudget" , opt_mesh_quadflow_time_budget , 300. ,
+  { F|O, "QuadflowTimeBudget" , opt_mesh_quadflow_time_budget , 120. ,
     "QuadFlow: seconds one surface may take (0: no limit); once spent, the surface keeps the "
     "best valid mesh it has, no further method of the fallback chain is tried, and the "
     "triangle-free finish and the smoother stop where they are (a method of Gmsh that is "
-    "running is not interrupted)" },
+    "running is not interrupted); its cavity remeshing gets as much again" },
+  { F|O, "QuadflowModelTimeBudget" , opt_mesh_quadflow_model_time_budget , 600. ,
+    "QuadFlow: seconds the surfaces of a model may take together, from the parity pass to "
+    "the end of cavity remeshing (0: no limit); once spent, each surface still to mesh keeps "
+    "the first valid mesh of its fallback chain, unfinished, and cavity remeshing stops, "
+    "with one warning naming them (a method of Gmsh that is running is not interrupted)" },
   { F|O, "QuadflowTopology" , opt_mesh_quadflow_topology , 1. ,
     "QuadFlow: on each all-quad surface with interior irregular vertices (whole-face "
     "pattern meshes too), remesh cavities of its mesh around them (Gmsh's cavity "

@@ -17,6 +17,7 @@
 #include "quadflowUserSettings.h"
 #include "quadflow/mesh_statistics.h"
 #include "quadflow/surface_finish.h"
+#include "quadflow/time_budget.h"
 
 // Patterns over a run: surfaces that could take one (disks with at most 5
 // convex corners, tubes, rings, cones, spheres), those meshed with one, kept,
@@ -42,7 +43,12 @@ struct QuadflowGuidingField {
 // quadflowAfterMesh2D. Written by the serial passes, and by the surfaces
 // (quadflowMeshSurface) under the lock.
 struct QuadflowRun {
+  // modelBudget: Mesh.QuadflowModelTimeBudget, counted from here (0: none)
+  explicit QuadflowRun(double modelBudget = 0.) : budget(modelBudget) {}
   std::mutex lock;
+  const quadflow::TimeBudget budget;
+  // surfaces cut short by the model's budget (not by their own), by tag
+  std::set<int> cutByModelBudget;
   double paritySeconds = 0.;
   QuadflowParityReport parity;
   int repairs = 0; // parity repairs between passes so far

@@ -109,12 +109,6 @@ namespace {
       gf->tag(), quadflowSettings().timeBudget, what.c_str());
   }
 
-  // What is left until a surface's deadline (0: none), for a stage's own budget
-  double secondsLeft(double deadline)
-  {
-    return deadline > 0. ? std::max(1e-12, deadline - TimeOfDay()) : 0.;
-  }
-
   // Why no method could shape a surface well, when its boundary tells: a curve
   // far shorter than the boundary's segments, a defect of the CAD model (no
   // element with that curve as a side has a good shape). Empty otherwise.
@@ -188,7 +182,8 @@ namespace {
   public:
     // boundary: the surface's boundary segments (quadflowBoundarySegments)
     SurfaceDispatch(GFace *gf, bool print, QuadflowRun &run, int boundary)
-      : _gf(gf), _print(print), _run(run), _start(TimeOfDay())
+      : _gf(gf), _print(print), _run(run), _start(TimeOfDay()),
+        _budget(quadflowSettings().timeBudget)
     {
       const QuadflowSettings &settings = quadflowSettings();
       _rules.min_quality =
@@ -197,7 +192,6 @@ namespace {
       _rules.all_quad = settings.allQuad;
       // an odd boundary leaves one triangle at least
       _rules.triangle_floor = boundary % 2;
-      _deadline = settings.timeBudget > 0. ? _start + settings.timeBudget : 0.;
       _report.tag = gf->tag();
       _report.attempts = 0;
     }
@@ -205,6 +199,14 @@ namespace {
     void mesh(std::vector<Method> chain);
 
   private:
+    // The surface's budget or the model's (QuadflowRun::budget) spent
+    bool outOfTime() const { return _budget.spent() || _run.budget.spent(); }
+    // What a stage may take (0: no limit), within both
+    double secondsLeft() const
+    {
+      return quadflow::within(_budget.left(), _run.budget.left());
+    }
+    void budgetSpent(const std::string &what);
     void tryPattern();
     bool tryMethod(const std::vector<Method> &chain, std::size_t k);
     bool refineRequested(bool last, bool &refused);
@@ -219,7 +221,7 @@ namespace {
     const bool _print;
     QuadflowRun &_run;
     const double _start;
-    double _deadline = 0.;
+    const quadflow::TimeBudget _budget; // Mesh.QuadflowTimeBudget
     quadflow::ChoiceRules _rules;
     QuadflowNodePool _pool;
     std::optional<Candidate> _held; // the best candidate so far, if any
@@ -228,6 +230,7 @@ namespace {
     quadflow::FinishTotals _finished;
     QuadflowPatternAttempt _pattern;
     std::string _patternName;
+    bool _cutByModelBudget = false;
   };
 
   // The triangle-free finish and the smoother on a candidate (kept only when
@@ -240,11 +243,10 @@ namespace {
     options.pair_triangles = settings.allQuad && c.quality.triangles > 0;
     options.smooth = settings.smoothing;
     if(!options.pair_triangles && !options.smooth) return;
-    options.time_budget = secondsLeft(_deadline);
+    options.time_budget = secondsLeft();
     QuadflowFinished f = quadflowFinish(_gf, c.mesh, options, _pool);
     if(f.report.out_of_time) {
-      warnTimeBudget(_gf, "in the triangle-free finish and smoothing");
-      _finished.out_of_time++;
+      budgetSpent("in the triangle-free finish and smoothing");
       c.trianglesKept = "the time budget ran out in the triangle-free finish";
     }
     if(!f.report.error.empty()) {
@@ -386,15 +388,13 @@ namespace {
     }
     c.quality = candidate.quality;
     c.last = last;
-    c.past_deadline = _deadline > 0. && TimeOfDay() > _deadline;
+    c.past_deadline = outOfTime();
     const std::optional<CandidateQuality> held =
       _held ? std::optional<CandidateQuality>(_held->quality) : std::nullopt;
     const quadflow::Choice choice = quadflow::choose_method(c, held, _rules);
-    if(choice.out_of_time) {
-      warnTimeBudget(_gf, std::string("after ") + method.name +
-                            ": no further method tried");
-      _finished.out_of_time++;
-    }
+    if(choice.out_of_time)
+      budgetSpent(std::string("after ") + method.name +
+                  ": no further method tried");
     const char *next = last ? "" : chain[k + 1].name;
     switch(choice.verdict) {
     case Verdict::keep_held:
@@ -430,6 +430,17 @@ namespace {
     return false;
   }
 
+  // A surface that ran out of time: named in a warning when its own budget
+  // ran out, in the post-pass's one warning when the model's did
+  void SurfaceDispatch::budgetSpent(const std::string &what)
+  {
+    _finished.out_of_time++;
+    if(!_budget.spent())
+      _cutByModelBudget = true;
+    else
+      warnTimeBudget(_gf, what);
+  }
+
   void SurfaceDispatch::keep(Candidate &&c)
   {
     _kept = std::move(c);
@@ -459,10 +470,10 @@ namespace {
   {
     Candidate &c = *_kept;
     if(!quadflowSettings().polish || c.quality.elements() == 0) return;
-    if(_deadline > 0. && TimeOfDay() > _deadline) return;
+    if(outOfTime()) return;
     quadflow::SurfaceFinishOptions options;
     options.polish = true;
-    options.time_budget = secondsLeft(_deadline);
+    options.time_budget = secondsLeft();
     QuadflowFinished f;
     try {
       f = quadflowFinish(_gf, c.mesh, options, _pool);
@@ -494,6 +505,7 @@ namespace {
 #endif
     _run.reports[_report.tag] = _report;
     _run.finished.add(_finished);
+    if(_cutByModelBudget) _run.cutByModelBudget.insert(_report.tag);
     if(!_pattern.candidate) return;
     QuadflowPatternTotals &p = _run.patterns;
     p.candidates++;
@@ -539,10 +551,10 @@ namespace {
     }
     quadflowCommitMesh(_gf, _kept->mesh, _pool);
     _report.seconds = TimeOfDay() - _start;
-    if(_deadline > 0. && TimeOfDay() > _deadline && !_finished.out_of_time) {
+    if(outOfTime() && !_finished.out_of_time) {
       char took[32];
       snprintf(took, sizeof(took), "(%.3g s)", _report.seconds);
-      warnTimeBudget(_gf, took);
+      budgetSpent(took);
     }
     Msg::Debug("Quadflow: surface %d: kept %s, %d quads, %d triangles, min "
                "SICN %g (%.3g s)",

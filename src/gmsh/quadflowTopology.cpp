@@ -73,6 +73,7 @@ namespace {
     std::optional<QuadflowSurfaceMesh> remeshed;
     quadflow::StructuredQuality after;
     double seconds = 0.;
+    bool skipped = false; // not reached before the model's budget ran out
   };
 
   // A copy of m whose surface nodes are new Gmsh nodes at the same places
@@ -121,7 +122,9 @@ namespace {
 
   // Cavity remeshing of a copy of w's mesh with one boldness, gf left without
   // mesh after; failed: the remeshing reported an error
-  QuadflowSurfaceMesh remeshCopy(SurfaceWork &w, double boldness, bool &failed)
+  // in at most seconds (0: no limit)
+  QuadflowSurfaceMesh remeshCopy(SurfaceWork &w, double boldness,
+                                 double seconds, bool &failed)
   {
     GFace *gf = w.gf;
     quadflowCommitMesh(gf, copyWithOwnNodes(gf, w.mesh, w.pool), w.pool);
@@ -135,7 +138,6 @@ namespace {
           if(a.first[k] != b.first[k]) return a.first[k] < b.first[k];
         return a.second < b.second;
       });
-    const double budget = quadflowSettings().timeBudget;
     const int errors = MsgDemotedErrorCount();
     {
       // an error of the remeshing is a reason to keep the surface's mesh, not
@@ -143,7 +145,7 @@ namespace {
       const QuadflowDemotedErrors demoted(true);
       const QuietInfoLines quiet;
       optimizeFaceTopologyWithCavityRemeshing(
-        gf, singularities, budget > 0. ? budget : DBL_MAX, boldness, false);
+        gf, singularities, seconds > 0. ? seconds : DBL_MAX, boldness, false);
     }
     failed = MsgDemotedErrorCount() > errors;
     QuadflowSurfaceMesh m = quadflowTakeMesh(gf, w.pool);
@@ -153,16 +155,18 @@ namespace {
 
   // The smoother and the polish (as the dispatcher runs them on the mesh a
   // surface keeps) on a mesh cavity remeshing made, whose own smoothing is
-  // local to each cavity; kept when keep_smoothing says so
+  // local to each cavity; kept when keep_smoothing says so. In at most
+  // seconds (0: no limit).
   void smoothRemeshed(GFace *gf, QuadflowSurfaceMesh &m,
-                      quadflow::CandidateQuality &q, QuadflowNodePool &pool)
+                      quadflow::CandidateQuality &q, QuadflowNodePool &pool,
+                      double seconds)
   {
     const QuadflowSettings &settings = quadflowSettings();
     if(!settings.smoothing && !settings.polish) return;
     quadflow::SurfaceFinishOptions options;
     options.smooth = settings.smoothing;
     options.polish = settings.polish;
-    options.time_budget = settings.timeBudget;
+    options.time_budget = seconds;
     QuadflowFinished f = quadflowFinish(gf, m, options, pool);
     if(!f.report.error.empty()) return;
     const quadflow::CandidateQuality after = quadflowMeasure(f.mesh);
@@ -176,18 +180,23 @@ namespace {
     return q.elements() ? q.sum_sicn / q.elements() : 0.;
   }
 
-  // Each boldness in turn until keep_topology takes the result
-  void remeshSurface(SurfaceWork &w, double modelMin)
+  // Each boldness in turn until keep_topology takes the result, within the
+  // surface's own Mesh.QuadflowTimeBudget and the model's budget
+  void remeshSurface(SurfaceWork &w, double modelMin,
+                     const quadflow::TimeBudget &model)
   {
     const double start = TimeOfDay();
+    const quadflow::TimeBudget own(quadflowSettings().timeBudget);
     const double floor =
       quadflow::topology_floor(w.before.quality.min_sicn, modelMin);
     const double minQuality =
       std::max(quadflowSettings().minQuality, quadflow::kDegenerateSICN);
     for(double boldness : kBoldness) {
+      if(own.spent() || model.spent()) break;
       const double t0 = TimeOfDay();
       bool failed = false;
-      QuadflowSurfaceMesh m = remeshCopy(w, boldness, failed);
+      QuadflowSurfaceMesh m = remeshCopy(
+        w, boldness, quadflow::within(own.left(), model.left()), failed);
       if(failed) {
         Msg::Warning("Quadflow: surface %d: cavity remeshing reported errors "
                      "(above, as warnings): its mesh is kept as it was",
@@ -196,7 +205,8 @@ namespace {
       }
       const double remeshed = TimeOfDay() - t0;
       quadflow::CandidateQuality q = quadflowMeasure(m);
-      smoothRemeshed(w.gf, m, q, w.pool);
+      smoothRemeshed(w.gf, m, q, w.pool,
+                     quadflow::within(own.left(), model.left()));
       const quadflow::StructuredQuality after{
         q, quadflow::interior_valences(m.mesh).irregular()};
       const bool kept =
@@ -257,16 +267,20 @@ namespace {
   // differently from run to run (i12o_s5 at diagonal / 40: 208, 226 and 298
   // irregular vertices left in three runs). A surface whose pass throws keeps
   // its mesh, with a warning.
+  // Surfaces not reached before the model's budget ran out are skipped: their
+  // mesh stays where it is.
   void remeshSurfaces(std::vector<std::unique_ptr<SurfaceWork>> &work,
-                      double modelMin)
+                      double modelMin, const quadflow::TimeBudget &model)
   {
     for(auto &item : work) {
       SurfaceWork &w = *item;
+      w.skipped = model.spent();
+      if(w.skipped) continue;
       try {
         w.mesh = quadflowTakeMesh(w.gf, w.pool);
         w.before = {quadflowMeasure(w.mesh),
                     quadflow::interior_valences(w.mesh.mesh).irregular()};
-        if(w.before.irregular) remeshSurface(w, modelMin);
+        if(w.before.irregular) remeshSurface(w, modelMin, model);
       } catch(const std::exception &e) {
         Msg::Warning("Quadflow: surface %d: cavity remeshing failed (%s)",
                      w.gf->tag(), e.what());
@@ -288,6 +302,7 @@ namespace {
     for(std::size_t i = 0; i < work.size(); i++) {
       const SurfaceWork &w = *work[i];
       t.seconds += w.seconds;
+      if(w.skipped) t.skipped.push_back(w.gf->tag());
       if(!w.before.irregular) continue;
       t.surfaces++;
       t.irregularBefore += w.before.irregular;
@@ -304,6 +319,7 @@ namespace {
     for(std::size_t k = 0; k < made.size(); k++)
       if(!made[k]) work[index[k]]->remeshed.reset();
     for(auto &w : work) {
+      if(w->skipped) continue;
       const bool kept = w->remeshed.has_value();
       quadflowCommitMesh(w->gf, kept ? *w->remeshed : w->mesh, w->pool);
       if(!w->before.irregular) continue;
@@ -326,7 +342,8 @@ bool quadflowPrepareTopology()
 }
 
 QuadflowTopologyTotals quadflowImproveTopology(
-  GModel *m, const std::map<int, quadflow::SurfaceMeshReport> &reports)
+  GModel *m, const std::map<int, quadflow::SurfaceMeshReport> &reports,
+  const quadflow::TimeBudget &budget)
 {
   QuadflowTopologyTotals totals;
 #if defined(HAVE_QUADMESHINGTOOLS)
@@ -352,7 +369,7 @@ QuadflowTopologyTotals quadflowImproveTopology(
     work.push_back(std::make_unique<SurfaceWork>());
     work.back()->gf = gf;
   }
-  remeshSurfaces(work, model.min_sicn);
+  remeshSurfaces(work, model.min_sicn, budget);
   totals = commitSelected(work, model);
 #endif
   return totals;

@@ -10,8 +10,10 @@
 #define QUADFLOW_TOPOLOGY_H
 
 #include <map>
+#include <vector>
 
 #include "quadflow/mesh_statistics.h"
+#include "quadflow/time_budget.h"
 
 class GModel;
 
@@ -27,6 +29,7 @@ struct QuadflowTopologyTotals {
   int surfaces = 0, kept = 0;
   int irregularBefore = 0, irregularAfter = 0;
   double seconds = 0.;
+  std::vector<int> skipped; // not tried: the model's budget had run out
 };
 
 // Cavity remeshing on every surface of m that the dispatcher meshed (reports,
@@ -38,8 +41,10 @@ struct QuadflowTopologyTotals {
 // (select_topology_changes) are committed. The irregular vertices kept are
 // those at the singularities of the guiding field on a surface (none when it
 // was left out of it). Each surface's remeshing stops trying cavities after
-// Mesh.QuadflowTimeBudget.
+// Mesh.QuadflowTimeBudget or when budget (the model's) runs out; the surfaces
+// after that are skipped.
 QuadflowTopologyTotals quadflowImproveTopology(
-  GModel *m, const std::map<int, quadflow::SurfaceMeshReport> &reports);
+  GModel *m, const std::map<int, quadflow::SurfaceMeshReport> &reports,
+  const quadflow::TimeBudget &budget);
 
 #endif
