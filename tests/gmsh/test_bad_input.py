@@ -1,13 +1,14 @@
 """Bad input at the front door, with quadflow selected: a clear error, a non-zero exit, no
 crash (a crash shows as a negative exit code, i.e. a signal). A file on which OpenCASCADE's
-IGES reader faults: read without its attributes, a warning, exit 0. A CAD defect that still meshes
+IGES reader faults: read without its attributes, a warning, exit 0 (a STEP file's attributes go
+through the same guard: a sound one keeps its names). A CAD defect that still meshes
 (a curve a million times shorter than the mesh size): a valid mesh, and a warning naming the
 surface and the curve. A face no method meshes: the chain and the curve splits tried, then one
 error naming the surface, exit 1."""
 import os
 
 import qftest
-from qftest import check
+from qftest import check, gmsh
 
 
 def expect_error(label, args, words):
@@ -124,4 +125,35 @@ print("\n".join(named))
 check(len(named) == 1 and not any(l.startswith("Error") for l in log.splitlines()),
       "going on: one warning names the surface, no error")
 check(os.path.exists(going_on), "going on: the mesh is written")
+
+
+def step_names(path, labels):
+    """The names a STEP file's entities get when read with Geometry.OCCImportLabels labels."""
+    gmsh.initialize(readConfigFiles=False)
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.option.setNumber("Geometry.OCCImportLabels", labels)
+    gmsh.logger.start()
+    gmsh.open(path)
+    names = [gmsh.model.getEntityName(d, t) for d, t in gmsh.model.getEntities()]
+    log = gmsh.logger.get()
+    gmsh.finalize()
+    return [n for n in names if n], log
+
+
+# a sound STEP file, its attributes read through the guard of IGES's (patch 0009): the names
+# OpenCASCADE's STEP writer gave it (its product's) are read, and no warning says otherwise
+named_step = os.path.join(qftest.OUT, "named.step")
+gmsh.initialize(readConfigFiles=False)
+gmsh.option.setNumber("General.Terminal", 0)
+gmsh.model.occ.addBox(0, 0, 0, 1, 1, 1)
+gmsh.model.occ.synchronize()
+gmsh.write(named_step)
+gmsh.finalize()
+names, log = step_names(named_step, 1)
+names_off, _ = step_names(named_step, 0)
+print("STEP names: %s (without labels: %s)" % (names, names_off))
+check(names and not names_off, "a sound STEP file's names are read with its attributes (%s), "
+      "none without (%s)" % (names, names_off))
+check(not any("read without them" in l for l in log),
+      "a sound STEP file: no warning that its attributes were left out")
 qftest.finish()
