@@ -436,6 +436,26 @@ namespace {
     return false;
   }
 
+  // What the error of a surface every method failed on adds when its boundary
+  // has degenerate curves (a pole, an apex). On OCCT's bug25013_25013face.stp,
+  // a sphere's patch up to its pole, every method leaves an inverted triangle
+  // by the degenerate curve and no curve split removes it, while OpenCASCADE's
+  // healing at import (Geometry.OCCFixDegenerated) rebuilds the face without
+  // that curve, which quadflow then meshes (min SICN 0.82).
+  std::string unmeshedNote(GFace *gf)
+  {
+    std::vector<int> degenerate;
+    for(GEdge *ge : gf->edges())
+      if(ge->degenerate(0)) degenerate.push_back(ge->tag());
+    if(degenerate.empty() || CTX::instance()->geom.occFixDegenerated) return "";
+    const bool one = degenerate.size() == 1;
+    return std::string("; its boundary has ") +
+           (one ? "a degenerate curve (" : "degenerate curves (") +
+           quadflow::describe_tag_ranges(degenerate) +
+           "): Geometry.OCCFixDegenerated 1 rebuilds " + (one ? "it" : "them") +
+           " at import";
+  }
+
   // Every quadflow surface measured on its final mesh (a surface may have been
   // meshed again since the dispatcher measured it), with the method that made
   // it; surfaces meshed without the dispatcher: transfinite, extruded, periodic
@@ -476,15 +496,16 @@ namespace {
       // 0); one it never got (a partition's surface, t21.geo) is only named
       const bool tried = dispatched != run.reports.end();
       if(q.elements() == 0 && !compoundHasElements(gf)) {
+        const std::string why = tried ? unmeshedNote(gf) : "";
         if(tried && quadflowSettings().unmeshedError)
           Msg::Error("Quadflow: surface %d has no element: every method "
-                     "failed on it (the warnings above say how)",
-                     r.tag);
+                     "failed on it (the warnings above say how)%s",
+                     r.tag, why.c_str());
         else if(tried)
           Msg::Warning("Quadflow: surface %d has no element: every method "
-                       "failed on it (the warnings above say how); going on, "
-                       "as Mesh.QuadflowUnmeshedError is 0",
-                       r.tag);
+                       "failed on it (the warnings above say how)%s; going "
+                       "on, as Mesh.QuadflowUnmeshedError is 0",
+                       r.tag, why.c_str());
         else
           Msg::Warning("Quadflow: surface %d has no element", r.tag);
       }

@@ -111,6 +111,19 @@ check(any("falling back to Frontal-Delaunay triangles" in l for l in tried) and
 named = [l for l in log.splitlines() if l.startswith("Error") and "surface 1 has no element" in l]
 print("\n".join(named))
 check(len(named) == 1, "a face every method fails on: one error names it")
+# ... and says what the user can do: its boundary has a curve that is the sphere's pole, which
+# OpenCASCADE's healing at import rebuilds; with it the face is meshed, all-quad
+check(len(named) == 1 and "a degenerate curve (4)" in named[0] and
+      "Geometry.OCCFixDegenerated 1" in named[0],
+      "a face every method fails on: the error names its degenerate curve and the healing")
+healed = os.path.join(qftest.OUT, "bug25013-healed.msh")
+rc, log = qftest.run_gmsh([unmeshable, "-2", "-algo", "quadflow", "-setnumber",
+                           "Geometry.OCCFixDegenerated", "1", "-o", healed], timeout=120)
+check(rc == 0, "the same face healed at import (Geometry.OCCFixDegenerated 1): exit 0 (got %s)"
+      % rc)
+if os.path.exists(healed):
+    totals = qftest.check_mesh_file(healed, 1, "bug25013 healed")
+    check(totals["triangles"] == 0, "bug25013 healed: all-quad")
 # the same, going on past it (Mesh.QuadflowUnmeshedError 0): a warning names the surface, the
 # mesh is written, exit 0
 going_on = os.path.join(qftest.OUT, "bug25013-going-on.msh")
