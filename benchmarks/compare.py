@@ -236,6 +236,11 @@ def quadflow_log(log):
         row.update({"topology_kept": int(k), "topology_surfaces": int(n),
                     "irregular_before_topology": int(before),
                     "irregular_after_topology": int(after), "t_topology": float(t)})
+    stages = re.findall(r"Quadflow: interior irregular vertices: (\d+) as the methods made them, "
+                        r"(\d+) after the triangle-free finish, (\d+) after cavity remeshing", log)
+    if stages:
+        row.update(dict(zip(["irregular_made", "irregular_finished", "irregular_remeshed"],
+                            [int(x) for x in stages[-1]])))
     return row
 
 
@@ -362,6 +367,18 @@ def structure_summary(rows, methods):
                          sum(r["irregular_before_topology"] for r in topo),
                          sum(r["irregular_after_topology"] for r in topo),
                          sum(r["t_topology"] for r in topo), len(topo)))
+    staged = [r for r in qf if "irregular_made" in r]
+    if staged:
+        made, finished, remeshed = (sum(r[k] for r in staged) for k in (
+            "irregular_made", "irregular_finished", "irregular_remeshed"))
+        lines.append("quadflow by stage, interior irregular vertices on the surfaces its "
+                     "dispatcher meshed: %d as the methods made them, %d after the triangle-free "
+                     "finish (%+d; more on %d models, fewer on %d), %d after cavity remeshing "
+                     "(%d models)" % (
+                         made, finished, finished - made,
+                         sum(1 for r in staged if r["irregular_finished"] > r["irregular_made"]),
+                         sum(1 for r in staged if r["irregular_finished"] < r["irregular_made"]),
+                         remeshed, len(staged)))
     qqs = next((m for m, _, _ in methods if m.startswith("QQS")), None)
     pairs = [(a, b) for a, b in method_pairs(rows, qqs) if a in ok and b in ok and
              b["n_irregular"]] if qqs else []
@@ -505,6 +522,7 @@ def main():
             "triangles", "invalid", "unmeshed", "sicn_min", "sicn_avg", "sicn_p5",
             "sicn_bound", "n_irregular", "n_val3", "n_val5", "n_val_other", "n_interior",
             "n_irregular_pattern", "n_interior_pattern", "n_irregular_other", "n_interior_other",
+            "irregular_made", "irregular_finished", "irregular_remeshed",
             "topology_surfaces", "topology_kept", "irregular_before_topology",
             "irregular_after_topology", "t_topology", "parity_flips",
             "polished_nodes", "faces_by_method", "faces_pattern", "pattern_candidates", "pattern_sicn_min",

@@ -20,6 +20,9 @@ struct SurfaceMeshReport {
   double seconds = 0.;     ///< wall time spent on this surface, all attempts included
   std::string triangles_kept;  ///< why the kept mesh has triangles where quads only were
                                ///< asked for (empty when it has none or the caller did not say)
+  int irregular_made = 0;      ///< interior irregular vertices of the kept mesh as its method
+                               ///< made it (interior_valences), before the triangle-free finish
+  int irregular_finished = 0;  ///< ... after the finish (the chords add some, merges remove)
 };
 
 /// Totals over the surfaces of one run.
@@ -32,6 +35,8 @@ struct MeshSummary {
   double min_sicn = 1.;                  ///< minimum SICN over all elements (1 when none)
   double mean_sicn = 0.;                 ///< mean SICN over all elements (0 when none)
   double seconds = 0.;                   ///< sum of the surfaces' wall times
+  int irregular_made = 0;                ///< sum of SurfaceMeshReport::irregular_made
+  int irregular_finished = 0;            ///< sum of SurfaceMeshReport::irregular_finished
 
   /// Fraction of quads among all elements, 0 when there is none.
   double quad_fraction() const;

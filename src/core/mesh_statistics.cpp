@@ -24,6 +24,8 @@ MeshSummary summarize_meshes(const std::vector<SurfaceMeshReport> &reports) {
     if (r.quads + r.triangles > 0) s.min_sicn = std::min(s.min_sicn, r.min_sicn);
     sum_sicn += r.sum_sicn;
     s.seconds += r.seconds;
+    s.irregular_made += r.irregular_made;
+    s.irregular_finished += r.irregular_finished;
   }
   const int elements = s.quads + s.triangles;
   s.mean_sicn = elements > 0 ? sum_sicn / elements : 0.;

@@ -550,6 +550,21 @@ namespace {
               t.surfaces, t.seconds);
   }
 
+  // Interior irregular vertices stage by stage, on the surfaces the
+  // dispatcher meshed: as the kept meshes' methods made them, after the
+  // triangle-free finish (its chords add some, its merges remove some), after
+  // cavity remeshing
+  void printIrregular(const quadflow::MeshSummary &s,
+                      const QuadflowTopologyTotals &t)
+  {
+    if(!s.surfaces) return;
+    Msg::Info("Quadflow: interior irregular vertices: %d as the methods made "
+              "them, %d after the triangle-free finish, %d after cavity "
+              "remeshing",
+              s.irregular_made, s.irregular_finished,
+              s.irregular_finished - (t.irregularBefore - t.irregularAfter));
+  }
+
   // One warning for the surfaces the model's time budget cut short: meshed
   // with the first valid mesh of their chain, or left out of cavity remeshing
   void warnModelBudget(const QuadflowRun &run, const QuadflowTopologyTotals &t)
@@ -618,6 +633,7 @@ void quadflowAfterMesh2D(GModel *m)
   printPatterns(run.patterns);
   printPatternSurfaces(reports);
   printTopology(topology);
+  printIrregular(s, topology);
   warnModelBudget(run, topology);
   Msg::Info(
     "Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "

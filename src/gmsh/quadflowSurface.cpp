@@ -32,6 +32,7 @@
 #include "quadflowPatterns.h"
 #include "quadflowRun.h"
 #include "quadflowSurfaceMesh.h"
+#include "quadflow/quad_valence.h"
 
 using quadflow::CandidateQuality;
 using quadflow::Verdict;
@@ -174,6 +175,9 @@ namespace {
     CandidateQuality quality;
     std::string method;
     std::string trianglesKept; // why its finish left triangles, if it did
+    // interior irregular vertices as the method made it and after the finish
+    // (-1: not counted yet)
+    int irregularMade = -1, irregularFinished = -1;
   };
 
   // The meshing of one surface: candidates made one after the other, the best
@@ -238,6 +242,8 @@ namespace {
   void SurfaceDispatch::finishCandidate(Candidate &c, bool &chords)
   {
     chords = false;
+    c.irregularMade = c.irregularFinished =
+      quadflow::interior_valences(c.mesh.mesh).irregular();
     const QuadflowSettings &settings = quadflowSettings();
     quadflow::SurfaceFinishOptions options;
     options.pair_triangles = settings.allQuad && c.quality.triangles > 0;
@@ -273,6 +279,7 @@ namespace {
     }
     c.mesh = std::move(f.mesh);
     c.quality = after;
+    c.irregularFinished = quadflow::interior_valences(c.mesh.mesh).irregular();
     chords = f.report.removal.chords > 0;
     if(after.triangles > 0 && c.trianglesKept.empty())
       c.trianglesKept = "the triangle-free finish paired all but " +
@@ -449,6 +456,12 @@ namespace {
     _report.triangles = _kept->quality.triangles;
     _report.min_sicn = _kept->quality.min_sicn;
     _report.sum_sicn = _kept->quality.sum_sicn;
+    // a candidate that was not finished (a failed method kept as the last)
+    if(_kept->irregularMade < 0)
+      _kept->irregularMade = _kept->irregularFinished =
+        quadflow::interior_valences(_kept->mesh.mesh).irregular();
+    _report.irregular_made = _kept->irregularMade;
+    _report.irregular_finished = _kept->irregularFinished;
     // (an odd boundary is not said here: waitsForParityRepair warns, or the
     // post-pass names it among the user's settings)
     if(_kept->quality.triangles == 0 || !quadflowSettings().allQuad) return;

@@ -39,6 +39,19 @@ TEST_CASE("summarize_meshes: totals over surfaces", "[mesh_statistics]") {
         "3 surfaces (1 Frontal + Blossom, 2 PoP + Blossom), 180 quads, 20 triangles");
 }
 
+TEST_CASE("summarize_meshes: irregular vertices before and after the finish add up",
+          "[mesh_statistics]") {
+  quadflow::SurfaceMeshReport a = report(1, "PoP + Blossom", 90, 0, 0.4, 80.);
+  quadflow::SurfaceMeshReport b = report(2, "Frontal + Blossom", 40, 0, 0.2, 30.);
+  a.irregular_made = 12;
+  a.irregular_finished = 15;
+  b.irregular_made = 7;
+  b.irregular_finished = 5;
+  const auto s = quadflow::summarize_meshes({a, b});
+  CHECK(s.irregular_made == 19);
+  CHECK(s.irregular_finished == 20);
+}
+
 TEST_CASE("summarize_meshes: a surface without elements does not set the minimum",
           "[mesh_statistics]") {
   const auto s = quadflow::summarize_meshes({

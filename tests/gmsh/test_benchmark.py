@@ -109,6 +109,13 @@ for model, name in zip(models, names):
           q.get("t_surfaces", "") != "" and q.get("t_guiding_field", "") != "",
           "%s, quadflow: flips (%s), faces by method (%s) and stage times from its log"
           % (name, q.get("parity_flips"), q.get("faces_by_method")))
+    # irregular vertices stage by stage, from the log: the last stage's count is the written
+    # mesh's (neither model has a surface that the dispatcher does not mesh)
+    staged = [q.get(k, "") for k in ("irregular_made", "irregular_finished",
+                                      "irregular_remeshed")]
+    check("" not in staged and staged[2] == q.get("n_irregular"),
+          "%s, quadflow: irregular vertices made, finished, remeshed %s; the last is the mesh's "
+          "(%s)" % (name, staged, q.get("n_irregular")))
     check(by.get((name, "PoP + Blossom (9)"), {}).get("parity_flips") == "",
           "%s: quadflow's columns stay empty for the other methods" % name)
 
@@ -117,6 +124,8 @@ for bad in ["corrupt_input", "missing_input"]:
           "%s: every method's row says unreadable" % bad)
 
 md = open(os.path.join(out, "benchmark.md")).read() if rows else ""
+check("quadflow by stage, interior irregular vertices" in log,
+      "the summary has a line on irregular vertices stage by stage")
 for method in METHODS:
     check(("\n| %s | %d |" % (method, len(models) + 2)) in md,
           "benchmark.md: a summary line for %s over %d models" % (method, len(models) + 2))

@@ -22,6 +22,9 @@ With it on:
   (0.0223, 1.55 x QQS's), part 74 of 4709 (0.0157, 0.89 x); the bounds are these ratios with
   about 10% to spare, not the structure target (at most QQS's), which quadflow does not reach
   on mambo_s34;
+- the log's irregular vertices stage by stage (as the methods made them, after the
+  triangle-free finish, after cavity remeshing) end at the written mesh's count, with the pass
+  off and on, and without the finish the methods' own count is the mesh's;
 - the model's minimum SICN is at most 0.02 lower, its mean SICN at most
   Mesh.QuadflowTopologyMeanLoss (0.01 by default) lower (the rules of
   quadflow::topology_floor and select_topology_changes);
@@ -56,6 +59,8 @@ MEAN_LOSS = 0.01  # Mesh.QuadflowTopologyMeanLoss's default
 MEAN_LOSS_MODEL = "brep/capot.brep"
 CAVITY_LINE = (r"Quadflow: cavity remeshing: (\d+) of (\d+) surfaces changed, interior "
                r"irregular vertices (\d+) -> (\d+)")
+STAGE_LINE = (r"Quadflow: interior irregular vertices: (\d+) as the methods made them, (\d+) "
+              r"after the triangle-free finish, (\d+) after cavity remeshing")
 
 
 def diagonal(path):
@@ -162,6 +167,31 @@ def check_model(model, expected_md5, qqs_per_quad, bound):
     check(far == 0, "%s: every interior node on its surface (%d off)" % (name, far))
     check(on["irregular"] / on["quads"] <= bound * qqs_per_quad,
           "%s: irregular vertices per quad at most %g x QQS's" % (name, bound))
+    check_stages(path, name, log0, off, log1, on)
+
+
+def stages(log):
+    found = re.findall(STAGE_LINE, log)
+    return tuple(int(x) for x in found[-1]) if found else None
+
+
+def check_stages(path, name, log_off, off, log_on, on):
+    """The log's irregular vertices stage by stage: with the pass off and on, the last stage's
+    count is the written mesh's, the finish's the same in both runs; without the finish
+    (Mesh.QuadflowAllQuad 0, Mesh.QuadflowSmoothing 0) the methods' own count is the mesh's."""
+    s_off, s_on = stages(log_off), stages(log_on)
+    print("%s: irregular vertices by stage, pass off %s, on %s" % (name, s_off, s_on))
+    check(s_off is not None and s_on is not None, "%s: a stage line in the log" % name)
+    if s_off is None or s_on is None:
+        return
+    check(s_off[2] == s_off[1] == off["irregular"] and s_on[2] == on["irregular"] and
+          s_on[:2] == s_off[:2], "%s: the last stage's count is the mesh's (%d, %d)"
+          % (name, off["irregular"], on["irregular"]))
+    raw_msh = os.path.join(qftest.OUT, name + "-unfinished.msh")
+    rc, log = run(path, 0, raw_msh, [("Mesh.QuadflowAllQuad", 0), ("Mesh.QuadflowSmoothing", 0)])
+    raw = stages(log)
+    check(rc == 0 and raw is not None and raw[0] == raw[2] == measure(raw_msh)["irregular"],
+          "%s: without the finish, the methods' count is the mesh's (%s)" % (name, raw))
 
 
 def check_mean_loss():
