@@ -33,13 +33,24 @@
 
 namespace {
 
-  // The boldnesses of cavity remeshing tried on a surface, in turn: Gmsh's
-  // default (Mesh.QuadqsRemeshingBoldness), which removes the most irregular
-  // vertices, then none (no cavity's quality lowered) where the first took the
-  // surface below its floor. (A first version, which judged each surface on
-  // its own, left on i11o_s1 at diagonal / 40 173 irregular vertices with 0.66
-  // alone, 215 with 0 alone, 151 with 0.33 alone: no one boldness is best.)
-  const double kBoldness[] = {0.66, 0.};
+  // One try of cavity remeshing on a surface: its boldness, and whether no
+  // cavity may take the surface to its floor (patch 0012)
+  struct CavityTry {
+    double boldness;
+    bool floored;
+  };
+
+  // The tries on a surface, in turn until one is kept: Gmsh's default
+  // boldness (Mesh.QuadqsRemeshingBoldness), which removes the most irregular
+  // vertices; where it took the surface below its floor, the same with every
+  // cavity kept above the floor (cavities below it on their way, which later
+  // ones lift, are then lost: full_sphere's first half keeps 55 irregular
+  // vertices so, 8 without), then bolder ones less bold. (A first version,
+  // which judged each surface on its own, left on i11o_s1 at diagonal / 40 173
+  // irregular vertices with 0.66 alone, 215 with 0 alone, 151 with 0.33 alone:
+  // no one boldness is best.)
+  const CavityTry kTries[] = {
+    {0.66, false}, {0.33, false}, {0.66, true}, {0.33, true}, {0., true}};
 
   // Gmsh's remeshing prints an Info line per surface it smooths (QQS's log
   // has them); quadflow's has one line for the whole pass. While the scope
@@ -120,10 +131,10 @@ namespace {
     }
   }
 
-  // Cavity remeshing of a copy of w's mesh with one boldness, gf left without
-  // mesh after; failed: the remeshing reported an error
-  // in at most seconds (0: no limit)
-  QuadflowSurfaceMesh remeshCopy(SurfaceWork &w, double boldness,
+  // Cavity remeshing of a copy of w's mesh with one boldness, no cavity taken
+  // to floor or below (patch 0012), gf left without mesh after; failed: the
+  // remeshing reported an error. In at most seconds (0: no limit).
+  QuadflowSurfaceMesh remeshCopy(SurfaceWork &w, double boldness, double floor,
                                  double seconds, bool &failed)
   {
     GFace *gf = w.gf;
@@ -144,8 +155,9 @@ namespace {
       // gmsh's exit code 1
       const QuadflowDemotedErrors demoted(true);
       const QuietInfoLines quiet;
-      optimizeFaceTopologyWithCavityRemeshing(
-        gf, singularities, seconds > 0. ? seconds : DBL_MAX, boldness, false);
+      optimizeFaceTopologyWithCavityRemeshing(gf, singularities,
+                                              seconds > 0. ? seconds : DBL_MAX,
+                                              boldness, floor, false);
     }
     failed = MsgDemotedErrorCount() > errors;
     QuadflowSurfaceMesh m = quadflowTakeMesh(gf, w.pool);
@@ -180,23 +192,46 @@ namespace {
     return q.elements() ? q.sum_sicn / q.elements() : 0.;
   }
 
-  // Each boldness in turn until keep_topology takes the result, within the
-  // surface's own Mesh.QuadflowTimeBudget and the model's budget
-  void remeshSurface(SurfaceWork &w, double modelMin,
+  // The change from w's mesh to one with quality after, as
+  // select_topology_changes weighs it
+  quadflow::TopologyChange changeOf(const SurfaceWork &w,
+                                    const quadflow::StructuredQuality &after)
+  {
+    const quadflow::CandidateQuality &a = after.quality, &b = w.before.quality;
+    return {w.before.irregular - after.irregular, a.sum_sicn - b.sum_sicn,
+            a.elements() - b.elements()};
+  }
+
+  // Whether select_topology_changes could make this change with no other one:
+  // one that alone takes the model's mean SICN below what it allows never is
+  bool selectableAlone(const quadflow::TopologyChange &change,
+                       const quadflow::CandidateQuality &model)
+  {
+    return quadflow::select_topology_changes(
+      {change}, model.sum_sicn, model.elements(),
+      quadflowSettings().topologyMeanLoss)[0];
+  }
+
+  // Each boldness in turn until keep_topology takes the result and the
+  // model's mean SICN would allow it alone, within the surface's own
+  // Mesh.QuadflowTimeBudget and the model's budget
+  void remeshSurface(SurfaceWork &w, const quadflow::CandidateQuality &modelQ,
                      const quadflow::TimeBudget &model)
   {
     const double start = TimeOfDay();
     const quadflow::TimeBudget own(quadflowSettings().timeBudget);
     const double floor =
-      quadflow::topology_floor(w.before.quality.min_sicn, modelMin);
+      quadflow::topology_floor(w.before.quality.min_sicn, modelQ.min_sicn);
     const double minQuality =
       std::max(quadflowSettings().minQuality, quadflow::kDegenerateSICN);
-    for(double boldness : kBoldness) {
+    for(const CavityTry &t : kTries) {
+      const double boldness = t.boldness;
       if(own.spent() || model.spent()) break;
       const double t0 = TimeOfDay();
       bool failed = false;
-      QuadflowSurfaceMesh m = remeshCopy(
-        w, boldness, quadflow::within(own.left(), model.left()), failed);
+      QuadflowSurfaceMesh m =
+        remeshCopy(w, boldness, t.floored ? floor : -DBL_MAX,
+                   quadflow::within(own.left(), model.left()), failed);
       if(failed) {
         Msg::Warning("Quadflow: surface %d: cavity remeshing reported errors "
                      "(above, as warnings): its mesh is kept as it was",
@@ -210,14 +245,16 @@ namespace {
       const quadflow::StructuredQuality after{
         q, quadflow::interior_valences(m.mesh).irregular()};
       const bool kept =
-        quadflow::keep_topology(w.before, after, floor, minQuality);
-      Msg::Debug("Quadflow: surface %d: cavity remeshing (boldness %g) %s (%d "
-                 "-> %d irregular vertices, SICN min %g -> %g, floor %g, mean "
-                 "%g -> %g, %.3g s, of which %.3g s remeshing)",
-                 w.gf->tag(), boldness, kept ? "taken" : "undone",
-                 w.before.irregular, after.irregular, w.before.quality.min_sicn,
-                 q.min_sicn, floor, meanSICN(w.before.quality), meanSICN(q),
-                 TimeOfDay() - t0, remeshed);
+        quadflow::keep_topology(w.before, after, floor, minQuality) &&
+        selectableAlone(changeOf(w, after), modelQ);
+      Msg::Debug(
+        "Quadflow: surface %d: cavity remeshing (boldness %g%s) %s (%d "
+        "-> %d irregular vertices, SICN min %g -> %g, floor %g, mean "
+        "%g -> %g, %.3g s, of which %.3g s remeshing)",
+        w.gf->tag(), boldness, t.floored ? ", floored" : "",
+        kept ? "taken" : "undone", w.before.irregular, after.irregular,
+        w.before.quality.min_sicn, q.min_sicn, floor,
+        meanSICN(w.before.quality), meanSICN(q), TimeOfDay() - t0, remeshed);
       // a bolder pass that removed nothing leaves nothing for a more
       // careful one to remove
       if(!kept && after.irregular >= w.before.irregular) break;
@@ -270,7 +307,8 @@ namespace {
   // Surfaces not reached before the model's budget ran out are skipped: their
   // mesh stays where it is.
   void remeshSurfaces(std::vector<std::unique_ptr<SurfaceWork>> &work,
-                      double modelMin, const quadflow::TimeBudget &model)
+                      const quadflow::CandidateQuality &modelQ,
+                      const quadflow::TimeBudget &model)
   {
     for(auto &item : work) {
       SurfaceWork &w = *item;
@@ -280,7 +318,7 @@ namespace {
         w.mesh = quadflowTakeMesh(w.gf, w.pool);
         w.before = {quadflowMeasure(w.mesh),
                     quadflow::interior_valences(w.mesh.mesh).irregular()};
-        if(w.before.irregular) remeshSurface(w, modelMin, model);
+        if(w.before.irregular) remeshSurface(w, modelQ, model);
       } catch(const std::exception &e) {
         Msg::Warning("Quadflow: surface %d: cavity remeshing failed (%s)",
                      w.gf->tag(), e.what());
@@ -307,10 +345,7 @@ namespace {
       t.surfaces++;
       t.irregularBefore += w.before.irregular;
       if(!w.remeshed) continue;
-      const quadflow::CandidateQuality &a = w.after.quality,
-                                       &b = w.before.quality;
-      changes.push_back({w.before.irregular - w.after.irregular,
-                         a.sum_sicn - b.sum_sicn, a.elements() - b.elements()});
+      changes.push_back(changeOf(w, w.after));
       index.push_back(i);
     }
     const std::vector<char> made = quadflow::select_topology_changes(
@@ -369,7 +404,7 @@ QuadflowTopologyTotals quadflowImproveTopology(
     work.push_back(std::make_unique<SurfaceWork>());
     work.back()->gf = gf;
   }
-  remeshSurfaces(work, model.min_sicn, budget);
+  remeshSurfaces(work, model, budget);
   totals = commitSelected(work, model);
 #endif
   return totals;

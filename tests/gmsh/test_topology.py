@@ -28,6 +28,9 @@ With it on:
 - the model's minimum SICN is at most 0.02 lower, its mean SICN at most
   Mesh.QuadflowTopologyMeanLoss (0.01 by default) lower (the rules of
   quadflow::topology_floor and select_topology_changes);
+- on CylinderInnerLoopCrossingSeam, where a bold pass takes one cavity below the surface's
+  floor: at most 100 irregular vertices left of 609 (60 with a floor for every cavity, patch
+  0012; 485 before it), all-quad, min and mean SICN within the same bounds;
 - on the square: at most 2 irregular vertices left of the unstructured mesh's;
 - on a trapezoid meshed by a pattern (quad4-u, 4 irregular vertices): fewer after the pass.
 
@@ -57,6 +60,9 @@ SIZE = 0.02
 SICN_LOSS = 0.02
 MEAN_LOSS = 0.01  # Mesh.QuadflowTopologyMeanLoss's default
 MEAN_LOSS_MODEL = "brep/capot.brep"
+# 609 irregular vertices off; 485 left with the pass before patch 0012, 60 with it
+FLOOR_MODEL = "occ/CylinderInnerLoopCrossingSeam.brep"
+FLOOR_MODEL_MOST = 100
 CAVITY_LINE = (r"Quadflow: cavity remeshing: (\d+) of (\d+) surfaces changed, interior "
                r"irregular vertices (\d+) -> (\d+)")
 STAGE_LINE = (r"Quadflow: interior irregular vertices: (\d+) as the methods made them, (\d+) "
@@ -275,11 +281,35 @@ def check_square():
     check(on["boundary"] == off["boundary"], "square: the boundary nodes unchanged")
 
 
+def check_cavity_floor():
+    """CylinderInnerLoopCrossingSeam: a bold pass takes one cavity below the surface's floor;
+    with a floor for every cavity (patch 0012) and the next try when a change alone would
+    lower the mean too much, most irregular vertices still go."""
+    path = os.path.join(qftest.BENCHMARKS, FLOOR_MODEL)
+    meshes = {}
+    for topology in (0, 1):
+        msh = os.path.join(qftest.OUT, "cavity-floor-topology%d.msh" % topology)
+        rc, _ = run(path, topology, msh)
+        check(rc == 0, "%s (pass %d): gmsh exits with 0 (%d)" % (FLOOR_MODEL, topology, rc))
+        meshes[topology] = measure(msh)
+    off, on = meshes[0], meshes[1]
+    print("%s: irregular vertices %d -> %d; SICN min %.4f -> %.4f, mean %.4f -> %.4f"
+          % (FLOOR_MODEL, off["irregular"], on["irregular"], off["min"], on["min"],
+             off["mean"], on["mean"]))
+    check(on["irregular"] <= FLOOR_MODEL_MOST, "%s: at most %d irregular vertices left"
+          % (FLOOR_MODEL, FLOOR_MODEL_MOST))
+    check(on["triangles"] == 0 and on["min"] >= off["min"] - SICN_LOSS - 1e-9 and
+          on["mean"] >= off["mean"] - MEAN_LOSS - 1e-9,
+          "%s: all-quad, min SICN at most %g lower, mean at most %g lower"
+          % (FLOOR_MODEL, SICN_LOSS, MEAN_LOSS))
+
+
 gmsh.initialize(readConfigFiles=False)
 gmsh.option.setNumber("General.Terminal", 0)
 for model in sys.argv[1:] or MODELS:
     check_model(model, *MODELS[model])
 check_mean_loss()
+check_cavity_floor()
 check_pattern_face()
 check_square()
 gmsh.finalize()
