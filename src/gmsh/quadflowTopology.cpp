@@ -42,13 +42,16 @@ namespace {
 
   // The tries on a surface, in turn until one is kept: Gmsh's default
   // boldness (Mesh.QuadqsRemeshingBoldness), which removes the most irregular
-  // vertices; where it took the surface below its floor, the same with every
-  // cavity kept above the floor (cavities below it on their way, which later
-  // ones lift, are then lost: full_sphere's first half keeps 55 irregular
-  // vertices so, 8 without), then bolder ones less bold. (A first version,
-  // which judged each surface on its own, left on i11o_s1 at diagonal / 40 173
-  // irregular vertices with 0.66 alone, 215 with 0 alone, 151 with 0.33 alone:
-  // no one boldness is best.)
+  // vertices, then 0.33, each as Gmsh runs it; then both again with every
+  // cavity kept above the surface's floor, for a surface that a single cavity
+  // took below it (the floored try loses the cavities that dip below the
+  // floor on the way and that later ones lift: full_sphere's first half keeps
+  // 8 irregular vertices unfloored, 55 floored); then 0, no cavity's quality
+  // lowered. On the full set at 2% (median irregular vertices per quad over
+  // the 79 models matched; the pass's time): 0.66 then 0 (da16ce0), 0.0343,
+  // 160 s; 0.66, 0.33, 0 without the floor or selectableAlone, 0.0316, 182 s;
+  // 0.66, 0.66 floored, 0.33 floored, 0, 0.0322, 190 s; these (bf4196b),
+  // 0.0310, 209 s.
   const CavityTry kTries[] = {
     {0.66, false}, {0.33, false}, {0.66, true}, {0.33, true}, {0., true}};
 
@@ -212,8 +215,8 @@ namespace {
       quadflowSettings().topologyMeanLoss)[0];
   }
 
-  // Each boldness in turn until keep_topology takes the result and the
-  // model's mean SICN would allow it alone, within the surface's own
+  // Each try in turn until keep_topology takes the result and the model's
+  // mean SICN would allow it alone, within the surface's own
   // Mesh.QuadflowTimeBudget and the model's budget
   void remeshSurface(SurfaceWork &w, const quadflow::CandidateQuality &modelQ,
                      const quadflow::TimeBudget &model)
@@ -303,9 +306,8 @@ namespace {
   // memory, so that surfaces remeshed on two threads at once came out
   // differently from run to run (i12o_s5 at diagonal / 40: 208, 226 and 298
   // irregular vertices left in three runs). A surface whose pass throws keeps
-  // its mesh, with a warning.
-  // Surfaces not reached before the model's budget ran out are skipped: their
-  // mesh stays where it is.
+  // its mesh, with a warning. Surfaces not reached before the model's budget
+  // ran out are skipped: their mesh stays where it is.
   void remeshSurfaces(std::vector<std::unique_ptr<SurfaceWork>> &work,
                       const quadflow::CandidateQuality &modelQ,
                       const quadflow::TimeBudget &model)
