@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "quadflow/pattern_catalogue.h"
+#include "quadflow/time_budget.h"
 
 namespace quadflow {
 
@@ -17,6 +18,8 @@ struct ChordSolution {
   ChordStatus status = ChordStatus::NoSolution;
   std::vector<int> s;  ///< #c chord subdivisions s_j >= 1
   double score = 0.;   ///< sum_j (s_j - t_j)^2 / t_j, the deviation from the targets
+  bool out_of_time = false;  ///< the time budget ran out before every candidate was tried: s
+                             ///< is the best of those tried (a solution all the same)
 };
 
 /// Settings of quantize_chords.
@@ -25,6 +28,11 @@ struct ChordOptions {
   /// the number of candidates stays below this; beyond, each free chord is searched in a
   /// window around its target.
   long max_candidates = 1000000;
+  /// Seconds (0: none); once spent and a solution found, no further candidate is tried and the
+  /// best one so far is the result (checked every kCandidatesPerCheck candidates; until a
+  /// first solution, max_candidates alone bounds the search).
+  double time_budget = 0.;
+  static constexpr long kCandidatesPerCheck = 4096;
 };
 
 /// Among the strictly positive integer solutions of sum_j w_ij s_j = N_i (every side i), the
@@ -36,6 +44,11 @@ struct ChordOptions {
 ChordSolution quantize_chords(const std::vector<std::vector<int>> &w, const std::vector<int> &N,
                               const std::vector<double> &target,
                               const ChordOptions &options = ChordOptions());
+
+/// The same within a budget already running (one budget for several solves).
+ChordSolution quantize_chords(const std::vector<std::vector<int>> &w, const std::vector<int> &N,
+                              const std::vector<double> &target, const ChordOptions &options,
+                              const TimeBudget &budget);
 
 /// The targets t_j of a pattern's chords for a face whose sides have N_i segments: the
 /// chord's drawn width times the face's mean number of segments per layout boundary edge.
@@ -56,7 +69,10 @@ struct PatternMatch {
 /// @param[in] N          the face's sides: segment counts between successive convex corners,
 ///                       from its first corner; one entry for a face with 0 or 1 corner
 /// @param[in] corners    the face's number of convex corners (0 or N.size())
+/// @param[in] options    options.time_budget holds for the whole search: once spent, the best
+///                       match found so far is the result (the search goes on until a first
+///                       match, or the end)
 PatternMatch match_pattern(const PatternCatalogue &catalogue, const std::vector<int> &N,
-                           int corners);
+                           int corners, const ChordOptions &options = ChordOptions());
 
 }  // namespace quadflow

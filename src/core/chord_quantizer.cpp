@@ -12,6 +12,13 @@ namespace quadflow {
 ChordSolution quantize_chords(const std::vector<std::vector<int>> &w, const std::vector<int> &N,
                               const std::vector<double> &target, const ChordOptions &options)
 {
+  return quantize_chords(w, N, target, options, TimeBudget(options.time_budget));
+}
+
+ChordSolution quantize_chords(const std::vector<std::vector<int>> &w, const std::vector<int> &N,
+                              const std::vector<double> &target, const ChordOptions &options,
+                              const TimeBudget &budget)
+{
   ChordSolution best;
   const int m = (int)w.size(), c = (int)target.size();
   if((int)N.size() != m || m == 0 || c == 0) return best;
@@ -96,7 +103,13 @@ ChordSolution quantize_chords(const std::vector<std::vector<int>> &w, const std:
   // odometer over the free chords; the pivot chords follow from the reduced system
   std::vector<int> at = lo;
   const std::size_t F = free_cols.size();
-  while(true) {
+  for(long tried = 1;; tried++) {
+    // a spent budget ends the search once it has a solution to give
+    if(tried % ChordOptions::kCandidatesPerCheck == 0 && best.status == ChordStatus::Solved &&
+       budget.spent()) {
+      best.out_of_time = true;
+      break;
+    }
     for(std::size_t f = 0; f < F; f++) s[free_cols[f]] = at[f];
     bool ok = true;
     for(int i = 0; i < row && ok; i++) {
@@ -136,8 +149,9 @@ std::vector<double> chord_targets(const Pattern &p, const std::vector<int> &N)
 }
 
 PatternMatch match_pattern(const PatternCatalogue &catalogue, const std::vector<int> &N,
-                           int corners)
+                           int corners, const ChordOptions &options)
 {
+  const TimeBudget budget(options.time_budget);
   PatternMatch best;
   int best_irregular = std::numeric_limits<int>::max();
   const int m = (int)N.size();
@@ -146,10 +160,11 @@ PatternMatch match_pattern(const PatternCatalogue &catalogue, const std::vector<
     if((int)p.corners.size() != corners || p.side_count() != m) continue;
     const int irregular = p.irregular + (int)p.boundary_irregular.size();
     if(irregular > best_irregular) continue;
-    for(int r = 0; r < m; r++) {
+    for(int r = 0; r < m && !(best.pattern >= 0 && budget.spent()); r++) {
       std::vector<int> rotated(m);
       for(int i = 0; i < m; i++) rotated[i] = N[(i + r) % m];
-      const ChordSolution sol = quantize_chords(p.w, rotated, chord_targets(p, rotated));
+      const ChordSolution sol =
+          quantize_chords(p.w, rotated, chord_targets(p, rotated), options, budget);
       if(sol.status != ChordStatus::Solved) continue;
       if(irregular < best_irregular || sol.score < best.score) {
         best_irregular = irregular;

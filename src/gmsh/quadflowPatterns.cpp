@@ -358,7 +358,7 @@ namespace qfp {
 
 } // namespace qfp
 
-QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
+QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf, double seconds)
 {
   QuadflowPatternAttempt a;
   auto skip = [&](const std::string &why) {
@@ -409,9 +409,15 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf)
     if(n <= 0) return skip("two corners at one node");
   const int first = m ? corners[0] : 0;
 
+  quadflow::ChordOptions search;
+  search.time_budget = seconds;
+  const quadflow::TimeBudget searching(seconds);
   const quadflow::PatternMatch match =
-    quadflow::match_pattern(catalogue().catalogue, a.sides, m);
-  if(match.pattern < 0) return skip("no pattern solves its side counts");
+    quadflow::match_pattern(catalogue().catalogue, a.sides, m, search);
+  if(match.pattern < 0)
+    return skip(searching.spent() ?
+                  "the time budget ran out in the search of a pattern" :
+                  "no pattern solves its side counts");
   const quadflow::Pattern &p = catalogue().catalogue.patterns[match.pattern];
   // pattern side 0 starts at the face's corner `rotation`
   int start = first;

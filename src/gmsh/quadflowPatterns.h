@@ -44,8 +44,10 @@ const double kQuadflowCornerTurn = 45.;
 // degenerate curve, nothing embedded, not a periodic copy) with at most five
 // convex corners, only convex ones, and side counts some pattern solves. The
 // boundary nodes are the curves' own; interior nodes are placed by a discrete
-// harmonic map in the surface's parameter plane, on the surface.
-QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf);
+// harmonic map in the surface's parameter plane, on the surface. The search
+// of a disk's pattern stops after seconds (0: no limit) with the best match
+// found by then, if any.
+QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf, double seconds = 0.);
 
 // Whether every quadflow surface of the model will most likely be meshed by a
 // pattern, a structured grid or sectors (from the CAD alone, before any mesh):

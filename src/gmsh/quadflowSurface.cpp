@@ -289,7 +289,7 @@ namespace {
 
   void SurfaceDispatch::tryPattern()
   {
-    _pattern = quadflowMeshWithPattern(_gf);
+    _pattern = quadflowMeshWithPattern(_gf, secondsLeft());
     if(!_pattern.meshed) {
       std::string sides;
       for(int n : _pattern.sides) sides += " " + std::to_string(n);

@@ -235,6 +235,38 @@ TEST_CASE("quantize_chords: no solution is a clean result", "[patterns]")
   CHECK(sol.s == std::vector<int>{7, 3});
 }
 
+TEST_CASE("quantize_chords: a spent time budget stops the search with the best so far",
+          "[patterns]")
+{
+  // one side of 400 segments across 4 chords: 3 free chords, about 10^6 candidates once the
+  // window around the targets is shrunk to max_candidates
+  const std::vector<std::vector<int>> w = {{1, 1, 1, 1}};
+  const std::vector<double> targets = {100., 100., 100., 100.};
+  const auto full = quadflow::quantize_chords(w, {400}, targets);
+  REQUIRE(full.status == quadflow::ChordStatus::Solved);
+  CHECK_FALSE(full.out_of_time);
+  quadflow::ChordOptions spent;
+  spent.time_budget = 1e-12;
+  const auto cut = quadflow::quantize_chords(w, {400}, targets, spent);
+  CHECK(cut.out_of_time);
+  // what it returns is a solution all the same, never better than the full search's
+  REQUIRE(cut.status == quadflow::ChordStatus::Solved);
+  CHECK(std::accumulate(cut.s.begin(), cut.s.end(), 0) == 400);
+  CHECK(cut.score >= full.score);
+}
+
+TEST_CASE("match_pattern: a spent time budget still gives a first match", "[patterns]")
+{
+  const quadflow::PatternCatalogue catalogue = quadflow::builtin_patterns().catalogue;
+  quadflow::ChordOptions spent;
+  spent.time_budget = 1e-12;
+  const quadflow::PatternMatch full = quadflow::match_pattern(catalogue, {10, 10, 10, 10}, 4);
+  const quadflow::PatternMatch cut =
+      quadflow::match_pattern(catalogue, {10, 10, 10, 10}, 4, spent);
+  REQUIRE(full.pattern >= 0);
+  CHECK(cut.pattern >= 0);
+}
+
 TEST_CASE("quantize_chords: exact optimum against brute force", "[patterns]")
 {
   std::mt19937 rng(11);
