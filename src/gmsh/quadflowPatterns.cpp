@@ -409,15 +409,13 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf, double seconds)
     if(n <= 0) return skip("two corners at one node");
   const int first = m ? corners[0] : 0;
 
+  // the search stops at the deadline only once it has a match: no match is
+  // never the budget's doing
   quadflow::ChordOptions search;
   search.time_budget = seconds;
-  const quadflow::TimeBudget searching(seconds);
   const quadflow::PatternMatch match =
     quadflow::match_pattern(catalogue().catalogue, a.sides, m, search);
-  if(match.pattern < 0)
-    return skip(searching.spent() ?
-                  "the time budget ran out in the search of a pattern" :
-                  "no pattern solves its side counts");
+  if(match.pattern < 0) return skip("no pattern solves its side counts");
   const quadflow::Pattern &p = catalogue().catalogue.patterns[match.pattern];
   // pattern side 0 starts at the face's corner `rotation`
   int start = first;

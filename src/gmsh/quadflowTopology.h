@@ -34,11 +34,12 @@ struct QuadflowTopologyTotals {
 
 // Cavity remeshing on every surface of m that the dispatcher meshed (reports,
 // by tag), all-quad, not periodic, not discrete (whole-face pattern meshes
-// too), with interior irregular vertices: each in turn with each boldness of
-// cavity remeshing until keep_topology takes one (the floor from the model's
-// minimum SICN, topology_floor), one surface after the other; then the changes
-// that keep the model's mean SICN within Mesh.QuadflowTopologyMeanLoss
-// (select_topology_changes) are committed. The irregular vertices kept are
+// too), with interior irregular vertices: each in turn with each try of
+// cavity remeshing (a boldness, with or without a floor for every cavity)
+// until keep_topology takes one (the floor from the model's minimum SICN,
+// topology_floor) and the mean rule could select it alone, one surface after
+// the other; then the changes that keep the model's mean SICN within
+// Mesh.QuadflowTopologyMeanLoss (select_topology_changes) are committed. The irregular vertices kept are
 // those at the singularities of the guiding field on a surface (none when it
 // was left out of it). Each surface's remeshing stops trying cavities after
 // Mesh.QuadflowTimeBudget or when budget (the model's) runs out; the surfaces
