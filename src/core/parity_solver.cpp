@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <memory>
 #include <unordered_map>
 #include <numeric>
 #include <queue>
@@ -222,14 +223,14 @@ private:
 // optimal = false): every round's matching is a T-join, so the flips are valid either way.
 constexpr int kMaxPricingRounds = 12;
 
-// Toggles x (over global curve ids) by a T-join of the component, minimum when it returns
-// true in exact. Returns false when no matching could be completed.
-bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
-                 const std::vector<int> &terminals, int nearest_terminals,
-                 const TimeBudget &budget, std::vector<uint8_t> &x, bool &exact) {
+// The dual graph of one component: a node per surface (local ids in the order of
+// `surfaces`), an edge per free curve between two of them, and each node's cheapest free
+// curve to the outside (a curve of one surface).
+DualGraph dual_graph(const Reduced &r, const std::vector<int> &surfaces,
+                     std::vector<int> &local) {
   DualGraph g;
   g.n = int(surfaces.size());
-  std::vector<int> local(r.S, -1);
+  local.assign(r.S, -1);
   for (int k = 0; k < g.n; ++k) local[surfaces[k]] = k;
   g.adj.resize(g.n);
   g.boundary_cost.assign(g.n, kLocked);
@@ -250,174 +251,251 @@ bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
         g.adj[local[c[1]]].push_back({local[c[0]], j});
       }
     }
+  return g;
+}
 
-  const int k = int(terminals.size());
-  std::vector<int> term_of(g.n, -1);
-  Searcher search(g, r.w);
-  for (int a = 0; a < k; ++a) {
-    term_of[local[terminals[a]]] = a;
-    search.mark_terminal(local[terminals[a]]);
+using Matching =
+    lemon::MaxWeightedPerfectMatching<lemon::SmartGraph, lemon::SmartGraph::EdgeMap<double>>;
+
+// One round's matching over the candidate pairs: a node per terminal, one for the outside
+// when their count is odd, an edge per candidate weighted -cost (LEMON maximizes).
+struct CandidateMatching {
+  lemon::SmartGraph graph;
+  std::vector<lemon::SmartGraph::Node> node;
+  lemon::SmartGraph::Node outside = lemon::INVALID;
+  lemon::SmartGraph::EdgeMap<double> weight{graph};
+  std::unique_ptr<Matching> matching;
+};
+
+// The minimum-weight T-join of one component's odd surfaces (the terminals) as a perfect
+// matching in the metric closure of its dual graph, on candidate pairs that the pricing above
+// adds round by round.
+class TJoin {
+public:
+  TJoin(const Reduced &r, const std::vector<int> &surfaces, const std::vector<int> &terminals)
+      : terminals_(terminals), g_(dual_graph(r, surfaces, local_)), search_(g_, r.w),
+        k_(int(terminals.size())), outside_(k_ % 2 == 1), term_of_(g_.n, -1),
+        out_(k_, kLocked), exit_(k_, -1), searched_(k_, -1.), within_(k_) {
+    for (int a = 0; a < k_; ++a) {
+      term_of_[local_[terminals_[a]]] = a;
+      search_.mark_terminal(local_[terminals_[a]]);
+    }
   }
-  const bool outside = (k % 2 == 1);
-  auto key = [](int a, int c) {
-    return (uint64_t(uint32_t(std::min(a, c))) << 32) | uint32_t(std::max(a, c));
-  };
 
-  std::vector<double> out(k, kLocked);
-  std::vector<int> exit(k, -1);
-  // candidate pairs (a < c) and their cost in the closure: a path, or both leaving the model
+  int terminals() const { return k_; }
+  void nearest_pairs(int nearest, const std::vector<int> &which);
+  void chain_pairs();
+  bool match(CandidateMatching &m) const;
+  int price(const CandidateMatching &m);
+  void flip(const CandidateMatching &m, std::vector<uint8_t> &x);
+
+private:
+  // a candidate pair (a < c) and its cost in the closure: a path, or both leaving the model
   struct Pair {
     int a, c;
     double cost;
   };
-  std::vector<Pair> pairs;
-  std::unordered_map<uint64_t, int> candidates;  // key -> index in pairs
-  auto add_pair = [&](int a, int c, double path) {
-    const double d = std::min(path, out[a] + out[c]);
-    if (!std::isfinite(d)) return false;
-    auto [it, fresh] = candidates.emplace(key(a, c), int(pairs.size()));
-    if (fresh) pairs.push_back({std::min(a, c), std::max(a, c), d});
-    else pairs[it->second].cost = std::min(pairs[it->second].cost, d);
-    return fresh;
-  };
-  // the candidates of the terminals `which` (all when empty) among their `nearest` nearest
-  auto nearest_pairs = [&](int nearest, const std::vector<int> &which) {
-    std::vector<std::vector<std::pair<int, double>>> near(k);
-    for (int i = 0; i < (which.empty() ? k : int(which.size())); ++i) {
-      const int a = which.empty() ? i : which[i];
-      search.run(local[terminals[a]], nearest, g.has_boundary);
-      out[a] = search.exit_cost;
-      exit[a] = search.exit_node;
-      for (int v : search.settled_terminals) near[a].push_back({term_of[v], search.dist(v)});
-    }
-    for (int a = 0; a < k; ++a)
-      for (auto [c, d] : near[a]) add_pair(a, c, d);
-  };
-  // Pairs that make a perfect matching among the candidates certain: the terminals in
-  // depth-first order over the dual graph (connected), paired one after the other, each
-  // pair at its true distance; with an odd count, one that can leave the model is left to
-  // the outside.
-  auto chain_pairs = [&]() {
-    std::vector<int> order, stack = {0};
-    std::vector<char> seen(g.n, 0);
-    seen[0] = 1;
-    while (!stack.empty()) {
-      const int u = stack.back();
-      stack.pop_back();
-      if (term_of[u] >= 0) order.push_back(term_of[u]);
-      for (auto [v, j] : g.adj[u])
-        if (!seen[v]) {
-          seen[v] = 1;
-          stack.push_back(v);
-        }
-    }
-    if (outside)
-      for (std::size_t i = 0; i < order.size(); ++i)
-        if (std::isfinite(out[order[i]])) {
-          order.erase(order.begin() + i);
-          break;
-        }
-    for (std::size_t i = 0; i + 1 < order.size(); i += 2) {
-      const int a = order[i], c = order[i + 1];
-      search.run(local[terminals[a]], 0, false, local[terminals[c]]);
-      add_pair(a, c, search.dist(local[terminals[c]]));
-    }
-  };
-  int nearest = std::min(std::max(1, k - 1), std::max(1, nearest_terminals));
-  nearest_pairs(nearest, {});
-  bool chained = false;
+  static uint64_t key(int a, int c) {
+    return (uint64_t(uint32_t(std::min(a, c))) << 32) | uint32_t(std::max(a, c));
+  }
+  int node_of(int a) const { return local_[terminals_[a]]; }
+  bool add_pair(int a, int c, double path);
+  int price_paths(const std::vector<double> &p);
+  int price_outside(const std::vector<double> &p);
+  void leave_model(int a, std::vector<uint8_t> &x);
 
+  const std::vector<int> &terminals_;
+  std::vector<int> local_;  // surface -> node of the dual graph
+  DualGraph g_;
+  Searcher search_;
+  int k_;
+  bool outside_;
+  std::vector<int> term_of_;  // node -> terminal, or -1
+  std::vector<double> out_;   // each terminal's cheapest way out of the model
+  std::vector<int> exit_;     // and the node it leaves from
+  std::vector<Pair> pairs_;
+  std::unordered_map<uint64_t, int> candidates_;  // key -> index in pairs_
   // each terminal's search radius so far in the pricing, and the terminals found within it
-  std::vector<double> searched(k, -1.);
-  std::vector<std::vector<std::pair<int, double>>> within(k);
+  std::vector<double> searched_;
+  std::vector<std::vector<std::pair<int, double>>> within_;
+};
+
+bool TJoin::add_pair(int a, int c, double path) {
+  const double d = std::min(path, out_[a] + out_[c]);
+  if (!std::isfinite(d)) return false;
+  auto [it, fresh] = candidates_.emplace(key(a, c), int(pairs_.size()));
+  if (fresh) pairs_.push_back({std::min(a, c), std::max(a, c), d});
+  else pairs_[it->second].cost = std::min(pairs_[it->second].cost, d);
+  return fresh;
+}
+
+// The candidates of the terminals `which` (all when empty) among their `nearest` nearest.
+void TJoin::nearest_pairs(int nearest, const std::vector<int> &which) {
+  std::vector<std::vector<std::pair<int, double>>> near(k_);
+  for (int i = 0; i < (which.empty() ? k_ : int(which.size())); ++i) {
+    const int a = which.empty() ? i : which[i];
+    search_.run(node_of(a), nearest, g_.has_boundary);
+    out_[a] = search_.exit_cost;
+    exit_[a] = search_.exit_node;
+    for (int v : search_.settled_terminals) near[a].push_back({term_of_[v], search_.dist(v)});
+  }
+  for (int a = 0; a < k_; ++a)
+    for (auto [c, d] : near[a]) add_pair(a, c, d);
+}
+
+// Pairs that make a perfect matching among the candidates certain: the terminals in
+// depth-first order over the dual graph (connected), paired one after the other, each pair at
+// its true distance; with an odd count, one that can leave the model is left to the outside.
+void TJoin::chain_pairs() {
+  std::vector<int> order, stack = {0};
+  std::vector<char> seen(g_.n, 0);
+  seen[0] = 1;
+  while (!stack.empty()) {
+    const int u = stack.back();
+    stack.pop_back();
+    if (term_of_[u] >= 0) order.push_back(term_of_[u]);
+    for (auto [v, j] : g_.adj[u])
+      if (!seen[v]) {
+        seen[v] = 1;
+        stack.push_back(v);
+      }
+  }
+  if (outside_)
+    for (std::size_t i = 0; i < order.size(); ++i)
+      if (std::isfinite(out_[order[i]])) {
+        order.erase(order.begin() + i);
+        break;
+      }
+  for (std::size_t i = 0; i + 1 < order.size(); i += 2) {
+    const int a = order[i], c = order[i + 1];
+    search_.run(node_of(a), 0, false, node_of(c));
+    add_pair(a, c, search_.dist(node_of(c)));
+  }
+}
+
+// The matching on the candidates so far; false when they hold no perfect matching.
+bool TJoin::match(CandidateMatching &m) const {
+  m.node.resize(k_);
+  for (int a = 0; a < k_; ++a) m.node[a] = m.graph.addNode();
+  if (outside_) m.outside = m.graph.addNode();
+  for (const Pair &q : pairs_) m.weight[m.graph.addEdge(m.node[q.a], m.node[q.c])] = -q.cost;
+  if (outside_)
+    for (int a = 0; a < k_; ++a)
+      if (std::isfinite(out_[a])) m.weight[m.graph.addEdge(m.node[a], m.outside)] = -out_[a];
+  m.matching = std::make_unique<Matching>(m.graph, m.weight);
+  return m.matching->run();
+}
+
+double pricing_tolerance(double v) { return 1e-9 * (1. + std::abs(v)); }
+
+// The pairs left out whose path is shorter than their potentials allow; how many were added.
+int TJoin::price_paths(const std::vector<double> &p) {
+  int added = 0;
+  for (int a = 0; a < k_; ++a) {
+    if (!(p[a] > 0.)) continue;  // its pairs are found from the other end
+    const double radius = 2. * p[a] + pricing_tolerance(p[a]);
+    if (radius > searched_[a]) {  // a search a little wider, kept for the next rounds
+      searched_[a] = 1.25 * radius;
+      search_.run_within(node_of(a), searched_[a]);
+      within_[a].clear();
+      for (int v : search_.settled_terminals)
+        within_[a].push_back({term_of_[v], search_.dist(v)});
+    }
+    for (auto [c, d] : within_[a])
+      if (d < p[a] + p[c] - pricing_tolerance(p[a] + p[c]) && !candidates_.count(key(a, c)))
+        added += add_pair(a, c, d);
+  }
+  return added;
+}
+
+// The pairs left out whose cheapest join is through the outside and that the potentials
+// break: out_a + out_c < p_a + p_c, i.e. out_c - p_c < p_a - out_a, a prefix of the sorted.
+int TJoin::price_outside(const std::vector<double> &p) {
+  int added = 0;
+  std::vector<std::pair<double, int>> slack;
+  for (int c = 0; c < k_; ++c)
+    if (std::isfinite(out_[c])) slack.push_back({out_[c] - p[c], c});
+  std::sort(slack.begin(), slack.end());
+  for (int a = 0; a < k_; ++a) {
+    if (!std::isfinite(out_[a])) continue;
+    const double limit = p[a] - out_[a];
+    for (auto [s, c] : slack) {
+      if (s >= limit - pricing_tolerance(limit)) break;
+      if (c != a && !candidates_.count(key(a, c))) added += add_pair(a, c, kLocked);
+    }
+  }
+  return added;
+}
+
+// The pairs left out whose dual constraint the matching's potentials break, added to the
+// candidates; how many.
+int TJoin::price(const CandidateMatching &m) {
+  std::vector<double> p(k_);
+  for (int a = 0; a < k_; ++a) p[a] = -m.matching->nodeValue(m.node[a]);
+  const int added = price_paths(p);
+  return g_.has_boundary ? added + price_outside(p) : added;
+}
+
+void TJoin::leave_model(int a, std::vector<uint8_t> &x) {
+  search_.run(node_of(a), 0, false, exit_[a]);
+  search_.flip_path(exit_[a], x);
+  x[g_.boundary_curve[exit_[a]]] ^= 1;
+}
+
+// Toggles x along the matching's paths and ways out.
+void TJoin::flip(const CandidateMatching &m, std::vector<uint8_t> &x) {
+  std::vector<int> index(m.graph.maxNodeId() + 1, -1);
+  for (int a = 0; a < k_; ++a) index[m.graph.id(m.node[a])] = a;
+  for (int a = 0; a < k_; ++a) {
+    const lemon::SmartGraph::Node mate = m.matching->mate(m.node[a]);
+    const int c = (outside_ && mate == m.outside) ? -1 : index[m.graph.id(mate)];
+    if (c >= 0 && c < a) continue;  // each pair once, from its smaller end
+    if (c < 0) {
+      leave_model(a, x);
+      continue;
+    }
+    // the cost was the smaller of the path and both ways out: take the one it was
+    search_.run(node_of(a), 0, false, node_of(c));
+    const double path = search_.dist(node_of(c));
+    if (out_[a] + out_[c] < path) {
+      leave_model(a, x);
+      leave_model(c, x);
+    } else {
+      search_.flip_path(node_of(c), x);
+    }
+  }
+}
+
+// Toggles x (over global curve ids) by a T-join of the component, minimum when it returns
+// true in exact. Returns false when no matching could be completed.
+bool solve_tjoin(const Reduced &r, const std::vector<int> &surfaces,
+                 const std::vector<int> &terminals, int nearest_terminals,
+                 const TimeBudget &budget, std::vector<uint8_t> &x, bool &exact) {
+  TJoin t(r, surfaces, terminals);
+  const int k = t.terminals();
+  int nearest = std::min(std::max(1, k - 1), std::max(1, nearest_terminals));
+  t.nearest_pairs(nearest, {});
+  bool chained = false;
   exact = false;
   for (int round = 0;; ++round) {
-    lemon::SmartGraph mg;
-    std::vector<lemon::SmartGraph::Node> node(k);
-    for (int a = 0; a < k; ++a) node[a] = mg.addNode();
-    lemon::SmartGraph::Node o = lemon::INVALID;
-    if (outside) o = mg.addNode();
-    lemon::SmartGraph::EdgeMap<double> weight(mg);
-    for (const Pair &q : pairs) weight[mg.addEdge(node[q.a], node[q.c])] = -q.cost;
-    if (outside)
-      for (int a = 0; a < k; ++a)
-        if (std::isfinite(out[a])) weight[mg.addEdge(node[a], o)] = -out[a];
-    lemon::MaxWeightedPerfectMatching<lemon::SmartGraph, lemon::SmartGraph::EdgeMap<double>> m(
-        mg, weight);
-    if (!m.run()) {
+    CandidateMatching m;
+    if (!t.match(m)) {
       // too few candidates: first the chain, which completes a matching whenever one
       // exists, then (should that fail) wider searches for every terminal
       if (!chained) {
         chained = true;
-        chain_pairs();
+        t.chain_pairs();
         continue;
       }
       if (nearest >= k - 1) return false;
       nearest = std::min(k - 1, 2 * nearest);
-      nearest_pairs(nearest, {});
+      t.nearest_pairs(nearest, {});
       continue;
     }
-
-    // pricing: the pairs left out whose dual constraint the potentials break
-    std::vector<double> p(k);
-    for (int a = 0; a < k; ++a) p[a] = -m.nodeValue(node[a]);
-    auto tol = [](double v) { return 1e-9 * (1. + std::abs(v)); };
-    int added = 0;
-    for (int a = 0; a < k; ++a) {
-      if (!(p[a] > 0.)) continue;  // its pairs are found from the other end
-      const double radius = 2. * p[a] + tol(p[a]);
-      if (radius > searched[a]) {  // a search a little wider, kept for the next rounds
-        searched[a] = 1.25 * radius;
-        search.run_within(local[terminals[a]], searched[a]);
-        within[a].clear();
-        for (int v : search.settled_terminals) within[a].push_back({term_of[v], search.dist(v)});
-      }
-      for (auto [c, d] : within[a])
-        if (d < p[a] + p[c] - tol(p[a] + p[c]) && !candidates.count(key(a, c)))
-          added += add_pair(a, c, d);
-    }
-    if (g.has_boundary) {
-      // out_a + out_c < p_a + p_c, i.e. out_c - p_c < p_a - out_a: a prefix of the sorted
-      std::vector<std::pair<double, int>> slack;
-      for (int c = 0; c < k; ++c)
-        if (std::isfinite(out[c])) slack.push_back({out[c] - p[c], c});
-      std::sort(slack.begin(), slack.end());
-      for (int a = 0; a < k; ++a) {
-        if (!std::isfinite(out[a])) continue;
-        const double limit = p[a] - out[a];
-        for (auto [s, c] : slack) {
-          if (s >= limit - tol(limit)) break;
-          if (c != a && !candidates.count(key(a, c))) added += add_pair(a, c, kLocked);
-        }
-      }
-    }
+    const int added = t.price(m);
     if (added == 0 || round + 1 >= kMaxPricingRounds || budget.spent()) {
       exact = added == 0;
-      std::vector<int> index(mg.maxNodeId() + 1, -1);
-      for (int a = 0; a < k; ++a) index[mg.id(node[a])] = a;
-      auto leave_model = [&](int a) {
-        search.run(local[terminals[a]], 0, false, exit[a]);
-        search.flip_path(exit[a], x);
-        x[g.boundary_curve[exit[a]]] ^= 1;
-      };
-      for (int a = 0; a < k; ++a) {
-        const lemon::SmartGraph::Node mate = m.mate(node[a]);
-        const int c = (outside && mate == o) ? -1 : index[mg.id(mate)];
-        if (c >= 0 && c < a) continue;  // each pair once, from its smaller end
-        if (c < 0) {
-          leave_model(a);
-          continue;
-        }
-        // the cost was the smaller of the path and both ways out: take the one it was
-        search.run(local[terminals[a]], 0, false, local[terminals[c]]);
-        const double path = search.dist(local[terminals[c]]);
-        if (out[a] + out[c] < path) {
-          leave_model(a);
-          leave_model(c);
-        } else {
-          search.flip_path(local[terminals[c]], x);
-        }
-      }
+      t.flip(m, x);
       return true;
     }
   }
