@@ -15,6 +15,136 @@ ChordSolution quantize_chords(const std::vector<std::vector<int>> &w, const std:
   return quantize_chords(w, N, target, options, TimeBudget(options.time_budget));
 }
 
+namespace {
+
+  // [w | N] in reduced row echelon form (small integers: exact in doubles): rows [0, rank)
+  // give each pivot chord from the free ones.
+  struct ReducedSides {
+    std::vector<std::vector<double>> a;  // m by c + 1
+    std::vector<int> pivot_col;          // by row, the first `rank` rows
+    int rank = 0;
+    bool consistent = true;  // false: the sides contradict the pattern
+  };
+
+  ReducedSides reduce_sides(const std::vector<std::vector<int>> &w, const std::vector<int> &N)
+  {
+    constexpr double kTiny = 1e-9, kInconsistent = 1e-6;
+    const int m = (int)w.size(), c = (int)w[0].size();
+    ReducedSides r;
+    r.a.assign(m, std::vector<double>(c + 1));
+    auto &a = r.a;
+    for(int i = 0; i < m; i++) {
+      for(int j = 0; j < c; j++) a[i][j] = w[i][j];
+      a[i][c] = N[i];
+    }
+    int &row = r.rank;
+    for(int j = 0; j < c && row < m; j++) {
+      int p = row;
+      for(int i = row + 1; i < m; i++)
+        if(std::abs(a[i][j]) > std::abs(a[p][j])) p = i;
+      if(std::abs(a[p][j]) < kTiny) continue;
+      std::swap(a[p], a[row]);
+      const double d = a[row][j];
+      for(double &x : a[row]) x /= d;
+      for(int i = 0; i < m; i++) {
+        if(i == row || std::abs(a[i][j]) < kTiny) continue;
+        const double f = a[i][j];
+        for(int k = 0; k <= c; k++) a[i][k] -= f * a[row][k];
+      }
+      r.pivot_col.push_back(j);
+      row++;
+    }
+    for(int i = row; i < m; i++)
+      if(std::abs(a[i][c]) > kInconsistent) r.consistent = false;
+    return r;
+  }
+
+  // The chords the enumeration runs over (those the side equations leave free and that cross
+  // a side), each in [lo, hi]; a chord crossing no side takes its rounded target in s.
+  struct FreeChords {
+    std::vector<int> cols, lo, hi;
+    bool feasible = true;  // false: a side too short for the chords crossing it
+  };
+
+  FreeChords free_chords(const std::vector<std::vector<int>> &w, const std::vector<int> &N,
+                         const std::vector<double> &target, const ReducedSides &r,
+                         std::vector<int> &s)
+  {
+    const int m = (int)w.size(), c = (int)target.size();
+    std::vector<char> is_pivot(c, 0);
+    for(int j : r.pivot_col) is_pivot[j] = 1;
+    FreeChords f;
+    for(int j = 0; j < c; j++) {
+      if(is_pivot[j]) continue;
+      bool crosses = false;
+      int ub = std::numeric_limits<int>::max();
+      for(int i = 0; i < m; i++) {
+        if(!w[i][j]) continue;
+        crosses = true;
+        // the other chords of side i take one subdivision each at least
+        const int others = std::accumulate(w[i].begin(), w[i].end(), 0) - w[i][j];
+        ub = std::min(ub, (N[i] - others) / w[i][j]);
+      }
+      if(!crosses) {
+        s[j] = std::max(1, (int)std::lround(target[j]));
+        continue;
+      }
+      if(ub < 1) f.feasible = false;
+      f.cols.push_back(j);
+      f.lo.push_back(1);
+      f.hi.push_back(ub);
+    }
+    return f;
+  }
+
+  // Too many candidates: a window around each target, shrunk until the product fits.
+  void shrink_windows(FreeChords &f, const std::vector<double> &target, long max_candidates)
+  {
+    auto candidates = [&]() {
+      double n = 1.;
+      for(std::size_t k = 0; k < f.cols.size(); k++) n *= f.hi[k] - f.lo[k] + 1;
+      return n;
+    };
+    for(int half = 1 << 20; candidates() > (double)max_candidates && half >= 1; half /= 2)
+      for(std::size_t k = 0; k < f.cols.size(); k++) {
+        const int t = (int)std::lround(target[f.cols[k]]);
+        f.lo[k] = std::max(f.lo[k], t - half);
+        f.hi[k] = std::min(f.hi[k], t + half);
+        if(f.lo[k] > f.hi[k]) f.lo[k] = f.hi[k] = std::max(1, std::min(f.hi[k], t));
+      }
+  }
+
+  // The deviation from the targets (seed, Section 3): sum_j (s_j - t_j)^2 / t_j.
+  double chord_score(const std::vector<int> &v, const std::vector<double> &target)
+  {
+    double e = 0.;
+    for(std::size_t j = 0; j < target.size(); j++) {
+      const double t = std::max(target[j], 1.);
+      e += (v[j] - t) * (v[j] - t) / t;
+    }
+    return e;
+  }
+
+  // The pivot chords of s from the free ones at `at`; false when one is not a positive
+  // integer.
+  bool pivot_chords(const ReducedSides &r, const FreeChords &f, const std::vector<int> &at,
+                    std::vector<int> &s)
+  {
+    constexpr double kNotInteger = 1e-6;
+    const int c = (int)s.size();
+    for(int i = 0; i < r.rank; i++) {
+      double x = r.a[i][c];
+      for(std::size_t k = 0; k < f.cols.size(); k++) x -= r.a[i][f.cols[k]] * at[k];
+      // (chords crossing no side have zero columns: they do not enter)
+      const long v = std::lround(x);
+      if(std::abs(x - v) > kNotInteger || v < 1) return false;
+      s[r.pivot_col[i]] = (int)v;
+    }
+    return true;
+  }
+
+}  // namespace
+
 ChordSolution quantize_chords(const std::vector<std::vector<int>> &w, const std::vector<int> &N,
                               const std::vector<double> &target, const ChordOptions &options,
                               const TimeBudget &budget)
@@ -24,85 +154,16 @@ ChordSolution quantize_chords(const std::vector<std::vector<int>> &w, const std:
   if((int)N.size() != m || m == 0 || c == 0) return best;
   for(const auto &row : w)
     if((int)row.size() != c) return best;
+  const ReducedSides reduced = reduce_sides(w, N);
+  if(!reduced.consistent) return best;
+  std::vector<int> s(c, 1);
+  FreeChords free = free_chords(w, N, target, reduced, s);
+  if(!free.feasible) return best;
+  shrink_windows(free, target, options.max_candidates);
 
-  // Gauss-Jordan elimination of [w | N] (small integers: exact in doubles)
-  std::vector<std::vector<double>> a(m, std::vector<double>(c + 1));
-  for(int i = 0; i < m; i++) {
-    for(int j = 0; j < c; j++) a[i][j] = w[i][j];
-    a[i][c] = N[i];
-  }
-  const double tiny = 1e-9;
-  std::vector<int> pivot_col;  // by row of the reduced system
-  int row = 0;
-  for(int j = 0; j < c && row < m; j++) {
-    int p = row;
-    for(int i = row + 1; i < m; i++)
-      if(std::abs(a[i][j]) > std::abs(a[p][j])) p = i;
-    if(std::abs(a[p][j]) < tiny) continue;
-    std::swap(a[p], a[row]);
-    const double d = a[row][j];
-    for(double &x : a[row]) x /= d;
-    for(int i = 0; i < m; i++) {
-      if(i == row || std::abs(a[i][j]) < tiny) continue;
-      const double f = a[i][j];
-      for(int k = 0; k <= c; k++) a[i][k] -= f * a[row][k];
-    }
-    pivot_col.push_back(j);
-    row++;
-  }
-  for(int i = row; i < m; i++)
-    if(std::abs(a[i][c]) > 1e-6) return best;  // the sides contradict the pattern
-
-  std::vector<char> is_pivot(c, 0);
-  for(int j : pivot_col) is_pivot[j] = 1;
-  std::vector<int> s(c, 1), free_cols;
-  std::vector<int> lo, hi;
-  for(int j = 0; j < c; j++) {
-    if(is_pivot[j]) continue;
-    bool crosses = false;
-    int ub = std::numeric_limits<int>::max();
-    for(int i = 0; i < m; i++) {
-      if(!w[i][j]) continue;
-      crosses = true;
-      // the other chords of side i take one subdivision each at least
-      const int others = std::accumulate(w[i].begin(), w[i].end(), 0) - w[i][j];
-      ub = std::min(ub, (N[i] - others) / w[i][j]);
-    }
-    if(!crosses) {
-      s[j] = std::max(1, (int)std::lround(target[j]));
-      continue;
-    }
-    if(ub < 1) return best;
-    free_cols.push_back(j);
-    lo.push_back(1);
-    hi.push_back(ub);
-  }
-  // too many candidates: a window around each target, shrunk until the product fits
-  auto candidates = [&]() {
-    double n = 1.;
-    for(std::size_t f = 0; f < free_cols.size(); f++) n *= hi[f] - lo[f] + 1;
-    return n;
-  };
-  for(int half = 1 << 20; candidates() > (double)options.max_candidates && half >= 1;
-      half /= 2)
-    for(std::size_t f = 0; f < free_cols.size(); f++) {
-      const int t = (int)std::lround(target[free_cols[f]]);
-      lo[f] = std::max(lo[f], t - half);
-      hi[f] = std::min(hi[f], t + half);
-      if(lo[f] > hi[f]) lo[f] = hi[f] = std::max(1, std::min(hi[f], t));
-    }
-
-  auto score = [&](const std::vector<int> &v) {
-    double e = 0.;
-    for(int j = 0; j < c; j++) {
-      const double t = std::max(target[j], 1.);
-      e += (v[j] - t) * (v[j] - t) / t;
-    }
-    return e;
-  };
   // odometer over the free chords; the pivot chords follow from the reduced system
-  std::vector<int> at = lo;
-  const std::size_t F = free_cols.size();
+  std::vector<int> at = free.lo;
+  const std::size_t F = free.cols.size();
   for(long tried = 1;; tried++) {
     // a spent budget ends the search once it has a solution to give
     if(tried % ChordOptions::kCandidatesPerCheck == 0 && best.status == ChordStatus::Solved &&
@@ -110,19 +171,9 @@ ChordSolution quantize_chords(const std::vector<std::vector<int>> &w, const std:
       best.out_of_time = true;
       break;
     }
-    for(std::size_t f = 0; f < F; f++) s[free_cols[f]] = at[f];
-    bool ok = true;
-    for(int i = 0; i < row && ok; i++) {
-      double x = a[i][c];
-      for(std::size_t f = 0; f < F; f++) x -= a[i][free_cols[f]] * at[f];
-      // (chords crossing no side have zero columns: they do not enter)
-      const long r = std::lround(x);
-      if(std::abs(x - r) > 1e-6 || r < 1) ok = false;
-      else
-        s[pivot_col[i]] = (int)r;
-    }
-    if(ok) {
-      const double e = score(s);
+    for(std::size_t f = 0; f < F; f++) s[free.cols[f]] = at[f];
+    if(pivot_chords(reduced, free, at, s)) {
+      const double e = chord_score(s, target);
       if(best.status != ChordStatus::Solved || e < best.score) {
         best.status = ChordStatus::Solved;
         best.s = s;
@@ -131,8 +182,8 @@ ChordSolution quantize_chords(const std::vector<std::vector<int>> &w, const std:
     }
     std::size_t f = 0;
     for(; f < F; f++) {
-      if(++at[f] <= hi[f]) break;
-      at[f] = lo[f];
+      if(++at[f] <= free.hi[f]) break;
+      at[f] = free.lo[f];
     }
     if(f == F) break;
   }
