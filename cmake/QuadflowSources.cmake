@@ -7,6 +7,7 @@ set(QUADFLOW_CORE_SOURCES
   src/core/parity_solver.cpp
   src/core/parity_groups.cpp
   src/core/element_quality.cpp
+  src/core/mesh_orientation.cpp
   src/core/triangle_removal.cpp
   src/core/winslow_smoother.cpp
   src/core/surface_smoother.cpp

@@ -38,4 +38,11 @@ double inverse_condition_number(const std::vector<Eigen::Vector3d> &points,
                                 const std::array<int, 4> &element,
                                 const Eigen::Vector3d &normal);
 
+/// The unit normal of a polygon in space (the sum of the cross products of its fan from its
+/// first node, normalized; zero when they cancel).
+/// @param[in] points   node positions
+/// @param[in] polygon  node indices in order, at least 3
+Eigen::Vector3d polygon_normal(const std::vector<Eigen::Vector3d> &points,
+                               const std::vector<int> &polygon);
+
 }  // namespace quadflow

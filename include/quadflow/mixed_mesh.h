@@ -1,7 +1,9 @@
 // include/quadflow/mixed_mesh.h: the mesh of one surface as the finishing stages see it.
 // SPDX-License-Identifier: GPL-2.0-or-later
 #pragma once
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,6 +28,18 @@ struct MixedMesh {
 
 /// Number of corners of an element: 3 or 4.
 inline int corner_count(const std::array<int, 4> &e) { return e[3] < 0 ? 3 : 4; }
+
+/// The directed edge a -> b of a mesh as one integer (a hash map's key).
+inline std::uint64_t edge_key(int a, int b)
+{
+  return (std::uint64_t)(std::uint32_t)a << 32 | (std::uint32_t)b;
+}
+
+/// The edge a - b whichever way it runs, as one integer.
+inline std::uint64_t undirected_edge_key(int a, int b)
+{
+  return edge_key(std::min(a, b), std::max(a, b));
+}
 
 /// Number of triangles of a mesh.
 inline int triangle_count(const MixedMesh &mesh)

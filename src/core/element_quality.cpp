@@ -73,4 +73,15 @@ double inverse_condition_number(const std::vector<Eigen::Vector3d> &points,
   return std::max(-1., q);
 }
 
+Eigen::Vector3d polygon_normal(const std::vector<Eigen::Vector3d> &p,
+                               const std::vector<int> &polygon)
+{
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d &o = p[polygon[0]];
+  for(std::size_t k = 1; k + 1 < polygon.size(); k++)
+    n += (p[polygon[k]] - o).cross(p[polygon[k + 1]] - o);
+  const double len = n.norm();
+  return len > 0. ? Eigen::Vector3d(n / len) : n;
+}
+
 }  // namespace quadflow
