@@ -17,5 +17,9 @@ set(QUADFLOW_CORE_SOURCES
   src/core/pattern_catalogue.cpp
   src/core/chord_quantizer.cpp
   src/core/pattern_mesh.cpp
+  src/core/ring_layout.cpp
+  src/core/cube_sphere.cpp
+  src/core/cone_layout.cpp
+  src/core/surface_shape.cpp
   src/core/quad_valence.cpp
 )

@@ -5,12 +5,14 @@ include(Catch)
 add_executable(test_core
   core/main.cpp
   core/test_gf2_system.cpp
+  core/test_layouts.cpp
   core/test_mesh_statistics.cpp
   core/test_method_choice.cpp
   core/test_parity_solver.cpp
   core/test_parity_groups.cpp
   core/test_patterns.cpp
   core/test_quad_valence.cpp
+  core/test_surface_shape.cpp
   core/test_quality_polisher.cpp
   core/test_surface_finish.cpp
   core/test_time_budget.cpp

@@ -4,6 +4,7 @@
 #include "quadflowParity.h"
 #include "quadflowOptions.h"
 #include "quadflowParityInternal.h"
+#include "quadflowPatterns.h"
 
 #include <algorithm>
 #include <cmath>
@@ -155,26 +156,6 @@ namespace qfparity {
     return true;
   }
 
-  // A tube's two circles: the surface's one loop is A, S, B, S^-1 with S a
-  // seam (the lateral face of a cylinder). False for any other surface.
-  bool tubeCircles(GFace *gf, GEdge *&a, GEdge *&b)
-  {
-    if(gf->edgeLoops.size() != 1) return false;
-    std::vector<GEdge *> l;
-    for(const GEdgeSigned &es : gf->edgeLoops[0]) l.push_back(es.getEdge());
-    if(l.size() != 4) return false;
-    for(int r = 0; r < 2; r++) {
-      GEdge *seam = l[r + 1];
-      if(seam != l[(r + 3) % 4] || l[r] == l[r + 2] || l[r] == seam ||
-         l[r + 2] == seam)
-        continue;
-      a = l[r];
-      b = l[r + 2];
-      return true;
-    }
-    return false;
-  }
-
 } // namespace qfparity
 
 using qfparity::isLocked;
@@ -182,7 +163,6 @@ using qfparity::masterOf;
 using qfparity::remeshCurve;
 using qfparity::splitLongestSegment;
 using qfparity::targetSegments;
-using qfparity::tubeCircles;
 
 bool quadflowCurveLocked(GEdge *ge) { return isLocked(ge); }
 
@@ -398,7 +378,7 @@ namespace {
     };
     for(GFace *gf : faces) {
       GEdge *a, *b;
-      if(!tubeCircles(gf, a, b)) continue;
+      if(!quadflowTubeCircles(gf, a, b)) continue;
       if(a->degenerate(0) || b->degenerate(0) || masterOf(a) != a ||
          masterOf(b) != b)
         continue;

@@ -22,9 +22,6 @@ namespace qfparity {
   // Re-meshes a curve with exactly segments segments, nodes placed by the size
   // field
   void remeshCurve(GEdge *ge, int segments);
-  // A tube's two circles: the surface's one loop is A, S, B, S^-1 with S a
-  // seam (the lateral face of a cylinder). False for any other surface.
-  bool tubeCircles(GFace *gf, GEdge *&a, GEdge *&b);
 
 } // namespace qfparity
 

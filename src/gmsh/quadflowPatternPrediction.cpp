@@ -25,6 +25,7 @@
 #include "quadflow/chord_quantizer.h"
 #include "quadflow/pattern_catalogue.h"
 #include "quadflow/pattern_mesh.h"
+#include "quadflow/surface_shape.h"
 
 namespace qfp {
 
@@ -32,8 +33,8 @@ namespace qfp {
   // in the parameter plane for the loop's orientation, the turns at the
   // junctions from the curves' tangents, as readLoop measures them on the mesh.
   // False when the loop cannot be read so.
-  bool cadLoopCorners(GFace *gf, const GEdgeLoop &edgeLoop, int &convex,
-                      int &reflex, double &area)
+  bool cadLoopCorners(GFace *gf, const GEdgeLoop &edgeLoop,
+                      quadflow::LoopCorners &corners)
   {
     std::vector<LoopCurve> pieces; // without nodes: there is no mesh yet
     std::vector<SPoint2> polygon;
@@ -56,9 +57,9 @@ namespace qfp {
     }
     if(pieces.empty() || polygon.size() < 3) return false;
     const double signed_ = signedArea(polygon);
-    area = std::abs(signed_);
+    corners.area = std::abs(signed_);
     const double orientation = signed_ > 0. ? 1. : -1.;
-    convex = reflex = 0;
+    corners.convex = corners.reflex = 0;
     for(std::size_t k = 0; k < pieces.size(); k++) {
       const LoopCurve &in = pieces[(k + pieces.size() - 1) % pieces.size()],
                       &out = pieces[k];
@@ -85,66 +86,37 @@ namespace qfp {
       // without the tip rule: a face that is a pattern only with it (a sliver)
       // stays in the guiding field, whose sizes its neighbours' curves use
       const int kind = cornerKind(n, tin, tout, orientation);
-      convex += kind > 0;
-      reflex += kind < 0;
+      corners.convex += kind > 0;
+      corners.reflex += kind < 0;
     }
     return true;
   }
 
-  // Whether a surface will most likely get a pattern, from its CAD alone: a
-  // disk with at most 5 convex corners and no reflex one, a tube, a torus or a
-  // cone, a face with one smooth hole whose outer loop has no reflex corner.
-  // The side counts are not known yet.
+  // Whether a surface will most likely get a pattern, from its CAD alone
+  // (quadflow::likely_pattern on its shape and its loops' corners). The side
+  // counts are not known yet.
   bool likelyPattern(GFace *gf)
   {
     if(gf->getMeshMaster() != gf) return true; // a copy of its master's mesh
     if(!gf->embeddedEdges().empty() || !gf->embeddedVertices().empty())
       return false;
-    if(gf->edgeLoops.size() == 1) {
-      SVector3 centre;
-      double radius;
-      if(fullSphere(gf, centre, radius)) return true;
-      std::map<GEdge *, int> count;
-      bool degenerate = false;
-      for(const GEdgeSigned &es : gf->edgeLoops[0]) {
-        count[es.getEdge()]++;
-        degenerate |= es.getEdge()->degenerate(0);
+    quadflow::SurfaceShape shape = quadflowSurfaceShape(gf);
+    // (the former prediction, until the next commit: two loops and a seam as a
+    // ring)
+    if(shape.why == "a hole and a seam") shape.kind = quadflow::SurfaceKind::ring;
+    std::vector<quadflow::LoopCorners> corners;
+    if(shape.kind == quadflow::SurfaceKind::disk ||
+       shape.kind == quadflow::SurfaceKind::ring)
+      for(const GEdgeLoop &l : gf->edgeLoops) {
+        quadflow::LoopCorners c;
+        if(!cadLoopCorners(gf, l, c)) return false;
+        corners.push_back(c);
       }
-      int seams = 0;
-      for(const auto &c : count) seams += c.second == 2;
-      if(seams == 1 && degenerate) {
-        // a cone: a rim of any curves, the seam twice and the apex
-        int apexes = 0;
-        for(const auto &c : count) apexes += c.first->degenerate(0);
-        return apexes == 1 && count.size() >= 3;
-      }
-      if(seams) {
-        // a tube (A, S, B, S^-1) or a torus (S1, S2, S1^-1, S2^-1), chains of
-        // one curve
-        if(degenerate || gf->edgeLoops[0].count() != 4) return false;
-        std::vector<GEdge *> l;
-        for(const GEdgeSigned &es : gf->edgeLoops[0]) l.push_back(es.getEdge());
-        return (l[0] == l[2] || l[1] == l[3]);
-      }
-      int convex, reflex;
-      double area;
-      if(!cadLoopCorners(gf, gf->edgeLoops[0], convex, reflex, area))
-        return false;
-      return reflex == 0 && convex <= 5;
-    }
-    if(gf->edgeLoops.size() == 2) {
-      int convex[2], reflex[2];
-      double area[2];
-      for(int l = 0; l < 2; l++) {
-        for(const GEdgeSigned &es : gf->edgeLoops[l])
-          if(es.getEdge()->degenerate(0)) return false;
-        if(!cadLoopCorners(gf, gf->edgeLoops[l], convex[l], reflex[l], area[l]))
-          return false;
-      }
-      const int outer = area[0] >= area[1] ? 0 : 1, inner = 1 - outer;
-      return reflex[outer] == 0 && convex[inner] == 0 && reflex[inner] == 0;
-    }
-    return false;
+    SVector3 centre;
+    double radius;
+    const bool round = shape.kind == quadflow::SurfaceKind::sphere &&
+                       fullSphere(gf, centre, radius);
+    return quadflow::likely_pattern(shape, corners, round);
   }
 
 } // namespace qfp
@@ -152,6 +124,12 @@ namespace qfp {
 using namespace qfp;
 
 bool quadflowLikelyPattern(GFace *gf) { return likelyPattern(gf); }
+
+bool quadflowLoopCorners(GFace *gf, const GEdgeLoop &loop,
+                         quadflow::LoopCorners &corners)
+{
+  return cadLoopCorners(gf, loop, corners);
+}
 
 bool quadflowPatternsForEverySurface(GModel *m, int &surfaces)
 {

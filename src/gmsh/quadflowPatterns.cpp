@@ -26,6 +26,7 @@
 #include "quadflow/chord_quantizer.h"
 #include "quadflow/pattern_catalogue.h"
 #include "quadflow/pattern_mesh.h"
+#include "quadflow/surface_shape.h"
 
 namespace qfp {
 
@@ -102,14 +103,12 @@ namespace qfp {
   }
 
   // What a loop does at a junction: +1 a convex corner, -1 a reflex one, 0
-  // flat. n: the surface normal there (not zero), tin and tout: the tangents of
-  // the curves before and after it (not zero), orientation: +1 when the loop
-  // runs counter-clockwise about n. The tangents are projected onto the tangent
-  // plane; a turn of more than kQuadflowCornerTurn degrees either way counts.
-  // At a pole (pole true: a degenerate curve, or a point where Su x Sv
-  // vanishes) the normal is a guess and a tip turns by nearly 180 degrees,
-  // where the sign of the turn is lost: a turn of more than 150 degrees either
-  // way is taken as a tip, convex (a reflex cusp at a pole is not expected).
+  // flat (quadflow::corner_kind). n: the surface normal there (not zero), tin
+  // and tout: the tangents of the curves before and after it (not zero),
+  // orientation: +1 when the loop runs counter-clockwise about n. The tangents
+  // are projected onto the tangent plane. At a pole (pole true: a degenerate
+  // curve, or a point where Su x Sv vanishes) the normal is a guess and a tip
+  // turns by nearly 180 degrees, where the sign of the turn is lost.
   int cornerKind(SVector3 n, SVector3 tin, SVector3 tout, double orientation,
                  bool pole)
   {
@@ -118,9 +117,7 @@ namespace qfp {
     tout = unit(tout - n * dot(tout, n));
     const double turn =
       orientation * std::atan2(dot(n, crossprod(tin, tout)), dot(tin, tout));
-    if(pole && std::abs(turn) > 150. * M_PI / 180.) return 1;
-    const double limit = kQuadflowCornerTurn * M_PI / 180.;
-    return turn > limit ? 1 : (turn < -limit ? -1 : 0);
+    return quadflow::corner_kind(turn, pole);
   }
 
   // A new interior node of gf at g, or nullptr when g failed.
@@ -148,6 +145,16 @@ namespace qfp {
     return nullptr;
   }
 
+  quadflow::LoopCurves loopCurves(const GEdgeLoop &edgeLoop)
+  {
+    quadflow::LoopCurves l;
+    for(const GEdgeSigned &es : edgeLoop) {
+      l.curve.push_back(es.getEdge()->tag());
+      l.degenerate.push_back(es.getEdge()->degenerate(0));
+    }
+    return l;
+  }
+
 } // namespace qfp
 
 using namespace qfp;
@@ -160,6 +167,24 @@ const std::vector<std::string> &quadflowPatternErrors()
 int quadflowPatternCount()
 {
   return (int)catalogue().catalogue.patterns.size();
+}
+
+quadflow::SurfaceShape quadflowSurfaceShape(GFace *gf)
+{
+  std::vector<quadflow::LoopCurves> loops;
+  for(const GEdgeLoop &l : gf->edgeLoops) loops.push_back(loopCurves(l));
+  return quadflow::classify_surface(loops);
+}
+
+bool quadflowTubeCircles(GFace *gf, GEdge *&a, GEdge *&b)
+{
+  const auto [first, second] = quadflow::tube_circles(quadflowSurfaceShape(gf));
+  if(first < 0) return false;
+  std::vector<GEdge *> curves;
+  for(const GEdgeSigned &es : gf->edgeLoops[0]) curves.push_back(es.getEdge());
+  a = curves[first];
+  b = curves[second];
+  return true;
 }
 
 namespace qfp {
@@ -246,13 +271,12 @@ namespace qfp {
 
 namespace qfp {
 
-  // Reads a loop; false with a reason when it has a seam (seam set), a curve
-  // without mesh, does not close, or a corner where the surface or a curve has
-  // no tangent.
+  // Reads a loop of a disk or a ring (quadflow::classify_surface); false with a
+  // reason when it has a seam all the same, a curve without mesh, does not
+  // close, or a corner where the surface or a curve has no tangent.
   bool readLoop(GFace *gf, const GEdgeLoop &edgeLoop, LoopShape &shape,
-                std::string &why, bool &seam)
+                std::string &why)
   {
-    seam = false;
     std::vector<LoopCurve> curves;
     std::vector<char> poleBefore; // a degenerate curve just before curves[k]
     bool pole = false;
@@ -260,7 +284,6 @@ namespace qfp {
     for(const GEdgeSigned &es : edgeLoop) {
       GEdge *ge = es.getEdge();
       if(!seen.insert(ge).second) {
-        seam = true;
         why = "a seam (a curve twice in the loop)";
         return false;
       }
@@ -358,6 +381,65 @@ namespace qfp {
 
 } // namespace qfp
 
+namespace qfp {
+
+  // A disk: the best pattern of the catalogue for its corners and side counts
+  QuadflowPatternAttempt meshDisk(GFace *gf, double seconds)
+  {
+    QuadflowPatternAttempt a;
+    auto skip = [&](const std::string &why) {
+      a.reason = why;
+      return a;
+    };
+    LoopShape shape;
+    std::string why;
+    if(!readLoop(gf, gf->edgeLoops[0], shape, why)) return skip(why);
+    const int total = (int)shape.nodes.size();
+    if(total < 4) return skip("fewer than 4 boundary segments");
+    if(total % 2) return skip("an odd number of boundary segments");
+    {
+      std::set<MVertex *> distinct(shape.nodes.begin(), shape.nodes.end());
+      if((int)distinct.size() != total)
+        return skip("a boundary node twice in the loop");
+    }
+    if(!shape.reflex.empty()) return skip("a reflex corner");
+    const std::vector<int> &corners = shape.convex;
+    a.corners = (int)corners.size();
+    if(corners.size() > 5) return skip("more than 5 convex corners");
+    a.candidate = true;
+
+    // sides, from the first corner (or the loop's first node)
+    const int m = (int)corners.size();
+    if(m <= 1)
+      a.sides = {total};
+    else
+      for(int i = 0; i < m; i++)
+        a.sides.push_back((corners[(i + 1) % m] - corners[i] + total) % total);
+    for(int n : a.sides)
+      if(n <= 0) return skip("two corners at one node");
+    const int first = m ? corners[0] : 0;
+
+    // the search stops at the deadline only once it has a match: no match is
+    // never the budget's doing
+    quadflow::ChordOptions search;
+    search.time_budget = seconds;
+    const quadflow::PatternMatch match =
+      quadflow::match_pattern(catalogue().catalogue, a.sides, m, search);
+    if(match.pattern < 0) return skip("no pattern solves its side counts");
+    const quadflow::Pattern &p = catalogue().catalogue.patterns[match.pattern];
+    // pattern side 0 starts at the face's corner `rotation`
+    int start = first;
+    for(int i = 0; i < match.rotation; i++) start += a.sides[i];
+    const QuadflowPatternAttempt made =
+      placePattern(gf, p, match.s, shape.nodes, shape.uv, start, shape.poles);
+    if(!made.meshed) return skip(made.reason);
+    a.meshed = true;
+    a.pattern = p.name;
+    return a;
+  }
+
+} // namespace qfp
+
 QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf, double seconds)
 {
   QuadflowPatternAttempt a;
@@ -368,62 +450,20 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf, double seconds)
   if(gf->getMeshMaster() != gf) return skip("a periodic copy");
   if(!gf->embeddedEdges().empty() || !gf->embeddedVertices().empty())
     return skip("embedded curves or points");
-  if(gf->edgeLoops.size() == 2) return meshRing(gf);
-  if(gf->edgeLoops.size() != 1) return skip("not one boundary loop");
-  {
+  const quadflow::SurfaceShape surface = quadflowSurfaceShape(gf);
+  switch(surface.kind) {
+  case quadflow::SurfaceKind::disk: return meshDisk(gf, seconds);
+  case quadflow::SurfaceKind::ring: return meshRing(gf);
+  case quadflow::SurfaceKind::cone: return meshCone(gf);
+  case quadflow::SurfaceKind::tube:
+  case quadflow::SurfaceKind::torus: return meshPeriodicGrid(gf, surface);
+  case quadflow::SurfaceKind::sphere: {
     SVector3 centre;
     double radius;
     if(GEdge *seam = fullSphere(gf, centre, radius))
       return meshSphere(gf, seam, centre, radius);
+    return skip("a sphere's seam, but not a whole round sphere");
   }
-
-  LoopShape shape;
-  std::string why;
-  bool seam = false;
-  if(!readLoop(gf, gf->edgeLoops[0], shape, why, seam))
-    // a seam: the lateral face of a cylinder or a torus gets a structured grid,
-    // if any
-    return seam ? meshPeriodicGrid(gf) : skip(why);
-  const int total = (int)shape.nodes.size();
-  if(total < 4) return skip("fewer than 4 boundary segments");
-  if(total % 2) return skip("an odd number of boundary segments");
-  {
-    std::set<MVertex *> distinct(shape.nodes.begin(), shape.nodes.end());
-    if((int)distinct.size() != total)
-      return skip("a boundary node twice in the loop");
+  default: return skip(surface.why);
   }
-  if(!shape.reflex.empty()) return skip("a reflex corner");
-  const std::vector<int> &corners = shape.convex;
-  a.corners = (int)corners.size();
-  if(corners.size() > 5) return skip("more than 5 convex corners");
-  a.candidate = true;
-
-  // sides, from the first corner (or the loop's first node)
-  const int m = (int)corners.size();
-  if(m <= 1)
-    a.sides = {total};
-  else
-    for(int i = 0; i < m; i++)
-      a.sides.push_back((corners[(i + 1) % m] - corners[i] + total) % total);
-  for(int n : a.sides)
-    if(n <= 0) return skip("two corners at one node");
-  const int first = m ? corners[0] : 0;
-
-  // the search stops at the deadline only once it has a match: no match is
-  // never the budget's doing
-  quadflow::ChordOptions search;
-  search.time_budget = seconds;
-  const quadflow::PatternMatch match =
-    quadflow::match_pattern(catalogue().catalogue, a.sides, m, search);
-  if(match.pattern < 0) return skip("no pattern solves its side counts");
-  const quadflow::Pattern &p = catalogue().catalogue.patterns[match.pattern];
-  // pattern side 0 starts at the face's corner `rotation`
-  int start = first;
-  for(int i = 0; i < match.rotation; i++) start += a.sides[i];
-  const QuadflowPatternAttempt made =
-    placePattern(gf, p, match.s, shape.nodes, shape.uv, start, shape.poles);
-  if(!made.meshed) return skip(made.reason);
-  a.meshed = true;
-  a.pattern = p.name;
-  return a;
 }

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "quadflow/surface_shape.h"
+
+class GEdge;
+class GEdgeLoop;
 class GFace;
 class GModel;
 
@@ -32,21 +36,30 @@ struct QuadflowPatternAttempt {
   std::string reason; // why no pattern was applied, when not meshed
 };
 
-// Corner tolerance: a junction of two curves on the boundary loop is a convex
-// corner when the loop turns by more than this many degrees there (an interior
-// angle below 135 degrees), measured between the curves' tangents in the
-// surface's tangent plane; a turn of more than this the other way is a reflex
-// corner, and no pattern applies.
-const double kQuadflowCornerTurn = 45.;
+// The kind of surface gf is for the patterns (quadflow::classify_surface on
+// its boundary loops, curves by their tags): the one classification that the
+// prediction, the pattern meshers and the parity pass read.
+quadflow::SurfaceShape quadflowSurfaceShape(GFace *gf);
 
-// Meshes gf, whose boundary curves are meshed, with the best pattern of
-// quadflow's catalogue, if gf is a disk (one boundary loop, no seam, no
-// degenerate curve, nothing embedded, not a periodic copy) with at most five
-// convex corners, only convex ones, and side counts some pattern solves. The
-// boundary nodes are the curves' own; interior nodes are placed by a discrete
-// harmonic map in the surface's parameter plane, on the surface. The search
-// of a disk's pattern stops after seconds (0: no limit) with the best match
-// found by then, if any.
+// The corners of one of gf's boundary loops from the CAD alone (no mesh
+// needed): the turns where its curves meet, measured in the surface's tangent
+// plane (quadflow::corner_kind). False when the loop cannot be read so.
+bool quadflowLoopCorners(GFace *gf, const GEdgeLoop &loop,
+                         quadflow::LoopCorners &corners);
+
+// A tube's two circles, each one curve (quadflow::tube_circles): false for any
+// other surface.
+bool quadflowTubeCircles(GFace *gf, GEdge *&a, GEdge *&b);
+
+// Meshes gf, whose boundary curves are meshed, with the pattern of its kind
+// (quadflowSurfaceShape; nothing embedded, not a periodic copy): a disk with at
+// most five convex corners, only convex ones, gets the best pattern of
+// quadflow's catalogue for its side counts; a ring, sectors; a tube or a
+// torus, a structured grid; a cone, tri3 sectors; a whole round sphere, a
+// cubed sphere. Boundary nodes are the curves' own (a sphere's seam is meshed
+// again); a disk's interior nodes are placed by a discrete harmonic map in the
+// surface's parameter plane, on the surface. The search of a disk's pattern
+// stops after seconds (0: no limit) with the best match found by then, if any.
 QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf, double seconds = 0.);
 
 // Whether every quadflow surface of the model will most likely be meshed by a

@@ -73,19 +73,19 @@ namespace qfp {
                const std::vector<Eigen::Vector2d> &loopUV, int start,
                bool inSpace = false, bool append = false);
   bool readLoop(GFace *gf, const GEdgeLoop &edgeLoop, LoopShape &shape,
-                std::string &why, bool &seam);
+                std::string &why);
 
   // quadflowPatternsPeriodic.cpp
   bool orientedCurveNodes(GEdge *ge, int sign,
                           std::vector<std::pair<MVertex *, double>> &out);
   QuadflowPatternAttempt meshCone(GFace *gf);
-  QuadflowPatternAttempt meshPeriodicGrid(GFace *gf);
+  QuadflowPatternAttempt meshPeriodicGrid(GFace *gf,
+                                          const quadflow::SurfaceShape &shape);
 
   // quadflowPatternsRound.cpp
   GEdge *fullSphere(GFace *gf, SVector3 &centre, double &radius);
   QuadflowPatternAttempt meshSphere(GFace *gf, GEdge *seam, const SVector3 &c,
                                     double radius);
-  void refineSectors(std::vector<int> &bi, std::vector<int> &ai);
   QuadflowPatternAttempt meshSectors(
     GFace *gf, const std::vector<MVertex *> &Br,
     const std::vector<Eigen::Vector2d> &BrUV, const std::vector<MVertex *> &Ar,

@@ -24,6 +24,8 @@
 #include "MVertex.h"
 #include "SVector3.h"
 #include "quadflow/chord_quantizer.h"
+#include "quadflow/cone_layout.h"
+#include "quadflow/ring_layout.h"
 #include "quadflow/pattern_catalogue.h"
 #include "quadflow/pattern_mesh.h"
 
@@ -218,36 +220,6 @@ namespace qfp {
       return "";
     }
 
-    // k sectors, the rim split at even positions nearest equal angles; each
-    // sector's tri3 needs its rim half shorter than the seam. Empty when none
-    // fits.
-    std::vector<int> coneCuts(const ConeFace &c)
-    {
-      const int k0 =
-        std::max(2, (int)std::lround(c.apexAngle / (85. * M_PI / 180.)));
-      for(int k = std::min(k0, 6); k <= c.n / 2; k++) {
-        std::vector<int> cut = {0};
-        for(int i = 1; i < k; i++) {
-          int best = cut.back() + 2;
-          for(int j = best; j <= c.n - 2 * (k - i); j += 2)
-            if(std::abs(c.psi[j] - c.theta * i / k) <
-               std::abs(c.psi[best] - c.theta * i / k))
-              best = j;
-          cut.push_back(best);
-        }
-        cut.push_back(c.n);
-        // a sector around more than half the axis folds its apex quad (two of
-        // 160 and 200 degrees on a rim of 18 segments): more sectors then
-        bool fits = true;
-        for(int i = 0; i < k; i++)
-          fits &= cut[i + 1] - cut[i] >= 2 &&
-                  (cut[i + 1] - cut[i]) / 2 <= c.R - 1 &&
-                  c.psi[cut[i + 1]] - c.psi[cut[i]] <= 0.53 * c.theta;
-        if(fits) return cut;
-      }
-      return {};
-    }
-
     // A point of the developed plane back on the surface: its angle gives the
     // generatrix (between two rim nodes), its distance the place along it
     GPoint coneSurfacePoint(const ConeFace &c, double r, double angle)
@@ -408,7 +380,7 @@ namespace qfp {
     c.gf = gf;
     for(auto step : {readConeLoop, readConeSeam, readConeRim, developCone})
       if(const std::string why = step(c); !why.empty()) return skip(why);
-    const std::vector<int> cut = coneCuts(c);
+    const std::vector<int> cut = quadflow::cone_cuts(c.psi, c.apexAngle, c.R);
     if(cut.empty())
       return skip("a seam of " + std::to_string(c.R) +
                   " segments for a rim of " + std::to_string(c.n));
@@ -456,32 +428,20 @@ namespace qfp {
       std::vector<std::vector<Eigen::Vector2d>> uv;
     };
 
-    // chains: each seam occurrence alone, the curves between them together;
-    // why not four, or ""
-    std::string periodicChains(const std::vector<SignedCurve> &loop,
-                               std::map<GEdge *, int> &count, PeriodicSides &s)
+    // the chains of curves of quadflow::classify_surface's tube or torus
+    void periodicChains(GFace *gf, const quadflow::SurfaceShape &shape,
+                        PeriodicSides &s)
     {
-      int first = -1;
-      for(std::size_t k = 0; k < loop.size(); k++)
-        if(count[loop[k].first] == 2) {
-          first = (int)k;
-          break;
-        }
-      if(first < 0) return "no seam";
-      for(std::size_t k = 0; k < loop.size(); k++) {
-        const auto &e = loop[(first + k) % loop.size()];
-        if(count[e.first] > 2) return "a curve three times in the loop";
-        const bool seam = count[e.first] == 2;
-        if(seam || s.chains.empty() || count[s.chains.back().back().first] == 2)
-          s.chains.emplace_back();
-        s.chains.back().push_back(e);
+      std::vector<SignedCurve> loop;
+      for(const GEdgeSigned &es : gf->edgeLoops[0])
+        loop.emplace_back(es.getEdge(), es.getSign());
+      for(const std::vector<int> &chain : shape.chains) {
+        s.chains.emplace_back();
+        for(int at : chain) s.chains.back().push_back(loop[at]);
       }
-      if(s.chains.size() != 4) return "a seam, but not a tube or a torus";
       // the seam occurrences: each may take either of the seam's two
-      // parametric curves
-      for(int c = 0; c < 4; c++)
-        if(count[s.chains[c][0].first] == 2) s.seamChain.push_back(c);
-      return "";
+      // parametric curves (periodicRectangle)
+      s.seamChain = shape.seam_chains;
     }
 
     // The nodes of each chain, end to end; why not, or ""
@@ -550,7 +510,7 @@ namespace qfp {
     // first circle (chain 1), Br the second reversed (chain 3), both from the
     // seam's start side; V_0 the seam (chain 0), from Br[0] to Ar[0], and V_k
     // the seam's other side (chain 2 reversed), from Br's end to Ar's end;
-    // sectors of one U each in between (refineSectors, meshSectors)
+    // sectors of one U each in between (spread_sector_differences, meshSectors)
     QuadflowPatternAttempt meshTubeSectors(GFace *gf, const PeriodicSides &s)
     {
       const int N = (int)s.nodes[0].size() - 1, M = (int)s.nodes[1].size() - 1;
@@ -562,7 +522,7 @@ namespace qfp {
       for(auto it = s.nodes[3].rbegin(); it != s.nodes[3].rend(); ++it)
         Br.push_back(it->first);
       std::vector<int> bi = {0, M3}, ai = {0, M};
-      refineSectors(bi, ai);
+      quadflow::spread_sector_differences(bi, ai);
       const int k = (int)bi.size() - 1;
       std::vector<std::vector<MVertex *>> V(k + 1);
       std::vector<std::vector<Eigen::Vector2d>> VUV(k + 1);
@@ -627,26 +587,20 @@ namespace qfp {
   // A face whose loop is four chains of curves (a, b, a', b'), where a and a'
   // have as many segments, and b and b': the lateral face of a cylinder (a, a'
   // its two circles, b and b' the two sides of its seam) or of a torus (two
-  // seams). Its mesh: the structured grid, by transfinite interpolation in the
-  // parametric plane, where the seams are two sides of a rectangle; a tube
-  // whose circles differ gets quad4-u sectors (meshTubeSectors).
-  QuadflowPatternAttempt meshPeriodicGrid(GFace *gf)
+  // seams): shape's tube or torus. Its mesh: the structured grid, by
+  // transfinite interpolation in the parametric plane, where the seams are two
+  // sides of a rectangle; a tube whose circles differ gets quad4-u sectors
+  // (meshTubeSectors).
+  QuadflowPatternAttempt meshPeriodicGrid(GFace *gf,
+                                          const quadflow::SurfaceShape &shape)
   {
     QuadflowPatternAttempt a;
     auto skip = [&](const std::string &why) {
       a.reason = why;
       return a;
     };
-    std::vector<SignedCurve> loop;
-    std::map<GEdge *, int> count;
-    for(const GEdgeSigned &es : gf->edgeLoops[0]) {
-      if(es.getEdge()->degenerate(0)) return meshCone(gf);
-      loop.emplace_back(es.getEdge(), es.getSign());
-      count[es.getEdge()]++;
-    }
     PeriodicSides s;
-    if(std::string why = periodicChains(loop, count, s); !why.empty())
-      return skip(why);
+    periodicChains(gf, shape, s);
     if(std::string why = periodicChainNodes(s); !why.empty()) return skip(why);
     if(!periodicRectangle(gf, s))
       return skip("the seam's parametric curves do not close a rectangle");

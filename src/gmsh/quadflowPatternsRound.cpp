@@ -24,6 +24,8 @@
 #include "MVertex.h"
 #include "SVector3.h"
 #include "quadflow/chord_quantizer.h"
+#include "quadflow/cube_sphere.h"
+#include "quadflow/ring_layout.h"
 #include "quadflow/pattern_catalogue.h"
 #include "quadflow/pattern_mesh.h"
 
@@ -66,62 +68,30 @@ namespace qfp {
 
   namespace {
 
-    using GridKey = std::array<long long, 3>;
-
-    // The six faces of a cube projected on a sphere, n cells along each edge:
-    // each grid point by a key (its cube position in the frame, rounded), its
-    // position on the sphere, each face's keys row by row, and the points on
-    // the seam's half plane (y = 0, x >= 0) from south to north
-    struct CubeSphereGrid {
-      std::map<GridKey, SVector3> position;
-      std::vector<std::vector<GridKey>> keys;
-      std::vector<std::pair<double, GridKey>> onSeam;
-    };
-
-    // frame: x towards the seam's middle, y, z to the north pole
-    CubeSphereGrid cubeSphereGrid(const SVector3 &c, double radius,
-                                  const SVector3 (&frame)[3], int n)
+    SVector3 fromEigen(const Eigen::Vector3d &v)
     {
-      const SVector3 &x = frame[0], &y = frame[1], &z = frame[2];
-      // the six cube faces: axis and two tangents, right-handed
-      const SVector3 faces[6][3] = {{x, y, z}, {x * -1., z, y},
-                                    {y, z, x}, {y * -1., x, z},
-                                    {z, x, y}, {z * -1., y, x}};
-      CubeSphereGrid grid;
-      grid.keys.resize(6);
-      for(int f = 0; f < 6; f++)
-        for(int j = 0; j <= n; j++)
-          for(int i = 0; i <= n; i++) {
-            const double alpha = -M_PI / 4 + i * (M_PI / 2) / n;
-            const double beta = -M_PI / 4 + j * (M_PI / 2) / n;
-            // the cube point in the frame (x, y, z)
-            const SVector3 q = faces[f][0] + faces[f][1] * std::tan(alpha) +
-                               faces[f][2] * std::tan(beta);
-            const SVector3 local(dot(q, x), dot(q, y), dot(q, z));
-            const GridKey key = {std::llround(local.x() * 1e9),
-                                 std::llround(local.y() * 1e9),
-                                 std::llround(local.z() * 1e9)};
-            grid.keys[f].push_back(key);
-            if(grid.position.count(key)) continue;
-            grid.position[key] = c + unit(q) * radius;
-            if(key[1] == 0 && key[0] >= 0)
-              grid.onSeam.emplace_back(dot(unit(q), z), key);
-          }
-      std::sort(grid.onSeam.begin(), grid.onSeam.end());
-      return grid;
+      return SVector3(v.x(), v.y(), v.z());
+    }
+
+    std::vector<Eigen::Vector3d> positions(const std::vector<MVertex *> &nodes)
+    {
+      std::vector<Eigen::Vector3d> p;
+      for(const MVertex *v : nodes) p.emplace_back(v->x(), v->y(), v->z());
+      return p;
     }
 
     // The seam meshed again, its nodes where the grid crosses it (nodes gets
     // them and the poles); false, the seam unchanged, when a point does not
     // project on it
-    bool remeshSphereSeam(GFace *gf, GEdge *seam, const CubeSphereGrid &grid,
-                          MVertex *south, MVertex *north,
-                          std::map<GridKey, MVertex *> &nodes)
+    bool remeshSphereSeam(GFace *gf, GEdge *seam,
+                          const quadflow::CubeSphere &grid,
+                          const std::vector<SVector3> &position, MVertex *south,
+                          MVertex *north, std::vector<MVertex *> &nodes)
     {
-      const auto &onSeam = grid.onSeam;
+      const std::vector<int> &onSeam = grid.seam;
       std::vector<MVertex *> seamNodes;
       for(std::size_t k = 1; k + 1 < onSeam.size(); k++) {
-        const SVector3 &p = grid.position.at(onSeam[k].second);
+        const SVector3 &p = position[onSeam[k]];
         const double tp = seam->parFromPoint(SPoint3(p.x(), p.y(), p.z()));
         const GPoint g = seam->point(tp);
         if(!g.succeeded()) {
@@ -134,10 +104,10 @@ namespace qfp {
       seam->lines.clear();
       for(MVertex *v : seam->mesh_vertices) delete v;
       seam->mesh_vertices = seamNodes;
-      nodes[onSeam.front().second] = south;
-      nodes[onSeam.back().second] = north;
+      nodes[onSeam.front()] = south;
+      nodes[onSeam.back()] = north;
       for(std::size_t k = 1; k + 1 < onSeam.size(); k++)
-        nodes[onSeam[k].second] = seamNodes[k - 1];
+        nodes[onSeam[k]] = seamNodes[k - 1];
       MVertex *prev = south;
       for(MVertex *v : seamNodes) {
         seam->lines.push_back(new MLine(prev, v));
@@ -200,37 +170,37 @@ namespace qfp {
     if(x.norm() < 1e-6 * radius)
       return skip("a sphere whose seam is not a meridian");
     x = unit(x);
-    const SVector3 frame[3] = {x, crossprod(z, x), z};
-    const CubeSphereGrid grid = cubeSphereGrid(c, radius, frame, n);
-    if((int)grid.onSeam.size() != 2 * n + 1)
+    const SVector3 y = crossprod(z, x);
+    const quadflow::CubeSphere grid =
+      quadflow::cube_sphere({Eigen::Vector3d(x.x(), x.y(), x.z()),
+                             Eigen::Vector3d(y.x(), y.y(), y.z()),
+                             Eigen::Vector3d(z.x(), z.y(), z.z())},
+                            n);
+    if((int)grid.seam.size() != 2 * n + 1)
       return skip("a sphere grid off its seam");
-    std::map<GridKey, MVertex *> nodes;
-    if(!remeshSphereSeam(gf, seam, grid, south, north, nodes))
+    std::vector<SVector3> position;
+    for(const Eigen::Vector3d &d : grid.direction)
+      position.push_back(c + fromEigen(d) * radius);
+    std::vector<MVertex *> nodes(position.size(), nullptr);
+    if(!remeshSphereSeam(gf, seam, grid, position, south, north, nodes))
       return skip("a seam point that does not project");
     // the other nodes, on the surface
-    for(const auto &[key, p] : grid.position) {
-      if(nodes.count(key)) continue;
+    for(std::size_t k = 0; k < position.size(); k++) {
+      if(nodes[k]) continue;
+      const SVector3 &p = position[k];
       const SPoint2 uv = gf->parFromPoint(SPoint3(p.x(), p.y(), p.z()));
-      MVertex *v = addFaceNode(gf, gf->point(uv));
-      if(!v) {
+      if(!(nodes[k] = addFaceNode(gf, gf->point(uv)))) {
         gf->deleteMesh();
         return skip("a sphere node that does not project");
       }
-      nodes[key] = v;
     }
     // quads facing outwards, or inwards if the surface does
     const bool inwards = sphereFacesInwards(gf, c, radius, north, x);
-    for(int f = 0; f < 6; f++)
-      for(int j = 0; j < n; j++)
-        for(int i = 0; i < n; i++) {
-          const std::vector<GridKey> &k = grid.keys[f];
-          MVertex *q[4] = {nodes[k[j * (n + 1) + i]],
-                           nodes[k[j * (n + 1) + i + 1]],
-                           nodes[k[(j + 1) * (n + 1) + i + 1]],
-                           nodes[k[(j + 1) * (n + 1) + i]]};
-          if(inwards) std::swap(q[1], q[3]);
-          addQuad(gf, q[0], q[1], q[2], q[3]);
-        }
+    for(const std::array<int, 4> &q : grid.quads)
+      if(inwards)
+        addQuad(gf, nodes[q[0]], nodes[q[3]], nodes[q[2]], nodes[q[1]]);
+      else
+        addQuad(gf, nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]);
     gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
     a.pattern = "cube sphere";
@@ -238,27 +208,6 @@ namespace qfp {
                "each edge (seam %d -> %d segments)",
                gf->tag(), n, segments, 2 * n);
     return a;
-  }
-
-  // Splits each sector [bi[j], bi[j+1]] x [ai[j], ai[j+1]] whose arcs differ by
-  // d (even) into min(d / 2, shorter arc / 3) sectors, the difference spread so
-  // that each takes a single U (s_U = 1) where the arcs are long enough.
-  void refineSectors(std::vector<int> &bi, std::vector<int> &ai)
-  {
-    std::vector<int> b = {bi[0]}, c = {ai[0]};
-    for(std::size_t j = 0; j + 1 < bi.size(); j++) {
-      const int Lb = bi[j + 1] - bi[j], La = ai[j + 1] - ai[j];
-      const int shortSide = std::min(La, Lb), d = std::abs(La - Lb);
-      const int k = std::max(1, std::min(d / 2, shortSide / 3));
-      for(int t = 1; t <= k; t++) {
-        const int cs = (int)std::lround((double)shortSide * t / k);
-        const int cu = (int)std::lround((double)(d / 2) * t / k);
-        b.push_back(bi[j] + (Lb > La ? cs + 2 * cu : cs));
-        c.push_back(ai[j] + (La > Lb ? cs + 2 * cu : cs));
-      }
-    }
-    bi = b;
-    ai = c;
   }
 
   // Sectors around a ring: Br and Ar two chains of nodes (a tube's circles, or
@@ -321,25 +270,17 @@ namespace qfp {
       for(int t = ai[i + 1]; t > ai[i]; t--)
         add(Ar[t % Ar.size()], ArUV[t % Ar.size()]);
       for(int m = Ns; m > 0; m--) add(V[i][m], VUV[i][m]);
-      const std::vector<int> sides = {bi[i + 1] - bi[i], Ns, ai[i + 1] - ai[i],
-                                      Ns};
-      const quadflow::Pattern *p = sides[0] == sides[2] ? grid : u;
-      const int rotation =
-        sides[0] >= sides[2] ? 0 : 2; // a U on the longer arc
-      std::vector<int> rotated(4);
-      for(int q = 0; q < 4; q++) rotated[q] = sides[(q + rotation) % 4];
-      const quadflow::ChordSolution sol = quadflow::quantize_chords(
-        p->w, rotated, quadflow::chord_targets(*p, rotated));
-      if(sol.status != quadflow::ChordStatus::Solved) {
+      const quadflow::SectorPattern sp = quadflow::sector_pattern(
+        *grid, *u, bi[i + 1] - bi[i], Ns, ai[i + 1] - ai[i]);
+      if(sp.chords.status != quadflow::ChordStatus::Solved) {
         gf->deleteMesh();
-        a.reason = "a sector whose arcs (" + std::to_string(sides[0]) +
-                   " and " + std::to_string(sides[2]) +
+        a.reason = "a sector whose arcs (" + std::to_string(bi[i + 1] - bi[i]) +
+                   " and " + std::to_string(ai[i + 1] - ai[i]) +
                    " segments) no pattern takes";
         return a;
       }
-      const int start = rotation == 0 ? 0 : sides[0] + sides[1];
-      const QuadflowPatternAttempt made =
-        placePattern(gf, *p, sol.s, loop, loopUV, start, false, true);
+      const QuadflowPatternAttempt made = placePattern(
+        gf, *sp.pattern, sp.chords.s, loop, loopUV, sp.start, false, true);
       if(!made.meshed) {
         gf->deleteMesh();
         return made;
@@ -349,75 +290,6 @@ namespace qfp {
     a.meshed = true;
     return a;
   }
-
-  namespace {
-
-    // The sectors of a face with one hole: their ends on the outer loop (bi:
-    // its corners, or k spread nodes when it has fewer than 3) and on the hole
-    // (ai: the hole's node nearest in angle about its centre, each sector's two
-    // arcs of one parity); why not, or ""
-    std::string ringSectorEnds(const LoopShape &outer, const LoopShape &inner,
-                               std::vector<int> &bi, std::vector<int> &ai)
-    {
-      const int No = (int)outer.nodes.size(), Ni = (int)inner.nodes.size();
-      // the hole's centre, in the parameter plane
-      Eigen::Vector2d c = Eigen::Vector2d::Zero();
-      for(const auto &p : inner.uv) c += p;
-      c /= Ni;
-      auto angle = [&](const Eigen::Vector2d &p) {
-        return std::atan2(p.y() - c.y(), p.x() - c.x());
-      };
-      // cuts on the outer loop: its corners, or k spread nodes when it has
-      // fewer than 3
-      std::vector<int> cuts = outer.convex;
-      if(cuts.size() < 3) {
-        const int k = std::max(3, std::min(8, std::min(No, Ni) / 4));
-        cuts.clear();
-        for(int j = 0; j < k; j++)
-          cuts.push_back((int)std::lround((double)No * j / k) % No);
-      }
-      const int k = (int)cuts.size();
-      // inner ends: the hole's node nearest in angle, each sector's two arcs of
-      // one parity
-      bi.assign(k + 1, 0);
-      ai.assign(k + 1, 0);
-      for(int j = 0; j < k; j++) bi[j] = cuts[j];
-      bi[k] = cuts[0] + No;
-      int previous = -1;
-      for(int j = 0; j < k; j++) {
-        const double t = angle(outer.uv[cuts[j]]);
-        int best = 0;
-        double gap = 1e300;
-        for(int q = 0; q < Ni; q++) {
-          double d = std::abs(std::remainder(angle(inner.uv[q]) - t, 2 * M_PI));
-          if(d < gap) {
-            gap = d;
-            best = q;
-          }
-        }
-        if(j == 0)
-          ai[0] = best;
-        else if(No == Ni)
-          ai[j] = ai[0] + (bi[j] - bi[0]); // equal arcs: quad4 sectors
-        else {
-          // ascending from ai[0], at least 3 segments after the previous end
-          int at = best;
-          while(at < previous) at += Ni;
-          if(at < previous + 3) at = previous + 3;
-          if(((bi[j] - bi[j - 1]) - (at - previous)) % 2) at += 1;
-          ai[j] = at;
-        }
-        previous = ai[j];
-      }
-      ai[k] = ai[0] + Ni;
-      if(ai[k] - ai[k - 1] < 1) return "a hole too small for the sectors";
-      for(int j = 0; j < k; j++)
-        if(((bi[j + 1] - bi[j]) - (ai[j + 1] - ai[j])) % 2)
-          return "sectors of odd differences (a bug)";
-      return "";
-    }
-
-  } // namespace
 
   // A face with one hole: its outer loop with convex corners only, its hole
   // smooth. Cut into four-sided sectors by lines from the outer loop's corners
@@ -434,8 +306,7 @@ namespace qfp {
     LoopShape loops[2];
     for(int l = 0; l < 2; l++) {
       std::string why;
-      bool seam;
-      if(!readLoop(gf, gf->edgeLoops[l], loops[l], why, seam)) return skip(why);
+      if(!readLoop(gf, gf->edgeLoops[l], loops[l], why)) return skip(why);
       if(loops[l].poles) return skip("a hole and a pole");
     }
     if(loops[1].area > loops[0].area) std::swap(loops[0], loops[1]);
@@ -446,29 +317,18 @@ namespace qfp {
       return skip("a hole with corners");
     const int No = (int)outer.nodes.size(), Ni = (int)inner.nodes.size();
     if((No + Ni) % 2) return skip("an odd number of boundary segments");
-    std::vector<int> bi, ai;
-    if(std::string why = ringSectorEnds(outer, inner, bi, ai); !why.empty())
-      return skip(why);
+    quadflow::SectorEnds ends =
+      quadflow::ring_sector_ends(outer.uv, outer.convex, inner.uv);
+    if(!ends.why.empty()) return skip(ends.why);
+    // cut lines: segments as the mean distance over the mean boundary segment
+    const int Ns = quadflow::ring_cross_segments(positions(outer.nodes),
+                                                 positions(inner.nodes), ends);
+    std::vector<int> &bi = ends.outer, &ai = ends.inner;
     const int k = (int)bi.size() - 1;
     // the hole runs counter-clockwise like the outer loop: Ar walks it, from
     // ai[0] on
-    std::vector<MVertex *> Ar(Ni);
-    std::vector<Eigen::Vector2d> ArUV(Ni);
-    for(int q = 0; q < Ni; q++) {
-      Ar[q] = inner.nodes[q];
-      ArUV[q] = inner.uv[q];
-    }
-    // cut lines: segments as the mean distance over the mean boundary segment
-    double h = 0., dist = 0.;
-    for(int q = 0; q < No; q++)
-      h += outer.nodes[q]->distance(outer.nodes[(q + 1) % No]);
-    for(int q = 0; q < Ni; q++)
-      h += inner.nodes[q]->distance(inner.nodes[(q + 1) % Ni]);
-    h /= No + Ni;
-    for(int j = 0; j < k; j++)
-      dist += outer.nodes[bi[j] % No]->distance(Ar[ai[j] % Ni]);
-    // one layer across only without transitions (quad4-u needs two)
-    const int Ns = std::max(No == Ni ? 1 : 2, (int)std::lround(dist / k / h));
+    const std::vector<MVertex *> &Ar = inner.nodes;
+    const std::vector<Eigen::Vector2d> &ArUV = inner.uv;
     // Ar's indices run on a doubled range: wrap them
     std::vector<MVertex *> ArLong;
     std::vector<Eigen::Vector2d> ArLongUV;
@@ -489,7 +349,7 @@ namespace qfp {
     // sectors from corners may hold large differences: spread them (without
     // corners the cuts are spread already; refining there made an annulus
     // worse, 0.80 -> 0.67)
-    if(outer.convex.size() >= 3) refineSectors(bi, ai);
+    if(outer.convex.size() >= 3) quadflow::spread_sector_differences(bi, ai);
     QuadflowPatternAttempt made = meshSectors(
       gf, BrLong, BrLongUV, ArLong, ArLongUV, bi, ai, {}, {}, Ns, true);
     if(!made.meshed) return made;

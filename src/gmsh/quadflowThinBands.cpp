@@ -4,6 +4,7 @@
 
 #include "quadflowParity.h"
 #include "quadflowParityInternal.h"
+#include "quadflowPatterns.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,6 @@
 using qfparity::isLocked;
 using qfparity::remeshCurve;
 using qfparity::targetSegments;
-using qfparity::tubeCircles;
 
 namespace {
 
@@ -179,7 +179,7 @@ namespace {
       return true;
     }
     GEdge *a, *c;
-    if(!tubeCircles(gf, a, c)) return false;
+    if(!quadflowTubeCircles(gf, a, c)) return false;
     b.side[0] = {a};
     b.side[1] = {c};
     return true;
