@@ -48,8 +48,8 @@ struct SurfaceShape {
   /// occurrence alone and the curves between them together
   std::vector<std::vector<int>> chains;
   std::vector<int> seam_chains;  ///< tube, torus: which chains are seam occurrences
-  int poles = 0;                 ///< degenerate curves in the loops
-  int seams = 0;                 ///< curves twice in a loop
+  int poles = 0;                 ///< degenerate curves in the loops (also for other)
+  int seams = 0;                 ///< curves twice in a loop (also for other, on two loops)
 };
 
 /// The kind of a surface from its loops alone.

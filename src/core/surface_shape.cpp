@@ -127,13 +127,16 @@ SurfaceShape classify_surface(const std::vector<LoopCurves> &loops)
       return other("an empty or malformed boundary loop");
   if(loops.size() == 1) return classify_one_loop(loops[0]);
   if(loops.size() != 2) return other("not one boundary loop");
-  for(const LoopCurves &l : loops) {
-    if(pole_count(l)) return other("a hole and a pole");
-    for(const auto &[c, k] : occurrences(l))
-      if(k > 1) return other("a hole and a seam");
-  }
   SurfaceShape s;
-  s.kind = SurfaceKind::ring;
+  for(const LoopCurves &l : loops) {
+    s.poles += pole_count(l);
+    for(const auto &[c, k] : occurrences(l)) s.seams += k > 1;
+  }
+  if(s.poles) s.why = "a hole and a pole";
+  else if(s.seams)
+    s.why = "a hole and a seam";
+  else
+    s.kind = SurfaceKind::ring;
   return s;
 }
 

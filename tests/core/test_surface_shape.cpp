@@ -59,7 +59,10 @@ TEST_CASE("classify_surface: disks, rings and what is neither", "[surface_shape]
   CHECK(dome.poles == 1);
   CHECK(kind_of({loop({1, 2, 3, 4}), loop({5})}) == SurfaceKind::ring);
   // a hole in a tube's face, a hole and a pole, three loops, a curve three times
-  CHECK(kind_of({loop({1, 2, 3, 2}), loop({5})}) == SurfaceKind::other);
+  const quadflow::SurfaceShape pipe = classify_surface({loop({1, 2, 3, 2}), loop({5})});
+  CHECK(pipe.kind == SurfaceKind::other);
+  CHECK(pipe.seams == 1);  // the adapter's guiding field tells this one apart
+  CHECK(pipe.poles == 0);
   CHECK(kind_of({loop({1, kPole}), loop({5})}) == SurfaceKind::other);
   CHECK(kind_of({loop({1}), loop({2}), loop({3})}) == SurfaceKind::other);
   CHECK(kind_of({loop({1, 2, 1, 3, 1})}) == SurfaceKind::other);
