@@ -86,28 +86,6 @@ namespace {
     return std::vector<GEdgeSigned>(loop.begin(), loop.end());
   }
 
-  // Whether a loop turns by less than kBandCornerDegrees where its curves meet:
-  // the loop of a circle cut in arcs, not that of a polygon
-  bool loopIsSmooth(const std::vector<GEdgeSigned> &loop)
-  {
-    const double kBandCornerDegrees = 30.;
-    for(std::size_t i = 0; i < loop.size(); i++) {
-      const GEdgeSigned &a = loop[i], &b = loop[(i + 1) % loop.size()];
-      const Range<double> ra = a.getEdge()->parBounds(0),
-                          rb = b.getEdge()->parBounds(0);
-      SVector3 ta =
-        a.getEdge()->firstDer(a.getSign() > 0 ? ra.high() : ra.low());
-      SVector3 tb =
-        b.getEdge()->firstDer(b.getSign() > 0 ? rb.low() : rb.high());
-      if(a.getSign() < 0) ta *= -1.;
-      if(b.getSign() < 0) tb *= -1.;
-      if(!(ta.norm() > 0.) || !(tb.norm() > 0.)) return false;
-      const double c = dot(ta, tb) / (ta.norm() * tb.norm());
-      if(c < std::cos(kBandCornerDegrees * M_PI / 180.)) return false;
-    }
-    return true;
-  }
-
   // The nodes of a set of curves' meshes, and their total length
   std::vector<MVertex *> meshNodes(const std::vector<GEdge *> &curves,
                                    double &length)
@@ -164,17 +142,22 @@ namespace {
     std::vector<std::pair<GEdge *, int>> counts[2];
   };
 
-  // The band's two sides: the loops of a face with one hole, each smooth, or
-  // a tube's two circles (the loop A, S, B, S^-1 with a seam S)
+  // The band's two sides: the loops of a ring (quadflowSurfaceShape) without
+  // corners (a circle cut in arcs, not a polygon: quadflowLoopCorners), or a
+  // tube's two circles (the loop A, S, B, S^-1 with a seam S)
   bool bandSides(GFace *gf, ThinBand &b)
   {
     if(gf->edgeLoops.size() == 2) {
+      if(quadflowSurfaceShape(gf).kind != quadflow::SurfaceKind::ring)
+        return false;
       for(int l = 0; l < 2; l++) {
         b.loops[l] = loopCurves(gf->edgeLoops[l]);
-        const bool ok = !b.loops[l].empty() && loopIsSmooth(b.loops[l]);
         for(const GEdgeSigned &es : b.loops[l])
           b.side[l].push_back(es.getEdge());
-        if(!ok) return false;
+        quadflow::LoopCorners corners;
+        if(!quadflowLoopCorners(gf, gf->edgeLoops[l], corners) ||
+           corners.convex || corners.reflex)
+          return false;
       }
       return true;
     }
