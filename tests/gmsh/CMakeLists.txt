@@ -50,6 +50,7 @@ quadflow_gmsh_test("winslow smoothing" test_smoothing.py step/mambo_s34.step)
 quadflow_gmsh_test("polish" test_polish.py step/mambo_s34.step step/part.step)
 quadflow_gmsh_test("topology" test_topology.py step/mambo_s34.step step/part.step)
 quadflow_gmsh_test("time budget" test_time_budget.py step/part.step)
+quadflow_gmsh_test("reproducible" test_reproducible.py occ_large/simple_plane.brep 8)
 quadflow_gmsh_test("threads" test_threads.py step/cube_filet.stp brep/cylinder.brep
                    step/mambo_s34.step step/part.step)
 # every CAD file of the Gmsh benchmarks, each in its own gmsh process with a time limit,
