@@ -120,24 +120,6 @@ namespace qfp {
     return quadflow::corner_kind(turn, pole);
   }
 
-  // A new interior node of gf at g, or nullptr when g failed.
-  MVertex *addFaceNode(GFace *gf, const GPoint &g)
-  {
-    if(!g.succeeded()) return nullptr;
-    MFaceVertex *v = new MFaceVertex(g.x(), g.y(), g.z(), gf, g.u(), g.v());
-    gf->mesh_vertices.push_back(v);
-    return v;
-  }
-
-  // Adds the quad a b c d to gf, unless two of its corners are one node (a side
-  // of one segment on a closed curve folds a cell onto itself).
-  bool addQuad(GFace *gf, MVertex *a, MVertex *b, MVertex *c, MVertex *d)
-  {
-    if(a == b || b == c || c == d || d == a || a == c || b == d) return false;
-    gf->quadrangles.push_back(new MQuadrangle(a, b, c, d));
-    return true;
-  }
-
   const quadflow::Pattern *namedPattern(const std::string &name)
   {
     for(const quadflow::Pattern &p : catalogue().catalogue.patterns)
@@ -169,6 +151,35 @@ int quadflowPatternCount()
   return (int)catalogue().catalogue.patterns.size();
 }
 
+MVertex *QuadflowPatternQuads::addNode(GFace *gf, const GPoint &g)
+{
+  if(!g.succeeded()) return nullptr;
+  _nodes.push_back(new MFaceVertex(g.x(), g.y(), g.z(), gf, g.u(), g.v()));
+  return _nodes.back();
+}
+
+bool QuadflowPatternQuads::addQuad(MVertex *a, MVertex *b, MVertex *c,
+                                   MVertex *d)
+{
+  if(a == b || b == c || c == d || d == a || a == c || b == d) return false;
+  _quads.push_back({a, b, c, d});
+  return true;
+}
+
+void QuadflowPatternQuads::clear()
+{
+  for(MVertex *v : _nodes) delete v;
+  _nodes.clear();
+  _quads.clear();
+}
+
+std::vector<MVertex *> QuadflowPatternQuads::releaseNodes()
+{
+  std::vector<MVertex *> nodes;
+  nodes.swap(_nodes);
+  return nodes;
+}
+
 quadflow::SurfaceShape quadflowSurfaceShape(GFace *gf)
 {
   std::vector<quadflow::LoopCurves> loops;
@@ -190,37 +201,39 @@ bool quadflowTubeCircles(GFace *gf, GEdge *&a, GEdge *&b)
 namespace qfp {
 
   // Adds the interior nodes of a pattern mesh (node v at point(v)) and its
-  // quads to gf; nodes holds its boundary nodes. On failure gf's mesh is
-  // deleted and why says what went wrong.
-  bool addPatternMesh(GFace *gf, const quadflow::PatternMesh &mesh,
+  // quads to out; nodes holds its boundary nodes. On failure out is cleared and
+  // why says what went wrong.
+  bool addPatternMesh(GFace *gf, QuadflowPatternQuads &out,
+                      const quadflow::PatternMesh &mesh,
                       std::vector<MVertex *> nodes,
                       const std::function<GPoint(int)> &point, std::string &why)
   {
     nodes.resize(mesh.node_count, nullptr);
     for(int v = mesh.boundary_nodes; v < mesh.node_count; v++)
-      if(!(nodes[v] = addFaceNode(gf, point(v)))) {
-        gf->deleteMesh();
+      if(!(nodes[v] = out.addNode(gf, point(v)))) {
+        out.clear();
         why = "a node off the surface's parametrization";
         return false;
       }
     for(const auto &q : mesh.quads)
-      if(!addQuad(gf, nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]])) {
-        gf->deleteMesh();
+      if(!out.addQuad(nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]])) {
+        out.clear();
         why = "a quad on a node twice (a side of one segment around a seam)";
         return false;
       }
     return true;
   }
 
-  // Lays a pattern refined by chord counts s on gf: its boundary nodes are the
+  // Lays a pattern refined by chord counts s on gf, into out (cleared first
+  // unless append): its boundary nodes are the
   // loop's nodes from position start on (loop runs counter-clockwise in the
   // parameter plane, or clockwise: the harmonic map does not care), interior
   // nodes placed by a harmonic map in the parameter plane, or in space and
   // projected onto the surface when inSpace (next to a pole, where the
   // parameter plane squeezes a segment into a point).
   QuadflowPatternAttempt
-  placePattern(GFace *gf, const quadflow::Pattern &p, const std::vector<int> &s,
-               const std::vector<MVertex *> &loop,
+  placePattern(GFace *gf, QuadflowPatternQuads &out, const quadflow::Pattern &p,
+               const std::vector<int> &s, const std::vector<MVertex *> &loop,
                const std::vector<Eigen::Vector2d> &loopUV, int start,
                bool inSpace, bool append)
   {
@@ -251,9 +264,9 @@ namespace qfp {
       xy = quadflow::harmonic_positions(mesh, bxy);
       z = quadflow::harmonic_positions(mesh, bz);
     }
-    if(!append) gf->deleteMesh();
+    if(!append) out.clear();
     const bool added = addPatternMesh(
-      gf, mesh, nodes,
+      gf, out, mesh, nodes,
       [&](int v) {
         if(!inSpace) return gf->point(x[v].x(), x[v].y());
         const double guess[2] = {x[v].x(), x[v].y()};
@@ -261,7 +274,6 @@ namespace qfp {
       },
       a.reason);
     if(!added) return a;
-    gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
     a.pattern = p.name;
     return a;
@@ -384,7 +396,8 @@ namespace qfp {
 namespace qfp {
 
   // A disk: the best pattern of the catalogue for its corners and side counts
-  QuadflowPatternAttempt meshDisk(GFace *gf, double seconds)
+  QuadflowPatternAttempt meshDisk(GFace *gf, QuadflowPatternQuads &out,
+                                  double seconds)
   {
     QuadflowPatternAttempt a;
     auto skip = [&](const std::string &why) {
@@ -430,12 +443,41 @@ namespace qfp {
     // pattern side 0 starts at the face's corner `rotation`
     int start = first;
     for(int i = 0; i < match.rotation; i++) start += a.sides[i];
-    const QuadflowPatternAttempt made =
-      placePattern(gf, p, match.s, shape.nodes, shape.uv, start, shape.poles);
+    const QuadflowPatternAttempt made = placePattern(
+      gf, out, p, match.s, shape.nodes, shape.uv, start, shape.poles);
     if(!made.meshed) return skip(made.reason);
     a.meshed = true;
     a.pattern = p.name;
     return a;
+  }
+
+  // The mesher of the surface's kind
+  QuadflowPatternAttempt meshOfKind(GFace *gf,
+                                    const quadflow::SurfaceShape &surface,
+                                    QuadflowPatternQuads &out, double seconds)
+  {
+    switch(surface.kind) {
+    case quadflow::SurfaceKind::disk: return meshDisk(gf, out, seconds);
+    case quadflow::SurfaceKind::ring: return meshRing(gf, out);
+    case quadflow::SurfaceKind::cone: return meshCone(gf, out);
+    case quadflow::SurfaceKind::tube:
+    case quadflow::SurfaceKind::torus:
+      return meshPeriodicGrid(gf, out, surface);
+    case quadflow::SurfaceKind::sphere: {
+      SVector3 centre;
+      double radius;
+      if(GEdge *seam = fullSphere(gf, centre, radius))
+        return meshSphere(gf, out, seam, centre, radius);
+      QuadflowPatternAttempt a;
+      a.reason = "a sphere's seam, but not a whole round sphere";
+      return a;
+    }
+    default: {
+      QuadflowPatternAttempt a;
+      a.reason = surface.why;
+      return a;
+    }
+    }
   }
 
 } // namespace qfp
@@ -451,19 +493,8 @@ QuadflowPatternAttempt quadflowMeshWithPattern(GFace *gf, double seconds)
   if(!gf->embeddedEdges().empty() || !gf->embeddedVertices().empty())
     return skip("embedded curves or points");
   const quadflow::SurfaceShape surface = quadflowSurfaceShape(gf);
-  switch(surface.kind) {
-  case quadflow::SurfaceKind::disk: return meshDisk(gf, seconds);
-  case quadflow::SurfaceKind::ring: return meshRing(gf);
-  case quadflow::SurfaceKind::cone: return meshCone(gf);
-  case quadflow::SurfaceKind::tube:
-  case quadflow::SurfaceKind::torus: return meshPeriodicGrid(gf, surface);
-  case quadflow::SurfaceKind::sphere: {
-    SVector3 centre;
-    double radius;
-    if(GEdge *seam = fullSphere(gf, centre, radius))
-      return meshSphere(gf, seam, centre, radius);
-    return skip("a sphere's seam, but not a whole round sphere");
-  }
-  default: return skip(surface.why);
-  }
+  auto quads = std::make_shared<QuadflowPatternQuads>();
+  QuadflowPatternAttempt made = meshOfKind(gf, surface, *quads, seconds);
+  if(made.meshed) made.quads = quads;
+  return made;
 }

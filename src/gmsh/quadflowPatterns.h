@@ -4,6 +4,8 @@
 #ifndef QUADFLOW_PATTERNS_H
 #define QUADFLOW_PATTERNS_H
 
+#include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,8 @@ class GEdge;
 class GEdgeLoop;
 class GFace;
 class GModel;
+class GPoint;
+class MVertex;
 
 // The method name of a surface a pattern meshed begins with this, then the
 // pattern's name ("pattern quad4", "pattern periodic grid (tube)", ...)
@@ -24,10 +28,36 @@ inline bool quadflowIsPatternMethod(const std::string &method)
   return method.rfind(kPatternMethodPrefix, 0) == 0;
 }
 
+// The quads a pattern mesher made for a surface, as a value: the interior
+// nodes it made, in the order it made them (Gmsh nodes of the surface, deleted
+// with the value unless handed over), and the quads on them and on the
+// boundary's own nodes. The surface itself is given nothing.
+class QuadflowPatternQuads {
+public:
+  QuadflowPatternQuads() = default;
+  QuadflowPatternQuads(const QuadflowPatternQuads &) = delete;
+  QuadflowPatternQuads &operator=(const QuadflowPatternQuads &) = delete;
+  ~QuadflowPatternQuads() { clear(); }
+  // a new interior node of gf at g, or nullptr when g failed
+  MVertex *addNode(GFace *gf, const GPoint &g);
+  // the quad a b c d, unless two of its corners are one node (a side of one
+  // segment on a closed curve folds a cell onto itself)
+  bool addQuad(MVertex *a, MVertex *b, MVertex *c, MVertex *d);
+  // the nodes made deleted, the quads forgotten
+  void clear();
+  const std::vector<std::array<MVertex *, 4>> &quads() const { return _quads; }
+  // the nodes made, handed over to the caller, who owns them from now on
+  std::vector<MVertex *> releaseNodes();
+
+private:
+  std::vector<MVertex *> _nodes;
+  std::vector<std::array<MVertex *, 4>> _quads;
+};
+
 // What quadflowMeshWithPattern found and did.
 struct QuadflowPatternAttempt {
-  bool meshed =
-    false; // gf now holds the pattern's quad mesh (not yet smoothed)
+  bool meshed = false; // quads holds the pattern's mesh (not yet smoothed)
+  std::shared_ptr<QuadflowPatternQuads> quads; // when meshed
   std::string pattern; // the pattern's name, when meshed
   int corners = -1; // convex corners found, -1 when the surface is not a disk
   bool candidate =
@@ -52,7 +82,8 @@ bool quadflowLoopCorners(GFace *gf, const GEdgeLoop &loop,
 bool quadflowTubeCircles(GFace *gf, GEdge *&a, GEdge *&b);
 
 // Meshes gf, whose boundary curves are meshed, with the pattern of its kind
-// (quadflowSurfaceShape; nothing embedded, not a periodic copy): a disk with at
+// (quadflowSurfaceShape; nothing embedded, not a periodic copy) into the
+// attempt's quads, gf itself given no node or element: a disk with at
 // most five convex corners, only convex ones, gets the best pattern of
 // quadflow's catalogue for its side counts; a ring, sectors; a tube or a
 // torus, a structured grid; a cone, tri3 sectors; a whole round sphere, a

@@ -60,16 +60,15 @@ namespace qfp {
   double signedArea(const std::vector<SPoint2> &p);
   int cornerKind(SVector3 n, SVector3 tin, SVector3 tout, double orientation,
                  bool pole = false);
-  MVertex *addFaceNode(GFace *gf, const GPoint &g);
-  bool addQuad(GFace *gf, MVertex *a, MVertex *b, MVertex *c, MVertex *d);
   const quadflow::Pattern *namedPattern(const std::string &name);
-  bool addPatternMesh(GFace *gf, const quadflow::PatternMesh &mesh,
+  bool addPatternMesh(GFace *gf, QuadflowPatternQuads &out,
+                      const quadflow::PatternMesh &mesh,
                       std::vector<MVertex *> nodes,
                       const std::function<GPoint(int)> &point,
                       std::string &why);
   QuadflowPatternAttempt
-  placePattern(GFace *gf, const quadflow::Pattern &p, const std::vector<int> &s,
-               const std::vector<MVertex *> &loop,
+  placePattern(GFace *gf, QuadflowPatternQuads &out, const quadflow::Pattern &p,
+               const std::vector<int> &s, const std::vector<MVertex *> &loop,
                const std::vector<Eigen::Vector2d> &loopUV, int start,
                bool inSpace = false, bool append = false);
   bool readLoop(GFace *gf, const GEdgeLoop &edgeLoop, LoopShape &shape,
@@ -78,21 +77,22 @@ namespace qfp {
   // quadflowPatternsPeriodic.cpp
   bool orientedCurveNodes(GEdge *ge, int sign,
                           std::vector<std::pair<MVertex *, double>> &out);
-  QuadflowPatternAttempt meshCone(GFace *gf);
-  QuadflowPatternAttempt meshPeriodicGrid(GFace *gf,
+  QuadflowPatternAttempt meshCone(GFace *gf, QuadflowPatternQuads &out);
+  QuadflowPatternAttempt meshPeriodicGrid(GFace *gf, QuadflowPatternQuads &out,
                                           const quadflow::SurfaceShape &shape);
 
   // quadflowPatternsRound.cpp
   GEdge *fullSphere(GFace *gf, SVector3 &centre, double &radius);
-  QuadflowPatternAttempt meshSphere(GFace *gf, GEdge *seam, const SVector3 &c,
+  QuadflowPatternAttempt meshSphere(GFace *gf, QuadflowPatternQuads &out,
+                                    GEdge *seam, const SVector3 &c,
                                     double radius);
   QuadflowPatternAttempt meshSectors(
-    GFace *gf, const std::vector<MVertex *> &Br,
+    GFace *gf, QuadflowPatternQuads &out, const std::vector<MVertex *> &Br,
     const std::vector<Eigen::Vector2d> &BrUV, const std::vector<MVertex *> &Ar,
     const std::vector<Eigen::Vector2d> &ArUV, const std::vector<int> &bi,
     const std::vector<int> &ai, std::vector<std::vector<MVertex *>> V,
     std::vector<std::vector<Eigen::Vector2d>> VUV, int Ns, bool closed);
-  QuadflowPatternAttempt meshRing(GFace *gf);
+  QuadflowPatternAttempt meshRing(GFace *gf, QuadflowPatternQuads &out);
 
 } // namespace qfp
 

@@ -57,6 +57,7 @@ namespace qfp {
     // angle about it along the rim).
     struct ConeFace {
       GFace *gf = nullptr;
+      QuadflowPatternQuads *out = nullptr; // the mesh being made
       // the loop from just after the apex: the seam to the rim, the rim, the
       // seam back
       std::vector<std::pair<GEdge *, int>> loop;
@@ -262,8 +263,8 @@ namespace qfp {
           else {
             // as far down the generatrix as the seam's node m
             const double f = c.distance(c.seamNodes[m].first) / c.rho[0];
-            v =
-              addFaceNode(c.gf, coneSurfacePoint(c, f * c.rho[cut[i]], along));
+            v = c.out->addNode(c.gf,
+                               coneSurfacePoint(c, f * c.rho[cut[i]], along));
             if(!v) return false;
           }
           line[i].push_back(v);
@@ -305,8 +306,8 @@ namespace qfp {
 
     // Sector i (apex, down line i, along the rim, up line i + 1) meshed with
     // tri3, placed harmonically in the developed plane; false (why) when it
-    // cannot be, the face's mesh then deleted unless the pattern's nodes could
-    // not be added (addPatternMesh says why)
+    // cannot be, the mesh made so far then cleared (addPatternMesh says why
+    // when the pattern's nodes could not be added)
     bool
     meshConeSector(const ConeFace &c, const quadflow::Pattern &tri,
                    const std::vector<int> &cut, int i, bool reversed,
@@ -332,13 +333,13 @@ namespace qfp {
       const quadflow::ChordSolution sol = quadflow::quantize_chords(
         tri.w, sides, quadflow::chord_targets(tri, sides));
       if(sol.status != quadflow::ChordStatus::Solved) {
-        c.gf->deleteMesh();
+        c.out->clear();
         why = "a sector no tri3 takes";
         return false;
       }
       const quadflow::PatternMesh mesh = quadflow::pattern_mesh(tri, sol.s);
       if(mesh.boundary_nodes != (int)nodes.size()) {
-        c.gf->deleteMesh();
+        c.out->clear();
         why = "a sector's boundary does not match (a bug)";
         return false;
       }
@@ -347,7 +348,7 @@ namespace qfp {
       // angles run from 0 to theta, beyond pi too
       const double middle = 0.5 * (c.psi[cut[i]] + c.psi[cut[i + 1]]);
       return addPatternMesh(
-        c.gf, mesh, nodes,
+        c.gf, *c.out, mesh, nodes,
         [&](int v) {
           const double r = x[v].norm(), angle = std::atan2(x[v].y(), x[v].x());
           return coneSurfacePoint(
@@ -369,7 +370,7 @@ namespace qfp {
   // plane squeezes the apex into a line. The steps, in order: the loop, the
   // seam, the rim, the developed plane, the cuts, the radial lines, the
   // sectors.
-  QuadflowPatternAttempt meshCone(GFace *gf)
+  QuadflowPatternAttempt meshCone(GFace *gf, QuadflowPatternQuads &out)
   {
     QuadflowPatternAttempt a;
     auto skip = [&](const std::string &why) {
@@ -378,6 +379,7 @@ namespace qfp {
     };
     ConeFace c;
     c.gf = gf;
+    c.out = &out;
     for(auto step : {readConeLoop, readConeSeam, readConeRim, developCone})
       if(const std::string why = step(c); !why.empty()) return skip(why);
     const std::vector<int> cut = quadflow::cone_cuts(c.psi, c.apexAngle, c.R);
@@ -388,11 +390,11 @@ namespace qfp {
     const quadflow::Pattern *tri = namedPattern("tri3");
     if(!tri) return skip("no tri3 in the catalogue");
 
-    gf->deleteMesh();
+    out.clear();
     std::vector<std::vector<MVertex *>> line;
     std::vector<std::vector<Eigen::Vector2d>> developed;
     if(!coneRadialLines(c, cut, line, developed)) {
-      gf->deleteMesh();
+      out.clear();
       return skip("a node off the surface's parametrization");
     }
     const bool reversed = coneSectorsReversed(c);
@@ -401,7 +403,6 @@ namespace qfp {
       if(!meshConeSector(c, *tri, cut, i, reversed, line, developed, why))
         return skip(why);
     }
-    gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
     a.candidate = true;
     a.pattern = "cone of " + std::to_string(k) + " tri3";
@@ -511,7 +512,8 @@ namespace qfp {
     // seam's start side; V_0 the seam (chain 0), from Br[0] to Ar[0], and V_k
     // the seam's other side (chain 2 reversed), from Br's end to Ar's end;
     // sectors of one U each in between (spread_sector_differences, meshSectors)
-    QuadflowPatternAttempt meshTubeSectors(GFace *gf, const PeriodicSides &s)
+    QuadflowPatternAttempt meshTubeSectors(GFace *gf, QuadflowPatternQuads &out,
+                                           const PeriodicSides &s)
     {
       const int N = (int)s.nodes[0].size() - 1, M = (int)s.nodes[1].size() - 1;
       const int M3 = (int)s.nodes[3].size() - 1;
@@ -532,7 +534,7 @@ namespace qfp {
         V[k].push_back(it->first);
       VUV[k].assign(s.uv[2].rbegin(), s.uv[2].rend());
       QuadflowPatternAttempt made =
-        meshSectors(gf, Br, BrUV, Ar, ArUV, bi, ai, V, VUV, N, false);
+        meshSectors(gf, out, Br, BrUV, Ar, ArUV, bi, ai, V, VUV, N, false);
       if(!made.meshed) return made;
       made.pattern = k == 1 ? std::string("quad4-u on a tube") :
                               "quad4-u x" + std::to_string(k) + " on a tube";
@@ -542,7 +544,8 @@ namespace qfp {
     // The structured grid: bottom chain 0, right chain 1, top chain 2
     // reversed, left chain 3 reversed, its interior by transfinite
     // interpolation in the parameter plane; why not, or ""
-    std::string meshPeriodicCells(GFace *gf, const PeriodicSides &s)
+    std::string meshPeriodicCells(GFace *gf, QuadflowPatternQuads &out,
+                                  const PeriodicSides &s)
     {
       const int N = (int)s.nodes[0].size() - 1, M = (int)s.nodes[1].size() - 1;
       std::vector<Eigen::Vector2d> bottom = s.uv[0], right = s.uv[1],
@@ -562,20 +565,20 @@ namespace qfp {
         at(N, j) = s.nodes[1][j].first;
         at(0, j) = s.nodes[3][M - j].first;
       }
-      gf->deleteMesh();
+      out.clear();
       for(int j = 1; j < M; j++)
         for(int i = 1; i < N; i++) {
           const Eigen::Vector2d &p = inner[(j - 1) * (N - 1) + i - 1];
-          if(!(at(i, j) = addFaceNode(gf, gf->point(p.x(), p.y())))) {
-            gf->deleteMesh();
+          if(!(at(i, j) = out.addNode(gf, gf->point(p.x(), p.y())))) {
+            out.clear();
             return "a node off the surface's parametrization";
           }
         }
       for(int j = 0; j < M; j++)
         for(int i = 0; i < N; i++)
-          if(!addQuad(gf, at(i, j), at(i + 1, j), at(i + 1, j + 1),
-                      at(i, j + 1))) {
-            gf->deleteMesh();
+          if(!out.addQuad(at(i, j), at(i + 1, j), at(i + 1, j + 1),
+                          at(i, j + 1))) {
+            out.clear();
             return "a degenerate cell (a side of one segment on a closed "
                    "curve)";
           }
@@ -591,7 +594,7 @@ namespace qfp {
   // transfinite interpolation in the parametric plane, where the seams are two
   // sides of a rectangle; a tube whose circles differ gets quad4-u sectors
   // (meshTubeSectors).
-  QuadflowPatternAttempt meshPeriodicGrid(GFace *gf,
+  QuadflowPatternAttempt meshPeriodicGrid(GFace *gf, QuadflowPatternQuads &out,
                                           const quadflow::SurfaceShape &shape)
   {
     QuadflowPatternAttempt a;
@@ -611,11 +614,10 @@ namespace qfp {
         return skip("opposite sides with different segment counts (" +
                     std::to_string(N) + " and " + std::to_string(N2) + ", " +
                     std::to_string(M) + " and " + std::to_string(M3) + ")");
-      return meshTubeSectors(gf, s);
+      return meshTubeSectors(gf, out, s);
     }
-    if(std::string why = meshPeriodicCells(gf, s); !why.empty())
+    if(std::string why = meshPeriodicCells(gf, out, s); !why.empty())
       return skip(why);
-    gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
     a.pattern = s.seamChain.size() == 4 ? "periodic grid (torus)" :
                                           "periodic grid (tube)";

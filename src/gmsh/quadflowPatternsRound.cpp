@@ -141,7 +141,8 @@ namespace qfp {
   // two cube faces, the seam along grid lines (n segments on the side face, n/2
   // on each polar face). The seam's 1D mesh is made again to match (2n
   // segments, about as many as it had): the seam bounds this surface only.
-  QuadflowPatternAttempt meshSphere(GFace *gf, GEdge *seam, const SVector3 &c,
+  QuadflowPatternAttempt meshSphere(GFace *gf, QuadflowPatternQuads &out,
+                                    GEdge *seam, const SVector3 &c,
                                     double radius)
   {
     QuadflowPatternAttempt a;
@@ -189,8 +190,8 @@ namespace qfp {
       if(nodes[k]) continue;
       const SVector3 &p = position[k];
       const SPoint2 uv = gf->parFromPoint(SPoint3(p.x(), p.y(), p.z()));
-      if(!(nodes[k] = addFaceNode(gf, gf->point(uv)))) {
-        gf->deleteMesh();
+      if(!(nodes[k] = out.addNode(gf, gf->point(uv)))) {
+        out.clear();
         return skip("a sphere node that does not project");
       }
     }
@@ -198,10 +199,9 @@ namespace qfp {
     const bool inwards = sphereFacesInwards(gf, c, radius, north, x);
     for(const std::array<int, 4> &q : grid.quads)
       if(inwards)
-        addQuad(gf, nodes[q[0]], nodes[q[3]], nodes[q[2]], nodes[q[1]]);
+        out.addQuad(nodes[q[0]], nodes[q[3]], nodes[q[2]], nodes[q[1]]);
       else
-        addQuad(gf, nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]);
-    gf->meshStatistics.status = GFace::DONE;
+        out.addQuad(nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]);
     a.meshed = true;
     a.pattern = "cube sphere";
     Msg::Debug("Quadflow: surface %d: whole sphere as a cube, %d cells along "
@@ -217,7 +217,7 @@ namespace qfp {
   // when closed (a ring: V_k = V_0); each sector meshed with quad4 when its
   // arcs agree, quad4-u with its U on the longer arc otherwise.
   QuadflowPatternAttempt meshSectors(
-    GFace *gf, const std::vector<MVertex *> &Br,
+    GFace *gf, QuadflowPatternQuads &out, const std::vector<MVertex *> &Br,
     const std::vector<Eigen::Vector2d> &BrUV, const std::vector<MVertex *> &Ar,
     const std::vector<Eigen::Vector2d> &ArUV, const std::vector<int> &bi,
     const std::vector<int> &ai, std::vector<std::vector<MVertex *>> V,
@@ -233,7 +233,7 @@ namespace qfp {
     }
     V.resize(k + 1);
     VUV.resize(k + 1);
-    gf->deleteMesh();
+    out.clear();
     // the lines between sectors; a ring makes its first one too (V_k = V_0)
     for(int j = closed ? 0 : 1; j < k; j++) {
       const Eigen::Vector2d p0 = BrUV[bi[j]], p1 = ArUV[ai[j]];
@@ -241,9 +241,9 @@ namespace qfp {
       VUV[j].assign(1, p0);
       for(int m = 1; m < Ns; m++) {
         const Eigen::Vector2d p = p0 + (p1 - p0) * (double(m) / Ns);
-        MVertex *v = addFaceNode(gf, gf->point(p.x(), p.y()));
+        MVertex *v = out.addNode(gf, gf->point(p.x(), p.y()));
         if(!v) {
-          gf->deleteMesh();
+          out.clear();
           a.reason = "a node off the surface's parametrization";
           return a;
         }
@@ -273,20 +273,19 @@ namespace qfp {
       const quadflow::SectorPattern sp = quadflow::sector_pattern(
         *grid, *u, bi[i + 1] - bi[i], Ns, ai[i + 1] - ai[i]);
       if(sp.chords.status != quadflow::ChordStatus::Solved) {
-        gf->deleteMesh();
+        out.clear();
         a.reason = "a sector whose arcs (" + std::to_string(bi[i + 1] - bi[i]) +
                    " and " + std::to_string(ai[i + 1] - ai[i]) +
                    " segments) no pattern takes";
         return a;
       }
       const QuadflowPatternAttempt made = placePattern(
-        gf, *sp.pattern, sp.chords.s, loop, loopUV, sp.start, false, true);
+        gf, out, *sp.pattern, sp.chords.s, loop, loopUV, sp.start, false, true);
       if(!made.meshed) {
-        gf->deleteMesh();
+        out.clear();
         return made;
       }
     }
-    gf->meshStatistics.status = GFace::DONE;
     a.meshed = true;
     return a;
   }
@@ -296,7 +295,7 @@ namespace qfp {
   // (or, without corners, from k points spread along it) to the hole, each
   // meshed with quad4 or quad4-u: the classic butterfly of a plate with a hole,
   // the O-grid of an annulus.
-  QuadflowPatternAttempt meshRing(GFace *gf)
+  QuadflowPatternAttempt meshRing(GFace *gf, QuadflowPatternQuads &out)
   {
     QuadflowPatternAttempt a;
     auto skip = [&](const std::string &why) {
@@ -351,7 +350,7 @@ namespace qfp {
     // worse, 0.80 -> 0.67)
     if(outer.convex.size() >= 3) quadflow::spread_sector_differences(bi, ai);
     QuadflowPatternAttempt made = meshSectors(
-      gf, BrLong, BrLongUV, ArLong, ArLongUV, bi, ai, {}, {}, Ns, true);
+      gf, out, BrLong, BrLongUV, ArLong, ArLongUV, bi, ai, {}, {}, Ns, true);
     if(!made.meshed) return made;
     made.pattern = "ring of " + std::to_string(bi.size() - 1) + " sectors";
     return made;

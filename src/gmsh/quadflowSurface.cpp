@@ -300,7 +300,8 @@ namespace {
     }
     _report.attempts++;
     _patternName = kPatternMethodPrefix + _pattern.pattern;
-    Candidate c{quadflowTakeMesh(_gf, _pool), {}, _patternName};
+    Candidate c{
+      quadflowPatternCandidate(_gf, *_pattern.quads, _pool), {}, _patternName};
     c.quality = quadflowMeasure(c.mesh);
     bool chords = false;
     finishCandidate(c, chords);

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 
 #include "quadflowSurfaceMesh.h"
+#include "quadflowPatterns.h"
 
 #include <algorithm>
 #include <cmath>
@@ -323,6 +324,25 @@ QuadflowSurfaceMesh quadflowTakeMesh(GFace *gf, QuadflowNodePool &pool)
   gf->mesh_vertices.clear();
   gf->deleteVertexArrays();
   gf->model()->destroyMeshCaches();
+  return m;
+}
+
+QuadflowSurfaceMesh quadflowPatternCandidate(GFace *gf,
+                                             QuadflowPatternQuads &quads,
+                                             QuadflowNodePool &pool)
+{
+  QuadflowSurfaceMesh m;
+  std::unordered_map<MVertex *, int> index;
+  for(const std::array<MVertex *, 4> &q : quads.quads())
+    m.mesh.elements.push_back(
+      {pointOf(q[0], gf, m, index), pointOf(q[1], gf, m, index),
+       pointOf(q[2], gf, m, index), pointOf(q[3], gf, m, index)});
+  m.own = quads.releaseNodes();
+  for(MVertex *v : m.own) pool.own(v);
+  m.status = GFace::DONE;
+  // oriented first, numbered after, as a take of gf's mesh does it
+  quadflowOrientMesh(gf, m);
+  quadflowCanonicalOrder(m);
   return m;
 }
 

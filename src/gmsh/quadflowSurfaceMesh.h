@@ -15,6 +15,7 @@
 class GFace;
 class MElement;
 class MVertex;
+class QuadflowPatternQuads;
 
 // The Gmsh objects that the candidate meshes of one surface refer to, owned
 // here from the moment a mesh is taken out of the surface until it is
@@ -53,6 +54,13 @@ struct QuadflowSurfaceMesh {
 // Takes the mesh of gf out of it (gf is left without mesh), oriented first as
 // Gmsh orients a surface's mesh at the end of meshing.
 QuadflowSurfaceMesh quadflowTakeMesh(GFace *gf, QuadflowNodePool &pool);
+
+// A pattern mesher's quads as a candidate of gf, numbered and oriented as
+// quadflowTakeMesh would leave them had they been written into gf; their nodes
+// handed to the pool. gf is not touched.
+QuadflowSurfaceMesh quadflowPatternCandidate(GFace *gf,
+                                             QuadflowPatternQuads &quads,
+                                             QuadflowNodePool &pool);
 
 // Writes a candidate back into gf, which must hold no mesh: interior nodes
 // moved, nodes the stages made created, nodes they removed left to the pool.
