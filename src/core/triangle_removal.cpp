@@ -30,8 +30,6 @@ namespace {
   // paths tried per triangle before it is left alone
   const int kMaxAttempts = 64;
 
-  std::uint64_t key(int a, int b) { return edge_key(a, b); }
-  std::uint64_t undirected(int a, int b) { return undirected_edge_key(a, b); }
 
   // The polygon of two elements that share the edge u -> v of the first, in the first's
   // orientation: the first from v round to u, then the second's nodes strictly between u
@@ -59,7 +57,7 @@ namespace {
         const int n = corner_count(e);
         for(int k = 0; k < n; k++)
           if(edges_.across(e[k], e[(k + 1) % n]) < 0)
-            boundary_.insert(undirected(e[k], e[(k + 1) % n]));
+            boundary_.insert(undirected_edge_key(e[k], e[(k + 1) % n]));
       }
       // the surface's normals, turned to the side the elements face
       if(mesh_.normals.size() == mesh_.points.size()) {
@@ -99,7 +97,7 @@ namespace {
           const int a = e[k], b = e[(k + 1) % n];
           if(a < 0 || b < 0 || a >= (int)mesh_.points.size() || a == b)
             return "element " + std::to_string(i) + " has an invalid node";
-          if(!seen.insert(key(a, b)).second)
+          if(!seen.insert(edge_key(a, b)).second)
             return "edge " + std::to_string(a) + "-" + std::to_string(b) +
                    " is used twice in the same direction (non-manifold or "
                    "inconsistently oriented)";
@@ -535,7 +533,7 @@ namespace {
 
     bool on_boundary(int a, int b) const
     {
-      return boundary_.count(undirected(a, b)) > 0;
+      return boundary_.count(undirected_edge_key(a, b)) > 0;
     }
 
     // the position in e of a corner whose three nodes are locked and whose sine is at most
@@ -653,7 +651,7 @@ namespace {
       // edges the plan has added: a diagonal must be new to the mesh and to the plan
       std::unordered_set<std::uint64_t> added;
       auto exists = [&](int a, int b) {
-        return edges_.has_edge(a, b) || added.count(key(a, b)) || added.count(key(b, a));
+        return edges_.has_edge(a, b) || added.count(edge_key(a, b)) || added.count(edge_key(b, a));
       };
       std::size_t moving = 0;  // index in path of the element holding the triangle
       for(std::size_t s = 1; s + 1 < path.size(); s++) {
@@ -688,7 +686,7 @@ namespace {
           }
         }
         if(best < 0) return (int)s;
-        added.insert(key(diagonal[best][0], diagonal[best][1]));
+        added.insert(edge_key(diagonal[best][0], diagonal[best][1]));
         result[s] = splits[best][0];
         result[moving] = splits[best][1];
         moving = s;

@@ -283,8 +283,8 @@ namespace qfp {
 
 namespace qfp {
 
-  // Reads a loop of a disk or a ring (quadflow::classify_surface); false with a
-  // reason when it has a seam all the same, a curve without mesh, does not
+  // Reads a loop of a disk or a ring (quadflow::classify_surface: no curve
+  // twice); false with a reason when it has a curve without mesh, does not
   // close, or a corner where the surface or a curve has no tangent.
   bool readLoop(GFace *gf, const GEdgeLoop &edgeLoop, LoopShape &shape,
                 std::string &why)
@@ -292,13 +292,8 @@ namespace qfp {
     std::vector<LoopCurve> curves;
     std::vector<char> poleBefore; // a degenerate curve just before curves[k]
     bool pole = false;
-    std::set<GEdge *> seen;
     for(const GEdgeSigned &es : edgeLoop) {
       GEdge *ge = es.getEdge();
-      if(!seen.insert(ge).second) {
-        why = "a seam (a curve twice in the loop)";
-        return false;
-      }
       if(ge->degenerate(0)) {
         // a pole: a point of the loop, where the curves before and after it
         // meet

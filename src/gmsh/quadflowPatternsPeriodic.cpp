@@ -85,35 +85,25 @@ namespace qfp {
       double distance(MVertex *v) const { return fromApex(v).norm(); }
     };
 
-    const char *const kNotACone = "not a rim, a seam and an apex";
-
     double angleBetween(const SVector3 &d0, const SVector3 &d1)
     {
       return std::atan2(norm(crossprod(d0, d1)), dot(d0, d1));
     }
 
     // The loop from just after the apex (the degenerate curve), its seam and
-    // the apex node; why not, or "".
+    // the apex node, of a loop quadflow::classify_surface found a cone (one
+    // degenerate curve, the seam on either side of it, the rim's curves once
+    // each); why not, or "".
     std::string readConeLoop(ConeFace &c)
     {
-      std::map<GEdge *, int> count;
-      int apexAt = -1;
+      int apexAt = 0;
       for(const GEdgeSigned &es : c.gf->edgeLoops[0]) {
-        if(es.getEdge()->degenerate(0)) {
-          if(apexAt >= 0) return "two degenerate curves";
-          apexAt = (int)c.loop.size();
-        }
+        if(es.getEdge()->degenerate(0)) apexAt = (int)c.loop.size();
         c.loop.emplace_back(es.getEdge(), es.getSign());
-        count[es.getEdge()]++;
       }
       std::rotate(c.loop.begin(), c.loop.begin() + apexAt + 1, c.loop.end());
       c.loop.pop_back();
-      if(c.loop.size() < 3 || c.loop.front().first != c.loop.back().first ||
-         count[c.loop.front().first] != 2)
-        return kNotACone;
       c.seam = c.loop.front().first;
-      for(std::size_t k = 1; k + 1 < c.loop.size(); k++)
-        if(count[c.loop[k].first] != 1) return "a curve twice in the rim";
       GVertex *apexVertex = c.loop.front().second > 0 ?
                               c.seam->getBeginVertex() :
                               c.seam->getEndVertex();

@@ -6,6 +6,7 @@ GMSH_BENCHMARKS (the benchmarks/ folder of the Gmsh source) and QUADFLOW_TEST_OU
 for output files).
 """
 import csv
+import hashlib
 import os
 import re
 import subprocess
@@ -147,6 +148,12 @@ def record(name, row):
             w.writerow(["test", "quads", "triangles", "quad_fraction", "min_sicn"])
         w.writerow([name, row["quads"], row["triangles"], "%.4f" % row["quad_fraction"],
                     row["min_sicn"]])
+
+
+def md5(path):
+    """The md5 of a file's bytes, as hex."""
+    with open(path, "rb") as f:
+        return hashlib.md5(f.read()).hexdigest()
 
 
 # two meshes whose nodes are at most this far apart (over the diagonal), with the same

@@ -12,7 +12,6 @@ through that surface mesher).
 
 usage: test_reproducible.py MODEL RUNS (MODEL relative to the Gmsh source's benchmarks/)
 """
-import hashlib
 import os
 import sys
 
@@ -34,8 +33,7 @@ for label, args in [("Frontal-Delaunay + Blossom", ["-algo", "front2d", "-setnum
         check(rc == 0 and os.path.exists(out), "%s, %s, run %d: gmsh exits with 0 and writes "
               "the mesh" % (name, label, run + 1))
         if os.path.exists(out):
-            with open(out, "rb") as f:
-                digests.add(hashlib.md5(f.read()).hexdigest())
+            digests.add(qftest.md5(out))
     check(len(digests) == 1, "%s, %s: %d runs write one mesh (%d distinct)"
           % (name, label, runs, len(digests)))
 qftest.finish()

@@ -40,7 +40,6 @@ than at 0, so that an option that changes nothing fails (57 irregular vertices w
 off, 41 at 0, the rule of commit 9592432, 29 at the default; mean SICN 0.9336, 0.9398, 0.9326,
 with pattern faces in the pass).
 """
-import hashlib
 import math
 import os
 import re
@@ -130,11 +129,6 @@ def measure(msh):
             "min": min(sicn), "mean": sum(sicn) / len(sicn), "boundary": boundary}
 
 
-def md5(path):
-    with open(path, "rb") as f:
-        return hashlib.md5(f.read()).hexdigest()
-
-
 def check_model(model, expected_md5, qqs_per_quad, bound):
     path = os.path.join(qftest.BENCHMARKS, model)
     name = os.path.basename(model).split(".")[0]
@@ -145,8 +139,8 @@ def check_model(model, expected_md5, qqs_per_quad, bound):
     check(rc0 == 0 and rc1 == 0, "%s: gmsh exits with 0 (%d, %d)" % (name, rc0, rc1))
     check(not re.search(CAVITY_LINE, log0), "%s: no cavity remeshing with the option at 0"
           % name)
-    check(md5(off_msh) == expected_md5, "%s: with the option at 0, the mesh of 9739ee0 byte "
-          "for byte (md5 %s, expected %s)" % (name, md5(off_msh), expected_md5))
+    check(qftest.md5(off_msh) == expected_md5, "%s: with the option at 0, the mesh of 9739ee0 byte "
+          "for byte (md5 %s, expected %s)" % (name, qftest.md5(off_msh), expected_md5))
     off, on = measure(off_msh), measure(on_msh)
     line = re.findall(CAVITY_LINE, log1)
     check(len(line) == 1, "%s: one cavity line in the log" % name)
