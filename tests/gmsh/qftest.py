@@ -7,10 +7,12 @@ for output files).
 """
 import csv
 import hashlib
+import math
 import os
 import re
 import subprocess
 import sys
+from collections import Counter
 
 GMSH_EXE = os.environ["GMSH_EXE"]
 BENCHMARKS = os.environ.get("GMSH_BENCHMARKS", "")
@@ -191,5 +193,55 @@ def mesh_difference(path_a, path_b):
             return None
         for p, q in zip(a[key][0], b[key][0]):
             worst = max(worst, max(abs(p[i] - q[i]) for i in range(3)))
-    diagonal = sum((box[i + 3] - box[i]) ** 2 for i in range(3)) ** 0.5
-    return worst / diagonal if diagonal > 0. else worst
+    span = sum((box[i + 3] - box[i]) ** 2 for i in range(3)) ** 0.5
+    return worst / span if span > 0. else worst
+
+
+def diagonal(path):
+    """The bounding-box diagonal of the model in path (gmsh initialized; the model replaced)."""
+    gmsh.clear()
+    gmsh.open(path)
+    x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(-1, -1)
+    return math.dist((x0, y0, z0), (x1, y1, z1))
+
+
+def off_surface(path, msh, tolerance):
+    """Interior nodes of a written mesh farther than tolerance from their CAD surface."""
+    gmsh.clear()
+    gmsh.open(path)
+    gmsh.merge(msh)
+    far = 0
+    for _, tag in gmsh.model.getEntities(2):
+        _, coords, _ = gmsh.model.mesh.getNodes(2, tag)
+        for i in range(0, len(coords), 3):
+            xyz = list(coords[i:i + 3])
+            closest, _ = gmsh.model.getClosestPoint(2, tag, xyz)
+            far += math.dist(xyz, closest) > tolerance
+    return far
+
+
+def measure(msh):
+    """Counts, qualities and boundary nodes of a written mesh."""
+    gmsh.clear()
+    gmsh.open(msh)
+    quads = triangles = 0
+    sicn = []
+    valence = Counter()
+    interior = set()
+    for _, tag in gmsh.model.getEntities(2):
+        node_tags, _, _ = gmsh.model.mesh.getNodes(2, tag)
+        interior.update(int(t) for t in node_tags)
+        types, tags, nodes = gmsh.model.mesh.getElements(2, tag)
+        for t, ts, ns in zip(types, tags, nodes):
+            quads += len(ts) if t == MSH_QUA_4 else 0
+            triangles += len(ts) if t == MSH_TRI_3 else 0
+            sicn += list(gmsh.model.mesh.getElementQualities(list(ts), "minSICN"))
+            for n in ns:
+                valence[int(n)] += 1
+    boundary = set()
+    for dim in (0, 1):
+        _, coords, _ = gmsh.model.mesh.getNodes(dim, -1, includeBoundary=True)
+        boundary.update(tuple(coords[i:i + 3]) for i in range(0, len(coords), 3))
+    irregular = sum(1 for v in interior if valence[v] != 4)
+    return {"quads": quads, "triangles": triangles, "irregular": irregular,
+            "min": min(sicn), "mean": sum(sicn) / len(sicn), "boundary": boundary}

@@ -40,11 +40,9 @@ than at 0, so that an option that changes nothing fails (57 irregular vertices w
 off, 41 at 0, the rule of commit 9592432, 29 at the default; mean SICN 0.9336, 0.9398, 0.9326,
 with pattern faces in the pass).
 """
-import math
 import os
 import re
 import sys
-from collections import Counter
 
 import qftest
 from qftest import check, gmsh
@@ -68,13 +66,6 @@ STAGE_LINE = (r"Quadflow: interior irregular vertices: (\d+) as the methods made
               r"after the triangle-free finish, (\d+) after cavity remeshing")
 
 
-def diagonal(path):
-    gmsh.clear()
-    gmsh.open(path)
-    x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(-1, -1)
-    return math.dist((x0, y0, z0), (x1, y1, z1))
-
-
 def run(path, topology, out, options=()):
     """The gmsh executable on path, as the md5 above was made, with options (pairs of a
     number option and its value); returns (exit code, log)."""
@@ -82,51 +73,9 @@ def run(path, topology, out, options=()):
         os.remove(out)
     settings = [["-setnumber", name, str(value)] for name, value in options]
     return qftest.run_gmsh([path, "-2", "-algo", "quadflow", "-nt", "1", "-o", out,
-                            "-setnumber", "Mesh.MeshSizeMax", repr(SIZE * diagonal(path)),
+                            "-setnumber", "Mesh.MeshSizeMax", repr(SIZE * qftest.diagonal(path)),
                             "-setnumber", "Mesh.QuadflowTopology", str(topology)] +
                            sum(settings, []))
-
-
-def off_surface(path, msh, tolerance):
-    """Interior nodes of a written mesh farther than tolerance from their CAD surface."""
-    gmsh.clear()
-    gmsh.open(path)
-    gmsh.merge(msh)
-    far = 0
-    for _, tag in gmsh.model.getEntities(2):
-        _, coords, _ = gmsh.model.mesh.getNodes(2, tag)
-        for i in range(0, len(coords), 3):
-            xyz = list(coords[i:i + 3])
-            closest, _ = gmsh.model.getClosestPoint(2, tag, xyz)
-            far += math.dist(xyz, closest) > tolerance
-    return far
-
-
-def measure(msh):
-    """Counts, qualities and boundary nodes of a written mesh."""
-    gmsh.clear()
-    gmsh.open(msh)
-    quads = triangles = 0
-    sicn = []
-    valence = Counter()
-    interior = set()
-    for _, tag in gmsh.model.getEntities(2):
-        node_tags, _, _ = gmsh.model.mesh.getNodes(2, tag)
-        interior.update(int(t) for t in node_tags)
-        types, tags, nodes = gmsh.model.mesh.getElements(2, tag)
-        for t, ts, ns in zip(types, tags, nodes):
-            quads += len(ts) if t == qftest.MSH_QUA_4 else 0
-            triangles += len(ts) if t == qftest.MSH_TRI_3 else 0
-            sicn += list(gmsh.model.mesh.getElementQualities(list(ts), "minSICN"))
-            for n in ns:
-                valence[int(n)] += 1
-    boundary = set()
-    for dim in (0, 1):
-        _, coords, _ = gmsh.model.mesh.getNodes(dim, -1, includeBoundary=True)
-        boundary.update(tuple(coords[i:i + 3]) for i in range(0, len(coords), 3))
-    irregular = sum(1 for v in interior if valence[v] != 4)
-    return {"quads": quads, "triangles": triangles, "irregular": irregular,
-            "min": min(sicn), "mean": sum(sicn) / len(sicn), "boundary": boundary}
 
 
 def check_model(model, expected_md5, qqs_per_quad, bound):
@@ -141,7 +90,7 @@ def check_model(model, expected_md5, qqs_per_quad, bound):
           % name)
     check(qftest.md5(off_msh) == expected_md5, "%s: with the option at 0, the mesh of 9739ee0 byte "
           "for byte (md5 %s, expected %s)" % (name, qftest.md5(off_msh), expected_md5))
-    off, on = measure(off_msh), measure(on_msh)
+    off, on = qftest.measure(off_msh), qftest.measure(on_msh)
     line = re.findall(CAVITY_LINE, log1)
     check(len(line) == 1, "%s: one cavity line in the log" % name)
     changed, surfaces, before, after = (int(x) for x in line[0]) if line else (0, 0, 0, 0)
@@ -163,7 +112,7 @@ def check_model(model, expected_md5, qqs_per_quad, bound):
           % (name, MEAN_LOSS))
     check(on["boundary"] == off["boundary"], "%s: the nodes on curves and points unchanged"
           % name)
-    far = off_surface(path, on_msh, 1e-6 * diagonal(path))
+    far = qftest.off_surface(path, on_msh, 1e-6 * qftest.diagonal(path))
     check(far == 0, "%s: every interior node on its surface (%d off)" % (name, far))
     check(on["irregular"] / on["quads"] <= bound * qqs_per_quad,
           "%s: irregular vertices per quad at most %g x QQS's" % (name, bound))
@@ -190,7 +139,7 @@ def check_stages(path, name, log_off, off, log_on, on):
     raw_msh = os.path.join(qftest.OUT, name + "-unfinished.msh")
     rc, log = run(path, 0, raw_msh, [("Mesh.QuadflowAllQuad", 0), ("Mesh.QuadflowSmoothing", 0)])
     raw = stages(log)
-    check(rc == 0 and raw is not None and raw[0] == raw[2] == measure(raw_msh)["irregular"],
+    check(rc == 0 and raw is not None and raw[0] == raw[2] == qftest.measure(raw_msh)["irregular"],
           "%s: without the finish, the methods' count is the mesh's (%s)" % (name, raw))
 
 
@@ -203,7 +152,7 @@ def check_mean_loss():
         options = [] if loss is None else [("Mesh.QuadflowTopologyMeanLoss", loss)]
         rc, _ = run(path, topology, msh, options)
         check(rc == 0, "capot (%s): gmsh exits with 0 (%d)" % (name, rc))
-        meshes[name] = measure(msh)
+        meshes[name] = qftest.measure(msh)
     off, keep, default = meshes["off"], meshes["keep"], meshes["default"]
     print("capot: irregular vertices %d off, %d with the mean kept, %d with the default loss; "
           "mean SICN %.4f, %.4f, %.4f" % (off["irregular"], keep["irregular"],
@@ -229,7 +178,7 @@ def off_and_on(name, build, mesh):
         logs.append(mesh())
         msh = os.path.join(qftest.OUT, "%s-topology%d.msh" % (name, topology))
         gmsh.write(msh)
-        measures.append(measure(msh))
+        measures.append(qftest.measure(msh))
     gmsh.option.setNumber("Mesh.QuadflowTopology", 1)
     return measures, logs
 
@@ -285,7 +234,7 @@ def check_cavity_floor():
         msh = os.path.join(qftest.OUT, "cavity-floor-topology%d.msh" % topology)
         rc, _ = run(path, topology, msh)
         check(rc == 0, "%s (pass %d): gmsh exits with 0 (%d)" % (FLOOR_MODEL, topology, rc))
-        meshes[topology] = measure(msh)
+        meshes[topology] = qftest.measure(msh)
     off, on = meshes[0], meshes[1]
     print("%s: irregular vertices %d -> %d; SICN min %.4f -> %.4f, mean %.4f -> %.4f"
           % (FLOOR_MODEL, off["irregular"], on["irregular"], off["min"], on["min"],
