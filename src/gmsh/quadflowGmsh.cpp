@@ -37,9 +37,11 @@
 #include "quadflowPatterns.h"
 #include "quadflowRun.h"
 #include "quadflowSurface.h"
+#include "quadflowSubdivision.h"
 #include "quadflowSurfaceMesh.h"
 #include "quadflowTopology.h"
 #include "quadflow/mesh_statistics.h"
+#include "quadflow/quad_valence.h"
 
 namespace {
 
@@ -554,15 +556,21 @@ namespace {
   // dispatcher meshed: as the kept meshes' methods made them, after the
   // triangle-free finish (its chords add some, its merges remove some), after
   // cavity remeshing
+  // subdivided: after the subdivision and its smoothing, -1 without one
   void printIrregular(const quadflow::MeshSummary &s,
-                      const QuadflowTopologyTotals &t)
+                      const QuadflowTopologyTotals &t, int subdivided)
   {
     if(!s.surfaces) return;
+    const std::string split =
+      subdivided < 0 ? "" :
+                       ", " + std::to_string(subdivided) +
+                         " after the subdivision (Mesh.QuadflowSubdivide)";
     Msg::Info("Quadflow: interior irregular vertices: %d as the methods made "
               "them, %d after the triangle-free finish, %d after cavity "
-              "remeshing",
+              "remeshing%s",
               s.irregular_made, s.irregular_finished,
-              s.irregular_finished - (t.irregularBefore - t.irregularAfter));
+              s.irregular_finished - (t.irregularBefore - t.irregularAfter),
+              split.c_str());
   }
 
   // One warning for the surfaces the model's time budget cut short: meshed
@@ -607,47 +615,12 @@ namespace {
 
 } // namespace
 
-void quadflowAfterMesh2D(GModel *m)
-{
-  MeshGFaceKeepCurves(false);
-  if(!quadflowIsActive(m) || !current) return;
-  const std::unique_ptr<QuadflowRun> ended = std::move(current);
-  const QuadflowRun &run = *ended;
-  const double surfacesSeconds = TimeOfDay() - run.surfacesStart;
-  const double topologyStart = TimeOfDay();
-  QuadflowTopologyTotals topology;
-  if(quadflowSettings().topology)
-    topology = quadflowImproveTopology(m, run.reports, run.budget);
-  topology.seconds = TimeOfDay() - topologyStart;
-  const double postStart = TimeOfDay();
-  const std::vector<quadflow::SurfaceMeshReport> reports = finalReports(m, run);
-  const quadflow::MeshSummary s = quadflow::summarize_meshes(reports);
-  const double postSeconds = TimeOfDay() - postStart;
-  Msg::Info("Quadflow: %s", quadflow::describe_counts(s).c_str());
-  quadflowPrintKeptTriangles(m, reports);
-  Msg::Info("Quadflow: quad fraction %.4g, SICN min %.4g mean %.4g, %d parity "
-            "flips, %d surfaces needed a fallback",
-            s.quad_fraction(), s.min_sicn, s.mean_sicn, run.parity.flipped,
-            s.fallbacks);
-  printFinish(run.finished);
-  printPatterns(run.patterns);
-  printPatternSurfaces(reports);
-  printTopology(topology);
-  printIrregular(s, topology);
-  warnModelBudget(run, topology);
-  Msg::Info(
-    "Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
-    "post-pass %.3g s; surfaces on %d thread%s, at most %d at once",
-    guiding.seconds, run.paritySeconds, surfacesSeconds, postSeconds,
-    run.threads, run.threads == 1 ? "" : "s", run.mostAtOnce.load());
-  guiding.seconds = 0.;
-}
-
 namespace {
 
   // What quadflowOptimizeMesh did, over the surfaces
   struct Smoothed {
     int smoothed = 0, kept = 0, patches = 0, polished = 0;
+    int irregularBefore = 0, irregularAfter = 0; // interior ones
     double minBefore = 1., minAfter = 1., sumBefore = 0., sumAfter = 0.;
     std::size_t elements = 0;
   };
@@ -659,10 +632,12 @@ namespace {
     QuadflowNodePool pool;
     QuadflowSurfaceMesh m = quadflowTakeMesh(gf, pool);
     const quadflow::CandidateQuality before = quadflowMeasure(m);
+    total.irregularBefore += quadflow::interior_valences(m.mesh).irregular();
     quadflow::CandidateQuality after = before;
     quadflow::SurfaceFinishOptions options;
     options.smooth = true;
     options.polish = quadflowSettings().polish;
+    options.time_budget = quadflowSettings().timeBudget;
     QuadflowFinished f = quadflowFinish(gf, m, options, pool);
     const quadflow::CandidateQuality smoothed =
       f.report.error.empty() ? quadflowMeasure(f.mesh) : before;
@@ -680,6 +655,7 @@ namespace {
       quadflowListRemovedLast(f, m);
       total.kept++;
     }
+    total.irregularAfter += quadflow::interior_valences(m.mesh).irregular();
     quadflowCommitMesh(gf, m, pool);
     total.minBefore = std::min(total.minBefore, before.min_sicn);
     total.minAfter = std::min(total.minAfter, after.min_sicn);
@@ -688,7 +664,67 @@ namespace {
     total.elements += gf->getNumMeshElements();
   }
 
+  // With Mesh.QuadflowSubdivide: every quad split into four, then each
+  // quadflow surface smoothed, as the split put the new nodes where the coarse
+  // quads' shapes say. Returns the interior irregular vertices after that (the
+  // smoother's repair of flat corners may add some), or -1 when not asked.
+  int subdivideCoarseMesh(GModel *m)
+  {
+    if(!quadflowEndCoarseMesh()) return -1;
+    const QuadflowSubdivided split = quadflowSubdivide(m);
+    const double start = TimeOfDay();
+    Smoothed t;
+    for(GFace *gf : m->getFaces())
+      if(quadflowMeshesSurface(gf) && gf->getNumMeshElements())
+        smoothSurface(gf, t);
+    Msg::Info("Quadflow: subdivision: %zu quads split into %zu (%.3g s); "
+              "smoothing: %d surfaces smoothed, %d left as they were, SICN "
+              "min %.4g -> %.4g, mean %.4g -> %.4g (%.3g s)",
+              split.quadsBefore, split.quadsAfter, split.seconds, t.smoothed,
+              t.kept, t.minBefore, t.minAfter,
+              t.elements ? t.sumBefore / t.elements : 0.,
+              t.elements ? t.sumAfter / t.elements : 0., TimeOfDay() - start);
+    return t.irregularAfter;
+  }
+
 } // namespace
+
+void quadflowAfterMesh2D(GModel *m)
+{
+  MeshGFaceKeepCurves(false);
+  if(!quadflowIsActive(m) || !current) return;
+  const std::unique_ptr<QuadflowRun> ended = std::move(current);
+  const QuadflowRun &run = *ended;
+  const double surfacesSeconds = TimeOfDay() - run.surfacesStart;
+  const double topologyStart = TimeOfDay();
+  QuadflowTopologyTotals topology;
+  if(quadflowSettings().topology)
+    topology = quadflowImproveTopology(m, run.reports, run.budget);
+  topology.seconds = TimeOfDay() - topologyStart;
+  const double postStart = TimeOfDay();
+  const int irregularSubdivided = subdivideCoarseMesh(m);
+  const std::vector<quadflow::SurfaceMeshReport> reports = finalReports(m, run);
+  const quadflow::MeshSummary s = quadflow::summarize_meshes(reports);
+  const double postSeconds = TimeOfDay() - postStart;
+  Msg::Info("Quadflow: %s", quadflow::describe_counts(s).c_str());
+  quadflowPrintKeptTriangles(m, reports);
+  Msg::Info("Quadflow: quad fraction %.4g, SICN min %.4g mean %.4g, %d parity "
+            "flips, %d surfaces needed a fallback",
+            s.quad_fraction(), s.min_sicn, s.mean_sicn, run.parity.flipped,
+            s.fallbacks);
+  printFinish(run.finished);
+  printPatterns(run.patterns);
+  printPatternSurfaces(reports);
+  printTopology(topology);
+  printIrregular(s, topology, irregularSubdivided);
+  warnModelBudget(run, topology);
+  Msg::Info(
+    "Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "
+    "post-pass %.3g s; surfaces on %d thread%s, at most %d at once",
+    guiding.seconds, run.paritySeconds, surfacesSeconds, postSeconds,
+    run.threads, run.threads == 1 ? "" : "s", run.mostAtOnce.load());
+  guiding.seconds = 0.;
+}
 
 void quadflowOptimizeMesh(GModel *m)
 {

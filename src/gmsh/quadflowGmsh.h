@@ -50,6 +50,24 @@ private:
   std::unique_ptr<QuadflowCappedCurveSplits> _capped;
 };
 
+// Held by GenerateMesh from before the guiding field to its end: with
+// Mesh.QuadflowSubdivide, when quadflow meshes every surface and the curves are
+// meshed in this call (ask >= 2, no 1D mesh yet), Mesh.MeshSizeFactor is
+// doubled, so that quadflowAfterMesh2D's split of every quad into four gives
+// the sizes asked for; the factor is put back there, or here at the latest.
+class QuadflowCoarseScope {
+public:
+  QuadflowCoarseScope(GModel *m, int ask);
+  ~QuadflowCoarseScope();
+  QuadflowCoarseScope(const QuadflowCoarseScope &) = delete;
+  QuadflowCoarseScope &operator=(const QuadflowCoarseScope &) = delete;
+
+private:
+  // this scope doubled them (not the GenerateMesh that builds the guiding
+  // field's background mesh inside the first)
+  bool _started = false;
+};
+
 // True for a surface quadflow left out of the background triangulation of the
 // guiding field (it will most likely take a pattern): BuildBackgroundMeshAnd-
 // GuidingField computes no cross field there, and Packing of Parallelograms is

@@ -74,6 +74,11 @@ double opt_mesh_quadflow_topology(int num, int action, double val)
   return boolOption(settings().topology, action, val);
 }
 
+double opt_mesh_quadflow_subdivide(int num, int action, double val)
+{
+  return boolOption(settings().subdivide, action, val);
+}
+
 double opt_mesh_quadflow_topology_mean_loss(int num, int action, double val)
 {
   if(action & GMSH_SET) {

@@ -22,6 +22,7 @@ struct QuadflowSettings {
   double modelTimeBudget = 600.; // seconds for a model's surfaces, 0: none
   bool topology = true; // cavity remeshing of the all-quad surfaces
   double topologyMeanLoss = 0.01; // the model's mean SICN may fall that much
+  bool subdivide = false; // mesh at twice the size, then split every quad
   bool unmeshedError = true; // a surface every method failed on: an error
 };
 const QuadflowSettings &quadflowSettings();
@@ -38,6 +39,7 @@ double opt_mesh_quadflow_time_budget(int num, int action, double val);
 double opt_mesh_quadflow_model_time_budget(int num, int action, double val);
 double opt_mesh_quadflow_topology(int num, int action, double val);
 double opt_mesh_quadflow_topology_mean_loss(int num, int action, double val);
+double opt_mesh_quadflow_subdivide(int num, int action, double val);
 double opt_mesh_quadflow_unmeshed_error(int num, int action, double val);
 
 // Mesh.Algorithm as a string: a 2D algorithm's name, as -algo spells it

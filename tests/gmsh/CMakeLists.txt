@@ -49,6 +49,8 @@ quadflow_gmsh_test("all quad" test_all_quad.py
 quadflow_gmsh_test("winslow smoothing" test_smoothing.py step/mambo_s34.step)
 quadflow_gmsh_test("polish" test_polish.py step/mambo_s34.step step/part.step)
 quadflow_gmsh_test("topology" test_topology.py step/mambo_s34.step step/part.step)
+quadflow_gmsh_test("subdivide" test_subdivide.py step/mambo_s34.step
+                   occ/CylinderInnerLoopCrossingSeam.brep)
 quadflow_gmsh_test("time budget" test_time_budget.py step/part.step)
 quadflow_gmsh_test("reproducible" test_reproducible.py occ_large/simple_plane.brep 8)
 quadflow_gmsh_test("threads" test_threads.py step/cube_filet.stp brep/cylinder.brep

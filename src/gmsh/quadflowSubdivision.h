@@ -1,0 +1,34 @@
+// quadflow - a model meshed at twice the size, then every quad split into four
+// (Mesh.QuadflowSubdivide), as the quasi-structured quad algorithm makes its
+// structure on a coarse mesh: the irregular vertices stay where they were and
+// the quads around them are four times as many
+// SPDX-License-Identifier: GPL-2.0-or-later
+
+#ifndef QUADFLOW_SUBDIVISION_H
+#define QUADFLOW_SUBDIVISION_H
+
+#include <string>
+
+class GModel;
+
+// Why the model cannot be meshed coarse and subdivided ("" when it can): every
+// surface that is meshed must be quadflow's, none transfinite, extruded,
+// discrete or a compound's part, no curve transfinite or extruded, since the
+// split of every element would double the resolution those ask for.
+std::string quadflowWhyNotSubdivided(GModel *m);
+
+// True, once, when the scope doubled the sizes for this run: the sizes are then
+// put back (the caller subdivides).
+bool quadflowEndCoarseMesh();
+
+// What quadflowSubdivide did
+struct QuadflowSubdivided {
+  std::size_t quadsBefore = 0, quadsAfter = 0;
+  double seconds = 0.;
+};
+
+// Every element of the model split (Gmsh's RefineMesh: second-order nodes on
+// the CAD, then four quads per quad, each curve segment in two)
+QuadflowSubdivided quadflowSubdivide(GModel *m);
+
+#endif

@@ -1,0 +1,192 @@
+"""Mesh.QuadflowSubdivide: a model meshed at twice the size, then every quad split into four.
+
+On benchmark models at 2% of the diagonal, each meshed with the option at 0 and at 1 (the
+gmsh executable, one thread):
+- exit 0, the log says the sizes were doubled and how many quads were split into how many
+  (four times as many);
+- all-quad, no invalid element, every interior node on its CAD surface (within 1e-6 of the
+  diagonal: the split puts the new nodes on the CAD) and every curve with an even number of
+  segments (each coarse segment split in two);
+- about the quads asked for: between 0.7 and 1.5 times the option's at 0 (a mesh that kept
+  the doubled sizes without the split would have about a quarter, a split of a mesh at the
+  sizes asked for about four times as many);
+- the log's last count of interior irregular vertices (after the subdivision and its
+  smoothing) is the written mesh's;
+- interior irregular vertices per quad below the option's at 0 and at most a bound set from
+  QQS's figure for the same model. Measured here (build of the commit that added the option,
+  2026-12-23): mambo_s34 138 of 7904 quads (0.0175) against 165 of 7396 (0.0223) at 0;
+  CylinderInnerLoopCrossingSeam 26 of 1796 (0.0145) against 60 of 1437 (0.0418). QQS (at
+  twice the size, as it subdivides, one thread; `python3 benchmarks/compare.py --methods
+  quadflow,QQS --quadflow-size 0.85`, binaries of bf4196b): mambo_s34 0.0144 per quad,
+  CylinderInnerLoopCrossingSeam 0.0054. The bounds, 1.35 and 3.2 times QQS's, are quadflow's
+  ratios with about 10% to spare; without the option the ratios are 1.55 and 7.7.
+
+Where it cannot apply, in one process with OpenCASCADE geometry: a transfinite curve, and a
+surface meshed by another algorithm, each get a warning naming the entity and the mesh the
+option at 0 gives; curves meshed before the surfaces (generate(1), then generate(2)) an Info
+line and no split; and after a subdivided run Mesh.MeshSizeFactor is what it was.
+"""
+import os
+import re
+import sys
+from collections import Counter
+
+import qftest
+from qftest import check, gmsh
+
+SIZE = 0.02
+# model: (QQS's irregular vertices per quad, the most quadflow's may be as a multiple of it)
+MODELS = {
+    "step/mambo_s34.step": (0.0144, 1.35),
+    "occ/CylinderInnerLoopCrossingSeam.brep": (0.0054, 3.2),
+}
+QUADS_RANGE = (0.7, 1.5)
+SPLIT_LINE = r"Quadflow: subdivision: (\d+) quads split into (\d+)"
+COARSE_LINE = r"Quadflow: curves and surfaces meshed at 2 times the size"
+STAGE_LINE = (r"Quadflow: interior irregular vertices: .* (\d+) after the subdivision "
+              r"\(Mesh.QuadflowSubdivide\)")
+
+
+def run(path, subdivide, out):
+    """The gmsh executable on path at SIZE; returns (exit code, log)."""
+    if os.path.exists(out):
+        os.remove(out)
+    return qftest.run_gmsh([path, "-2", "-algo", "quadflow", "-nt", "1", "-o", out,
+                            "-setnumber", "Mesh.MeshSizeMax", repr(SIZE * qftest.diagonal(path)),
+                            "-setnumber", "Mesh.QuadflowSubdivide", str(subdivide)])
+
+
+def odd_curves(msh):
+    """The curves of a written mesh with an odd number of segments."""
+    gmsh.clear()
+    gmsh.open(msh)
+    segments = Counter()
+    for _, tag in gmsh.model.getEntities(1):
+        _, tags, _ = gmsh.model.mesh.getElements(1, tag)
+        segments[tag] = sum(len(t) for t in tags)
+    return sorted(tag for tag, n in segments.items() if n % 2)
+
+
+def check_model(model, qqs_per_quad, bound):
+    path = os.path.join(qftest.BENCHMARKS, model)
+    name = os.path.basename(model).split(".")[0]
+    plain_msh = os.path.join(qftest.OUT, name + "-subdivide0.msh")
+    split_msh = os.path.join(qftest.OUT, name + "-subdivide1.msh")
+    rc0, log0 = run(path, 0, plain_msh)
+    rc1, log1 = run(path, 1, split_msh)
+    check(rc0 == 0 and rc1 == 0, "%s: gmsh exits with 0 (%d, %d)" % (name, rc0, rc1))
+    check(not re.search(SPLIT_LINE, log0) and not re.search(COARSE_LINE, log0),
+          "%s: no subdivision with the option at 0" % name)
+    check(re.search(COARSE_LINE, log1) is not None, "%s: the log says the sizes were doubled"
+          % name)
+    split = [(int(a), int(b)) for a, b in re.findall(SPLIT_LINE, log1)]
+    check(len(split) == 1 and split[0][1] == 4 * split[0][0],
+          "%s: one subdivision line, four quads for each (%s)" % (name, split))
+    plain, sub = qftest.measure(plain_msh), qftest.measure(split_msh)
+    print("%s: option 0: %d quads, %d irregular (%.4f per quad), SICN min %.3f mean %.3f; "
+          "option 1: %d quads, %d irregular (%.4f), SICN min %.3f mean %.3f; QQS %.4f"
+          % (name, plain["quads"], plain["irregular"], plain["irregular"] / plain["quads"],
+             plain["min"], plain["mean"], sub["quads"], sub["irregular"],
+             sub["irregular"] / sub["quads"], sub["min"], sub["mean"], qqs_per_quad))
+    check(sub["triangles"] == 0 and sub["min"] > 0., "%s: all-quad and valid" % name)
+    ratio = sub["quads"] / plain["quads"]
+    check(QUADS_RANGE[0] <= ratio <= QUADS_RANGE[1], "%s: %.2f times the quads of the option "
+          "at 0, within %s" % (name, ratio, QUADS_RANGE))
+    odd = odd_curves(split_msh)
+    check(not odd, "%s: every curve has an even number of segments (odd: %s)" % (name, odd))
+    far = qftest.off_surface(path, split_msh, 1e-6 * qftest.diagonal(path))
+    check(far == 0, "%s: every interior node on its surface (%d off)" % (name, far))
+    stage = re.findall(STAGE_LINE, log1)
+    check(len(stage) == 1 and int(stage[0]) == sub["irregular"],
+          "%s: the log's count after the subdivision is the mesh's (%s, %d)"
+          % (name, stage, sub["irregular"]))
+    per_quad = sub["irregular"] / sub["quads"]
+    check(per_quad < plain["irregular"] / plain["quads"],
+          "%s: fewer irregular vertices per quad than at 0" % name)
+    check(per_quad <= bound * qqs_per_quad, "%s: irregular vertices per quad at most %g x QQS's"
+          % (name, bound))
+
+
+def square(occ, x0):
+    return qftest.polygon(occ, [(x0, 0), (x0 + 1, 0), (x0 + 1, 1), (x0, 1)])
+
+
+def mesh_log(subdivide, steps=(2,)):
+    """Meshes the current model with quadflow at size 0.1; returns (log, quads)."""
+    gmsh.option.setNumber("Mesh.Algorithm", 13)
+    gmsh.option.setNumber("Mesh.MeshSizeMax", 0.1)
+    gmsh.option.setNumber("Mesh.QuadflowSubdivide", subdivide)
+    gmsh.logger.start()
+    for dim in steps:
+        gmsh.model.mesh.generate(dim)
+    log = "\n".join(gmsh.logger.get())
+    gmsh.logger.stop()
+    quads = sum(len(t) for _, tag in gmsh.model.getEntities(2)
+                for t in gmsh.model.mesh.getElements(2, tag)[1])
+    return log, quads
+
+
+def not_applied(build, what, warning):
+    """The option at 1 on the model build() makes: a warning matching warning, the mesh of
+    the option at 0."""
+    counts = []
+    for subdivide in (0, 1):
+        gmsh.clear()
+        build(gmsh.model.occ)
+        log, quads = mesh_log(subdivide)
+        counts.append(quads)
+    check(re.search(warning, log) is not None and not re.search(SPLIT_LINE, log),
+          "%s: a warning naming it, no subdivision" % what)
+    check(counts[0] == counts[1] > 0, "%s: the mesh of the option at 0 (%s quads)"
+          % (what, counts))
+
+
+def transfinite_curve(occ):
+    square(occ, 0)
+    occ.synchronize()
+    gmsh.model.mesh.setTransfiniteCurve(1, 7)
+
+
+def other_algorithm(occ):
+    square(occ, 0)
+    square(occ, 2)
+    occ.synchronize()
+    gmsh.model.mesh.setAlgorithm(2, 2, 6)
+
+
+def check_where_it_cannot_apply():
+    not_applied(transfinite_curve, "a transfinite curve",
+                r"Mesh.QuadflowSubdivide not applied: curve 1 is transfinite")
+    not_applied(other_algorithm, "a surface with another algorithm",
+                r"Mesh.QuadflowSubdivide not applied: surface 2 has another algorithm")
+    gmsh.clear()
+    square(gmsh.model.occ, 0)
+    gmsh.model.occ.synchronize()
+    log, quads = mesh_log(1, steps=(1, 2))
+    check("the curves are meshed already: no subdivision" in log and
+          not re.search(SPLIT_LINE, log) and quads > 0,
+          "curves meshed before the surfaces: an Info line, no subdivision")
+    gmsh.clear()
+    square(gmsh.model.occ, 0)
+    gmsh.model.occ.synchronize()
+    gmsh.option.setNumber("Mesh.MeshSizeFactor", 1.5)
+    log, quads = mesh_log(1)
+    factor = gmsh.option.getNumber("Mesh.MeshSizeFactor")
+    check(re.search(SPLIT_LINE, log) is not None and factor == 1.5,
+          "a subdivided run: Mesh.MeshSizeFactor is 1.5 again after it (%g)" % factor)
+    gmsh.option.setNumber("Mesh.MeshSizeFactor", 1.)
+
+
+def main():
+    gmsh.initialize(readConfigFiles=False)
+    gmsh.option.setNumber("General.Terminal", 0)
+    models = sys.argv[1:] or list(MODELS)
+    for model in models:
+        check_model(model, *MODELS[model])
+    check_where_it_cannot_apply()
+    gmsh.finalize()
+    qftest.finish()
+
+
+if __name__ == "__main__":
+    main()
