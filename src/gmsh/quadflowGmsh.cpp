@@ -664,13 +664,32 @@ namespace {
     total.elements += gf->getNumMeshElements();
   }
 
+  // The quadflow surfaces with elements, all valid
+  std::set<GFace *> validSurfaces(GModel *m)
+  {
+    std::set<GFace *> valid;
+    for(GFace *gf : m->getFaces())
+      if(quadflowMeshesSurface(gf) && gf->getNumMeshElements() &&
+         quadflowMeasureFace(gf).min_sicn > 0.)
+        valid.insert(gf);
+    return valid;
+  }
+
+  // What the subdivision did to the interior irregular vertices (the
+  // smoother's repair of flat corners may add some), and whether it failed
+  struct SplitOutcome {
+    bool asked = false, failed = false;
+    int irregular = 0;
+  };
+
   // With Mesh.QuadflowSubdivide: every quad split into four, then each
   // quadflow surface smoothed, as the split put the new nodes where the coarse
-  // quads' shapes say. Returns the interior irregular vertices after that (the
-  // smoother's repair of flat corners may add some), or -1 when not asked.
-  int subdivideCoarseMesh(GModel *m)
+  // quads' shapes say. A surface valid before and not after fails the split.
+  SplitOutcome subdivideCoarseMesh(GModel *m)
   {
-    if(!quadflowEndCoarseMesh()) return -1;
+    SplitOutcome outcome;
+    if(!(outcome.asked = quadflowEndCoarseMesh())) return outcome;
+    const std::set<GFace *> valid = validSurfaces(m);
     const QuadflowSubdivided split = quadflowSubdivide(m);
     const double start = TimeOfDay();
     Smoothed t;
@@ -684,7 +703,21 @@ namespace {
               t.kept, t.minBefore, t.minAfter,
               t.elements ? t.sumBefore / t.elements : 0.,
               t.elements ? t.sumAfter / t.elements : 0., TimeOfDay() - start);
-    return t.irregularAfter;
+    outcome.irregular = t.irregularAfter;
+    const std::set<GFace *> validAfter = validSurfaces(m);
+    std::vector<int> broken;
+    for(GFace *gf : valid)
+      if(!validAfter.count(gf)) broken.push_back(gf->tag());
+    if(broken.empty()) return outcome;
+    std::sort(broken.begin(), broken.end());
+    Msg::Warning("Quadflow: the subdivision left an invalid element on %zu "
+                 "surface%s valid before it (%s): the model is meshed again "
+                 "without it (Mesh.QuadflowSubdivide)",
+                 broken.size(), broken.size() > 1 ? "s" : "",
+                 quadflow::describe_tag_ranges(broken).c_str());
+    quadflowSplitFailed();
+    outcome.failed = true;
+    return outcome;
   }
 
 } // namespace
@@ -702,7 +735,8 @@ void quadflowAfterMesh2D(GModel *m)
     topology = quadflowImproveTopology(m, run.reports, run.budget);
   topology.seconds = TimeOfDay() - topologyStart;
   const double postStart = TimeOfDay();
-  const int irregularSubdivided = subdivideCoarseMesh(m);
+  const SplitOutcome split = subdivideCoarseMesh(m);
+  if(split.failed) return; // this mesh is thrown away
   const std::vector<quadflow::SurfaceMeshReport> reports = finalReports(m, run);
   const quadflow::MeshSummary s = quadflow::summarize_meshes(reports);
   const double postSeconds = TimeOfDay() - postStart;
@@ -716,7 +750,7 @@ void quadflowAfterMesh2D(GModel *m)
   printPatterns(run.patterns);
   printPatternSurfaces(reports);
   printTopology(topology);
-  printIrregular(s, topology, irregularSubdivided);
+  printIrregular(s, topology, split.asked ? split.irregular : -1);
   warnModelBudget(run, topology);
   Msg::Info(
     "Quadflow: time: guiding field %.3g s, parity %.3g s, surfaces %.3g s, "

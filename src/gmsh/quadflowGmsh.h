@@ -55,10 +55,17 @@ private:
 // meshed in this call (ask >= 2, no 1D mesh yet), Mesh.MeshSizeFactor is
 // doubled, so that quadflowAfterMesh2D's split of every quad into four gives
 // the sizes asked for; the factor is put back there, or here at the latest.
+// Where the split leaves an element invalid that the coarse mesh had not (the
+// new nodes of a thin fillet's quads put on the CAD can fold them), the mesh
+// is thrown away and GenerateMesh meshes the model again without the split.
 class QuadflowCoarseScope {
 public:
   QuadflowCoarseScope(GModel *m, int ask);
   ~QuadflowCoarseScope();
+  // After Mesh2D: true when the split failed; the model's mesh is then deleted,
+  // its background field put back, and the caller meshes it again (this
+  // scope's GenerateMesh, called inside it, does not subdivide)
+  bool meshAgainWithoutSplit(GModel *m);
   QuadflowCoarseScope(const QuadflowCoarseScope &) = delete;
   QuadflowCoarseScope &operator=(const QuadflowCoarseScope &) = delete;
 
@@ -66,6 +73,8 @@ private:
   // this scope doubled them (not the GenerateMesh that builds the guiding
   // field's background mesh inside the first)
   bool _started = false;
+  bool _meshingAgain = false;
+  int _backgroundField = 0; // the model's before this run's guiding field
 };
 
 // True for a surface quadflow left out of the background triangulation of the

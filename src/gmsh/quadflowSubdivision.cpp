@@ -5,6 +5,7 @@
 
 #include "Context.h"
 #include "ExtrudeParams.h"
+#include "Field.h"
 #include "GEdge.h"
 #include "GFace.h"
 #include "GModel.h"
@@ -23,6 +24,8 @@ namespace {
   struct CoarseMesh {
     bool pending = false;
     double lcFactor = 1.;
+    bool splitFailed = false; // the split left an invalid element
+    bool meshingAgain = false; // the model is being meshed again without it
   };
   CoarseMesh coarse;
 
@@ -78,7 +81,9 @@ std::string quadflowWhyNotSubdivided(GModel *m)
 
 QuadflowCoarseScope::QuadflowCoarseScope(GModel *m, int ask)
 {
-  if(!quadflowSettings().subdivide || !quadflowIsActive(m) || ask < 2) return;
+  if(!quadflowSettings().subdivide || !quadflowIsActive(m) || ask < 2 ||
+     coarse.meshingAgain)
+    return;
   if(m->getMeshStatus(false) >= 1) {
     Msg::Info("Quadflow: the curves are meshed already: no subdivision "
               "(Mesh.QuadflowSubdivide needs them meshed with the surfaces)");
@@ -91,6 +96,8 @@ QuadflowCoarseScope::QuadflowCoarseScope(GModel *m, int ask)
     return;
   }
   coarse.pending = _started = true;
+  coarse.splitFailed = false;
+  _backgroundField = m->getFields()->getBackgroundField();
   coarse.lcFactor = CTX::instance()->mesh.lcFactor;
   CTX::instance()->mesh.lcFactor *= kSizeFactor;
   Msg::Info("Quadflow: curves and surfaces meshed at %g times the size, every "
@@ -101,7 +108,22 @@ QuadflowCoarseScope::QuadflowCoarseScope(GModel *m, int ask)
 QuadflowCoarseScope::~QuadflowCoarseScope()
 {
   if(_started) quadflowEndCoarseMesh();
+  if(_meshingAgain) coarse.meshingAgain = false;
 }
+
+bool QuadflowCoarseScope::meshAgainWithoutSplit(GModel *m)
+{
+  if(!_started || !coarse.splitFailed) return false;
+  coarse.splitFailed = false;
+  coarse.meshingAgain = _meshingAgain = true;
+  // the guiding field made for the coarse sizes goes with the mesh: the
+  // background field is the user's again, and the next run builds its own
+  m->getFields()->setBackgroundFieldId(_backgroundField);
+  m->deleteMesh();
+  return true;
+}
+
+void quadflowSplitFailed() { coarse.splitFailed = true; }
 
 bool quadflowEndCoarseMesh()
 {

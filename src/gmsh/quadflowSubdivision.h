@@ -21,6 +21,11 @@ std::string quadflowWhyNotSubdivided(GModel *m);
 // put back (the caller subdivides).
 bool quadflowEndCoarseMesh();
 
+// Says that the split left an invalid element on a surface whose coarse mesh
+// had none: GenerateMesh then meshes the model again without the split
+// (QuadflowCoarseScope::meshAgainWithoutSplit)
+void quadflowSplitFailed();
+
 // What quadflowSubdivide did
 struct QuadflowSubdivided {
   std::size_t quadsBefore = 0, quadsAfter = 0;

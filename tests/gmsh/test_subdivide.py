@@ -21,6 +21,12 @@ gmsh executable, one thread):
   CylinderInnerLoopCrossingSeam 0.0054. The bounds, 1.35 and 3.2 times QQS's, are quadflow's
   ratios with about 10% to spare; without the option the ratios are 1.55 and 7.7.
 
+Where the split leaves an element invalid that the coarse mesh had not (a plate with two
+bosses, every edge above the plate filleted with radius 0.1, meshed at size 1: the new nodes
+of a thin fillet's quads put on the CAD fold one of them): a warning naming the surfaces, and
+the model meshed again without the split, the same nodes and elements as with the option at
+0, valid; a generate() after it meshes again (GenerateMesh's lock released).
+
 Where it cannot apply, in one process with OpenCASCADE geometry: a transfinite curve, and a
 surface meshed by another algorithm, each get a warning naming the entity and the mesh the
 option at 0 gives; curves meshed before the surfaces (generate(1), then generate(2)) an Info
@@ -43,6 +49,10 @@ MODELS = {
 QUADS_RANGE = (0.7, 1.5)
 SPLIT_LINE = r"Quadflow: subdivision: (\d+) quads split into (\d+)"
 COARSE_LINE = r"Quadflow: curves and surfaces meshed at 2 times the size"
+FAILED_LINE = (r"Quadflow: the subdivision left an invalid element on \d+ surfaces? valid "
+               r"before it \([-0-9, ]+\): the model is meshed again without it")
+FILLET_RADIUS = 0.1
+FILLET_SIZE = 1.
 STAGE_LINE = (r"Quadflow: interior irregular vertices: .* (\d+) after the subdivision "
               r"\(Mesh.QuadflowSubdivide\)")
 
@@ -154,6 +164,50 @@ def other_algorithm(occ):
     gmsh.model.mesh.setAlgorithm(2, 2, 6)
 
 
+def filleted_bosses(occ):
+    plate = occ.addBox(0, 0, 0, 20, 20, 2)
+    bosses = [(3, occ.addCylinder(10, 10, 2, 0, 0, 5, 2)),
+              (3, occ.addCylinder(4, 4, 2, 0, 0, 3, 1))]
+    solid, _ = occ.fuse([(3, plate)], bosses)
+    occ.synchronize()
+    above = [t for _, t in gmsh.model.getEntities(1) if gmsh.model.getBoundingBox(1, t)[5] > 1e-6]
+    occ.fillet([solid[0][1]], above, [FILLET_RADIUS])
+    occ.synchronize()
+
+
+def check_split_that_fails():
+    meshes = []
+    for subdivide in (0, 1):
+        gmsh.clear()
+        filleted_bosses(gmsh.model.occ)
+        gmsh.option.setNumber("Mesh.Algorithm", 13)
+        gmsh.option.setNumber("Mesh.MeshSizeMax", FILLET_SIZE)
+        gmsh.option.setNumber("Mesh.QuadflowSubdivide", subdivide)
+        gmsh.logger.start()
+        gmsh.model.mesh.generate(2)
+        log = "\n".join(gmsh.logger.get())
+        gmsh.logger.stop()
+        msh = os.path.join(qftest.OUT, "bosses-subdivide%d.msh" % subdivide)
+        gmsh.write(msh)
+        meshes.append(msh)
+    check(re.search(FAILED_LINE, log) is not None and not re.search(STAGE_LINE, log),
+          "a split that leaves an invalid element: a warning naming the surfaces, the model "
+          "meshed again without it")
+    m = qftest.measure(meshes[1])
+    again = qftest.mesh_difference(meshes[0], meshes[1])
+    if not gmsh.isInitialized():  # mesh_difference ends its own session
+        gmsh.initialize(readConfigFiles=False)
+        gmsh.option.setNumber("General.Terminal", 0)
+    check(again == 0. and m["min"] > 0. and m["triangles"] == 0,
+          "... the nodes and elements of the option at 0, valid and all-quad (difference %s, "
+          "min SICN %.3f)" % (again, m["min"]))
+    gmsh.clear()
+    filleted_bosses(gmsh.model.occ)
+    gmsh.option.setNumber("Mesh.QuadflowSubdivide", 1)
+    gmsh.model.mesh.generate(2)
+    check(len(gmsh.model.mesh.getNodes()[0]) > 0, "... and a generate() after it meshes")
+
+
 def check_where_it_cannot_apply():
     not_applied(transfinite_curve, "a transfinite curve",
                 r"Mesh.QuadflowSubdivide not applied: curve 1 is transfinite")
@@ -183,6 +237,7 @@ def main():
     models = sys.argv[1:] or list(MODELS)
     for model in models:
         check_model(model, *MODELS[model])
+    check_split_that_fails()
     check_where_it_cannot_apply()
     gmsh.finalize()
     qftest.finish()
