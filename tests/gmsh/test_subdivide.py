@@ -21,6 +21,10 @@ gmsh executable, one thread):
   CylinderInnerLoopCrossingSeam 0.0054. The bounds, 1.35 and 3.2 times QQS's, are quadflow's
   ratios with about 10% to spare; without the option the ratios are 1.55 and 7.7.
 
+On periodic_box.geo (a box whose x = 1 face is a periodic copy of its x = 0 face): split, and
+every node of the copy, the split's new ones too, paired with a node of its master at the
+translate (within 1e-12), so that a periodic condition still holds on the written mesh.
+
 Where the split leaves an element invalid that the coarse mesh had not (a plate with two
 bosses, every edge above the plate filleted with radius 0.1, meshed at size 1: the new nodes
 of a thin fillet's quads put on the CAD fold one of them): a warning naming the surfaces, and
@@ -115,6 +119,25 @@ def check_model(model, qqs_per_quad, bound):
           "%s: fewer irregular vertices per quad than at 0" % name)
     check(per_quad <= bound * qqs_per_quad, "%s: irregular vertices per quad at most %g x QQS's"
           % (name, bound))
+
+
+def check_periodic():
+    msh = os.path.join(qftest.OUT, "periodic_box-subdivide1.msh")
+    rc, log = qftest.run_gmsh(["periodic_box.geo", "-2", "-o", msh, "-setnumber",
+                               "Mesh.QuadflowSubdivide", "1"])
+    check(rc == 0 and re.search(SPLIT_LINE, log) is not None, "periodic box: split (exit %d)"
+          % rc)
+    gmsh.clear()
+    gmsh.open(msh)
+    _, copies, masters, _ = gmsh.model.mesh.getPeriodicNodes(2, 2)
+    nodes = len(gmsh.model.mesh.getNodes(2, 2, includeBoundary=True)[0])
+    worst = 0.
+    for c, m in zip(copies, masters):
+        pc, pm = gmsh.model.mesh.getNode(c)[0], gmsh.model.mesh.getNode(m)[0]
+        worst = max(worst, abs(pc[0] - pm[0] - 1.), abs(pc[1] - pm[1]), abs(pc[2] - pm[2]))
+    check(len(copies) == nodes > 0 and worst <= 1e-12, "periodic box: every node of the copy "
+          "paired with its master's translate (%d pairs of %d nodes, %g off)"
+          % (len(copies), nodes, worst))
 
 
 def square(occ, x0):
@@ -237,6 +260,7 @@ def main():
     models = sys.argv[1:] or list(MODELS)
     for model in models:
         check_model(model, *MODELS[model])
+    check_periodic()
     check_split_that_fails()
     check_where_it_cannot_apply()
     gmsh.finalize()
