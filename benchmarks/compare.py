@@ -241,6 +241,9 @@ def quadflow_log(log):
     if stages:
         row.update(dict(zip(["irregular_made", "irregular_finished", "irregular_remeshed"],
                             [int(x) for x in stages[-1]])))
+    split = re.findall(r"after cavity remeshing, (\d+) after the subdivision", log)
+    if split:  # Mesh.QuadflowSubdivide 1
+        row["irregular_subdivided"] = int(split[-1])
     return row
 
 
@@ -379,6 +382,11 @@ def structure_summary(rows, methods):
                          sum(1 for r in staged if r["irregular_finished"] > r["irregular_made"]),
                          sum(1 for r in staged if r["irregular_finished"] < r["irregular_made"]),
                          remeshed, len(staged)))
+        split = [r for r in staged if "irregular_subdivided" in r]
+        if split:
+            lines[-1] += ("; with Mesh.QuadflowSubdivide, %d after the subdivision and its "
+                          "smoothing (%d models)" % (
+                              sum(r["irregular_subdivided"] for r in split), len(split)))
     qqs = next((m for m, _, _ in methods if m.startswith("QQS")), None)
     pairs = [(a, b) for a, b in method_pairs(rows, qqs) if a in ok and b in ok and
              b["n_irregular"]] if qqs else []
@@ -522,7 +530,7 @@ def main():
             "triangles", "invalid", "unmeshed", "sicn_min", "sicn_avg", "sicn_p5",
             "sicn_bound", "n_irregular", "n_val3", "n_val5", "n_val_other", "n_interior",
             "n_irregular_pattern", "n_interior_pattern", "n_irregular_other", "n_interior_other",
-            "irregular_made", "irregular_finished", "irregular_remeshed",
+            "irregular_made", "irregular_finished", "irregular_remeshed", "irregular_subdivided",
             "topology_surfaces", "topology_kept", "irregular_before_topology",
             "irregular_after_topology", "t_topology", "parity_flips",
             "polished_nodes", "faces_by_method", "faces_pattern", "pattern_candidates", "pattern_sicn_min",
