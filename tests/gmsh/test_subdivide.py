@@ -144,10 +144,10 @@ def square(occ, x0):
     return qftest.polygon(occ, [(x0, 0), (x0 + 1, 0), (x0 + 1, 1), (x0, 1)])
 
 
-def mesh_log(subdivide, steps=(2,)):
-    """Meshes the current model with quadflow at size 0.1; returns (log, quads)."""
+def mesh_log(subdivide, size=0.1, steps=(2,)):
+    """Meshes the current model with quadflow at size; returns (log, quads)."""
     gmsh.option.setNumber("Mesh.Algorithm", 13)
-    gmsh.option.setNumber("Mesh.MeshSizeMax", 0.1)
+    gmsh.option.setNumber("Mesh.MeshSizeMax", size)
     gmsh.option.setNumber("Mesh.QuadflowSubdivide", subdivide)
     gmsh.logger.start()
     for dim in steps:
@@ -203,13 +203,7 @@ def check_split_that_fails():
     for subdivide in (0, 1):
         gmsh.clear()
         filleted_bosses(gmsh.model.occ)
-        gmsh.option.setNumber("Mesh.Algorithm", 13)
-        gmsh.option.setNumber("Mesh.MeshSizeMax", FILLET_SIZE)
-        gmsh.option.setNumber("Mesh.QuadflowSubdivide", subdivide)
-        gmsh.logger.start()
-        gmsh.model.mesh.generate(2)
-        log = "\n".join(gmsh.logger.get())
-        gmsh.logger.stop()
+        log, _ = mesh_log(subdivide, FILLET_SIZE)
         msh = os.path.join(qftest.OUT, "bosses-subdivide%d.msh" % subdivide)
         gmsh.write(msh)
         meshes.append(msh)
