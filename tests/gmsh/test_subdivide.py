@@ -10,6 +10,7 @@ gmsh executable, one thread):
 - about the quads asked for: between 0.7 and 1.5 times the option's at 0 (a mesh that kept
   the doubled sizes without the split would have about a quarter, a split of a mesh at the
   sizes asked for about four times as many);
+- the same mesh byte for byte with -nt 2;
 - the log's last count of interior irregular vertices (after the subdivision and its
   smoothing) is the written mesh's;
 - interior irregular vertices per quad below the option's at 0 and at most a bound set from
@@ -61,11 +62,11 @@ STAGE_LINE = (r"Quadflow: interior irregular vertices: .* (\d+) after the subdiv
               r"\(Mesh.QuadflowSubdivide\)")
 
 
-def run(path, subdivide, out):
+def run(path, subdivide, out, threads=1):
     """The gmsh executable on path at SIZE; returns (exit code, log)."""
     if os.path.exists(out):
         os.remove(out)
-    return qftest.run_gmsh([path, "-2", "-algo", "quadflow", "-nt", "1", "-o", out,
+    return qftest.run_gmsh([path, "-2", "-algo", "quadflow", "-nt", str(threads), "-o", out,
                             "-setnumber", "Mesh.MeshSizeMax", repr(SIZE * qftest.diagonal(path)),
                             "-setnumber", "Mesh.QuadflowSubdivide", str(subdivide)])
 
@@ -119,6 +120,10 @@ def check_model(model, qqs_per_quad, bound):
           "%s: fewer irregular vertices per quad than at 0" % name)
     check(per_quad <= bound * qqs_per_quad, "%s: irregular vertices per quad at most %g x QQS's"
           % (name, bound))
+    threads_msh = os.path.join(qftest.OUT, name + "-subdivide1-nt2.msh")
+    rc2, _ = run(path, 1, threads_msh, threads=2)
+    check(rc2 == 0 and qftest.md5(threads_msh) == qftest.md5(split_msh),
+          "%s: the same mesh byte for byte with 2 threads" % name)
 
 
 def check_periodic():
