@@ -54,11 +54,13 @@
     "the shape freedom of irregular vertices, for its rows of quads)" },
   { F|O, "QuadflowSubdivide" , opt_mesh_quadflow_subdivide , 0. ,
     "QuadFlow: mesh the curves and surfaces at twice the mesh size (Mesh.MeshSizeFactor "
-    "doubled while they are meshed), then split every quad into four, new nodes on the CAD, "
-    "and smooth, as the quasi-structured quad algorithm does: a quarter of the irregular "
-    "vertices per quad on the surfaces no pattern takes, in less time, for a lower SICN on "
-    "curved surfaces meshed coarse. Only when quadflow meshes every surface (none "
-    "transfinite, extruded or discrete) and the curves are meshed in the same call (0: off)" },
+    "doubled while they are meshed), then split every quad into four, new nodes on the CAD "
+    "(straight with Mesh.SecondOrderLinear), and smooth, as the quasi-structured quad "
+    "algorithm does: fewer irregular vertices per quad, in less time, for a lower SICN on "
+    "curved and thin surfaces meshed coarse; where the split leaves an element invalid, the "
+    "model is meshed again without it. Only when quadflow meshes every surface (none "
+    "transfinite, extruded, discrete or in a compound) and the curves are meshed in the same "
+    "call (0: off)" },
   { F|O, "QuadflowUnmeshedError" , opt_mesh_quadflow_unmeshed_error , 1. ,
     "QuadFlow: a surface left without any element once every method of the fallback chain "
     "and the curve splits have failed on it is an error, named, and gmsh exits with 1 (0: "

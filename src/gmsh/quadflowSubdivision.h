@@ -7,6 +7,7 @@
 #ifndef QUADFLOW_SUBDIVISION_H
 #define QUADFLOW_SUBDIVISION_H
 
+#include <cstddef>
 #include <string>
 
 class GModel;
@@ -33,7 +34,8 @@ struct QuadflowSubdivided {
 };
 
 // Every element of the model split (Gmsh's RefineMesh: second-order nodes on
-// the CAD, then four quads per quad, each curve segment in two)
+// the CAD, or straight with Mesh.SecondOrderLinear as Gmsh's own subdivision
+// does, then four quads per quad, each curve segment in two)
 QuadflowSubdivided quadflowSubdivide(GModel *m);
 
 #endif
