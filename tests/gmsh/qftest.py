@@ -205,6 +205,18 @@ def diagonal(path):
     return math.dist((x0, y0, z0), (x1, y1, z1))
 
 
+
+def run_quadflow(path, out, size, options=(), threads=1):
+    """The gmsh executable on path with quadflow in 2D at size times the model's diagonal,
+    written to out (removed first), with options (pairs of a number option and its value);
+    returns (exit code, log)."""
+    if os.path.exists(out):
+        os.remove(out)
+    settings = [["-setnumber", name, str(value)] for name, value in options]
+    return run_gmsh([path, "-2", "-algo", "quadflow", "-nt", str(threads), "-o", out,
+                     "-setnumber", "Mesh.MeshSizeMax", repr(size * diagonal(path))] +
+                    sum(settings, []))
+
 def off_surface(path, msh, tolerance):
     """Interior nodes of a written mesh farther than tolerance from their CAD surface."""
     gmsh.clear()

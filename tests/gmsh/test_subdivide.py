@@ -64,11 +64,8 @@ STAGE_LINE = (r"Quadflow: interior irregular vertices: .* (\d+) after the subdiv
 
 def run(path, subdivide, out, threads=1):
     """The gmsh executable on path at SIZE; returns (exit code, log)."""
-    if os.path.exists(out):
-        os.remove(out)
-    return qftest.run_gmsh([path, "-2", "-algo", "quadflow", "-nt", str(threads), "-o", out,
-                            "-setnumber", "Mesh.MeshSizeMax", repr(SIZE * qftest.diagonal(path)),
-                            "-setnumber", "Mesh.QuadflowSubdivide", str(subdivide)])
+    return qftest.run_quadflow(path, out, SIZE, [("Mesh.QuadflowSubdivide", subdivide)],
+                               threads)
 
 
 def odd_curves(msh):

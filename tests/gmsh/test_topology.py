@@ -69,13 +69,8 @@ STAGE_LINE = (r"Quadflow: interior irregular vertices: (\d+) as the methods made
 def run(path, topology, out, options=()):
     """The gmsh executable on path, as the md5 above was made, with options (pairs of a
     number option and its value); returns (exit code, log)."""
-    if os.path.exists(out):
-        os.remove(out)
-    settings = [["-setnumber", name, str(value)] for name, value in options]
-    return qftest.run_gmsh([path, "-2", "-algo", "quadflow", "-nt", "1", "-o", out,
-                            "-setnumber", "Mesh.MeshSizeMax", repr(SIZE * qftest.diagonal(path)),
-                            "-setnumber", "Mesh.QuadflowTopology", str(topology)] +
-                           sum(settings, []))
+    return qftest.run_quadflow(path, out, SIZE,
+                               [("Mesh.QuadflowTopology", topology)] + list(options))
 
 
 def check_model(model, expected_md5, qqs_per_quad, bound):
