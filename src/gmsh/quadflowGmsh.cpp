@@ -626,8 +626,8 @@ namespace {
   };
 
   // The smoother (and the polish, when asked) on one surface's mesh, kept
-  // only when keep_smoothing says so
-  void smoothSurface(GFace *gf, Smoothed &total)
+  // only when keep_smoothing says so; the quality of the mesh it leaves
+  quadflow::CandidateQuality smoothSurface(GFace *gf, Smoothed &total)
   {
     QuadflowNodePool pool;
     QuadflowSurfaceMesh m = quadflowTakeMesh(gf, pool);
@@ -662,6 +662,7 @@ namespace {
     total.sumBefore += before.sum_sicn;
     total.sumAfter += after.sum_sicn;
     total.elements += gf->getNumMeshElements();
+    return after;
   }
 
   // The quadflow surfaces with elements, all valid
@@ -693,9 +694,13 @@ namespace {
     const QuadflowSubdivided split = quadflowSubdivide(m);
     const double start = TimeOfDay();
     Smoothed t;
-    for(GFace *gf : m->getFaces())
-      if(quadflowMeshesSurface(gf) && gf->getNumMeshElements())
-        smoothSurface(gf, t);
+    std::vector<int> broken; // valid before the split, not after it
+    for(GFace *gf : m->getFaces()) {
+      if(!quadflowMeshesSurface(gf) || !gf->getNumMeshElements()) continue;
+      const quadflow::CandidateQuality smoothed = smoothSurface(gf, t);
+      if(smoothed.min_sicn <= 0. && valid.count(gf))
+        broken.push_back(gf->tag());
+    }
     Msg::Info("Quadflow: subdivision: %zu quads split into %zu (%.3g s); "
               "smoothing: %d surfaces smoothed, %d left as they were, SICN "
               "min %.4g -> %.4g, mean %.4g -> %.4g (%.3g s)",
@@ -704,10 +709,6 @@ namespace {
               t.elements ? t.sumBefore / t.elements : 0.,
               t.elements ? t.sumAfter / t.elements : 0., TimeOfDay() - start);
     outcome.irregular = t.irregularAfter;
-    const std::set<GFace *> validAfter = validSurfaces(m);
-    std::vector<int> broken;
-    for(GFace *gf : valid)
-      if(!validAfter.count(gf)) broken.push_back(gf->tag());
     if(broken.empty()) return outcome;
     std::sort(broken.begin(), broken.end());
     Msg::Warning("Quadflow: the subdivision left an invalid element on %zu "
