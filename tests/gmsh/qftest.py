@@ -217,6 +217,22 @@ def run_quadflow(path, out, size, options=(), threads=1):
                      "-setnumber", "Mesh.MeshSizeMax", repr(size * diagonal(path))] +
                     sum(settings, []))
 
+
+def off_and_on(model, suffix, run):
+    """Meshes the benchmark model with an option at 0 and at 1 through run(path, value, out),
+    into OUT/<name>-<suffix>0.msh and ...1.msh, and checks both exit with 0; returns the path,
+    the model's name and [(mesh file, log)] for 0 and 1."""
+    path = os.path.join(BENCHMARKS, model)
+    name = os.path.basename(model).split(".")[0]
+    runs = []
+    for value in (0, 1):
+        msh = os.path.join(OUT, "%s-%s%d.msh" % (name, suffix, value))
+        rc, log = run(path, value, msh)
+        runs.append((msh, log, rc))
+    check(runs[0][2] == 0 and runs[1][2] == 0, "%s: gmsh exits with 0 (%d, %d)"
+          % (name, runs[0][2], runs[1][2]))
+    return path, name, [(msh, log) for msh, log, _ in runs]
+
 def off_surface(path, msh, tolerance):
     """Interior nodes of a written mesh farther than tolerance from their CAD surface."""
     gmsh.clear()

@@ -80,13 +80,8 @@ def odd_curves(msh):
 
 
 def check_model(model, qqs_per_quad, bound):
-    path = os.path.join(qftest.BENCHMARKS, model)
-    name = os.path.basename(model).split(".")[0]
-    plain_msh = os.path.join(qftest.OUT, name + "-subdivide0.msh")
-    split_msh = os.path.join(qftest.OUT, name + "-subdivide1.msh")
-    rc0, log0 = run(path, 0, plain_msh)
-    rc1, log1 = run(path, 1, split_msh)
-    check(rc0 == 0 and rc1 == 0, "%s: gmsh exits with 0 (%d, %d)" % (name, rc0, rc1))
+    path, name, [(plain_msh, log0), (split_msh, log1)] = qftest.off_and_on(model, "subdivide",
+                                                                          run)
     check(not re.search(SPLIT_LINE, log0) and not re.search(COARSE_LINE, log0),
           "%s: no subdivision with the option at 0" % name)
     check(re.search(COARSE_LINE, log1) is not None, "%s: the log says the sizes were doubled"

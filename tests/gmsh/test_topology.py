@@ -74,13 +74,7 @@ def run(path, topology, out, options=()):
 
 
 def check_model(model, expected_md5, qqs_per_quad, bound):
-    path = os.path.join(qftest.BENCHMARKS, model)
-    name = os.path.basename(model).split(".")[0]
-    off_msh = os.path.join(qftest.OUT, name + "-topology0.msh")
-    on_msh = os.path.join(qftest.OUT, name + "-topology1.msh")
-    rc0, log0 = run(path, 0, off_msh)
-    rc1, log1 = run(path, 1, on_msh)
-    check(rc0 == 0 and rc1 == 0, "%s: gmsh exits with 0 (%d, %d)" % (name, rc0, rc1))
+    path, name, [(off_msh, log0), (on_msh, log1)] = qftest.off_and_on(model, "topology", run)
     check(not re.search(CAVITY_LINE, log0), "%s: no cavity remeshing with the option at 0"
           % name)
     check(qftest.md5(off_msh) == expected_md5, "%s: with the option at 0, the mesh of 9739ee0 byte "
