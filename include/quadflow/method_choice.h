@@ -150,4 +150,21 @@ struct TopologyChange {
 std::vector<char> select_topology_changes(const std::vector<TopologyChange> &changes,
                                           double sum_sicn, int elements, double mean_loss = 0.);
 
+/// A split into four (Mesh.QuadflowSubdivide) may leave a surface's minimum or mean SICN this
+/// much below what a mesh made at the fine size would have at most: the bound the structure
+/// issue puts on what structure may cost.
+constexpr double kSplitSICNLoss = 0.02;
+
+/// Whether a surface's split and smoothed mesh is to be made again at the fine size from its
+/// split curves, to compare: it is invalid, or its minimum SICN is more than kSplitSICNLoss
+/// below the coarse mesh's (new nodes on a curvature the coarse quads did not follow). A split
+/// mesh as poor as its coarse mesh is not: on the benchmark models a mesh made again from the
+/// split curves is as poor (their short curves have twice the segments the fine size gives).
+bool split_needs_remesh(const CandidateQuality &coarse, const CandidateQuality &split);
+
+/// Whether the fine mesh replaces the split one: valid, no more triangles, and the split one
+/// invalid, or the fine one better by more than kSplitSICNLoss in minimum or mean SICN and
+/// not worse by more than that in the other (the split's structure is worth that much).
+bool remesh_replaces_split(const CandidateQuality &split, const CandidateQuality &remesh);
+
 }  // namespace quadflow

@@ -99,6 +99,31 @@ bool keep_smoothing(const CandidateQuality &before, const CandidateQuality &afte
          after.triangles == before.triangles;
 }
 
+namespace {
+
+  double mean_sicn(const CandidateQuality &q)
+  {
+    return q.elements() ? q.sum_sicn / q.elements() : 1.;
+  }
+
+}  // namespace
+
+bool split_needs_remesh(const CandidateQuality &coarse, const CandidateQuality &split)
+{
+  return split.min_sicn <= 0. || split.min_sicn < coarse.min_sicn - kSplitSICNLoss;
+}
+
+bool remesh_replaces_split(const CandidateQuality &split, const CandidateQuality &remesh)
+{
+  if(remesh.elements() == 0 || remesh.min_sicn <= 0. || remesh.triangles > split.triangles)
+    return false;
+  if(split.min_sicn <= 0.) return true;
+  const double min_gain = remesh.min_sicn - split.min_sicn;
+  const double mean_gain = mean_sicn(remesh) - mean_sicn(split);
+  return (min_gain > kSplitSICNLoss && mean_gain >= -kSplitSICNLoss) ||
+         (mean_gain > kSplitSICNLoss && min_gain >= -kSplitSICNLoss);
+}
+
 double topology_floor(double surface_min, double model_min)
 {
   return std::min(surface_min, std::max(model_min, kTopologyFairSICN)) - kTopologySICNLoss;

@@ -301,3 +301,51 @@ TEST_CASE("select_topology_changes: a mean loss allowed is spent, not exceeded",
   // a negative loss is none
   CHECK(select_topology_changes(changes, sum, elements, -1.) == std::vector<char>{0, 0, 0, 1});
 }
+
+namespace {
+
+  CandidateQuality with_mean(CandidateQuality q, double mean_sicn)
+  {
+    q.sum_sicn = q.elements() * mean_sicn;
+    return q;
+  }
+
+}  // namespace
+
+TEST_CASE("split_needs_remesh: a split mesh invalid, or 0.02 below its coarse minimum",
+          "[method_choice]")
+{
+  using quadflow::split_needs_remesh;
+  const CandidateQuality coarse = quality(100, 0, 0.5);
+  CHECK_FALSE(split_needs_remesh(coarse, quality(400, 0, 0.6)));
+  // within the loss allowed
+  CHECK_FALSE(split_needs_remesh(coarse, quality(400, 0, 0.485)));
+  CHECK(split_needs_remesh(coarse, quality(400, 0, 0.47)));
+  CHECK(split_needs_remesh(coarse, quality(400, 0, -0.2)));
+  // as poor as a coarse mesh that was invalid already: invalid all the same
+  CHECK(split_needs_remesh(quality(100, 0, -0.5), quality(400, 0, -0.5)));
+  // a poor mean alone is not a reason (a fine mesh of the same curves is as poor)
+  CHECK_FALSE(split_needs_remesh(with_mean(coarse, 0.3), with_mean(quality(400, 0, 0.5), 0.3)));
+}
+
+TEST_CASE("remesh_replaces_split: valid, no more triangles, better by more than 0.02",
+          "[method_choice]")
+{
+  using quadflow::remesh_replaces_split;
+  const CandidateQuality split = with_mean(quality(400, 0, 0.3), 0.8);
+  // the minimum higher by more than the loss, the mean no lower than the loss allows
+  CHECK(remesh_replaces_split(split, with_mean(quality(300, 0, 0.33), 0.79)));
+  CHECK_FALSE(remesh_replaces_split(split, with_mean(quality(300, 0, 0.33), 0.77)));
+  CHECK_FALSE(remesh_replaces_split(split, with_mean(quality(300, 0, 0.31), 0.8)));
+  // the mean higher by more than the loss, the minimum no lower than the loss allows
+  CHECK(remesh_replaces_split(split, with_mean(quality(300, 0, 0.29), 0.85)));
+  CHECK_FALSE(remesh_replaces_split(split, with_mean(quality(300, 0, 0.27), 0.85)));
+  // never with more triangles, never invalid, never empty
+  CHECK_FALSE(remesh_replaces_split(split, with_mean(quality(300, 2, 0.6), 0.9)));
+  CHECK_FALSE(remesh_replaces_split(split, with_mean(quality(300, 0, -0.1), 0.9)));
+  CHECK_FALSE(remesh_replaces_split(split, CandidateQuality()));
+  // an invalid split: any valid mesh without more triangles
+  const CandidateQuality invalid = with_mean(quality(400, 0, -0.9), 0.8);
+  CHECK(remesh_replaces_split(invalid, with_mean(quality(300, 0, 0.01), 0.5)));
+  CHECK_FALSE(remesh_replaces_split(invalid, with_mean(quality(300, 1, 0.5), 0.9)));
+}
