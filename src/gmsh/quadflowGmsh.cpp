@@ -665,15 +665,14 @@ namespace {
     return after;
   }
 
-  // The quadflow surfaces with elements, all valid
-  std::set<GFace *> validSurfaces(GModel *m)
+  // The quality of each quadflow surface with elements, before the split
+  std::map<GFace *, quadflow::CandidateQuality> coarseQualities(GModel *m)
   {
-    std::set<GFace *> valid;
+    std::map<GFace *, quadflow::CandidateQuality> coarse;
     for(GFace *gf : m->getFaces())
-      if(quadflowMeshesSurface(gf) && gf->getNumMeshElements() &&
-         quadflowMeasureFace(gf).min_sicn > 0.)
-        valid.insert(gf);
-    return valid;
+      if(quadflowMeshesSurface(gf) && gf->getNumMeshElements())
+        coarse[gf] = quadflowMeasureFace(gf);
+    return coarse;
   }
 
   // What the subdivision did to the interior irregular vertices (the
@@ -683,24 +682,152 @@ namespace {
     int irregular = 0;
   };
 
+  // A surface of a periodic pair: meshed again alone, it would no longer be
+  // its master's copy (or its copies' master)
+  bool periodicPart(GFace *gf)
+  {
+    if(gf->getMeshMaster() != gf) return true;
+    for(GFace *other : gf->model()->getFaces())
+      if(other != gf && other->getMeshMaster() == gf) return true;
+    return false;
+  }
+
+  // The interior irregular vertices of the mesh gf holds (taken out and put
+  // back as it was)
+  int interiorIrregular(GFace *gf)
+  {
+    QuadflowNodePool pool;
+    const QuadflowSurfaceMesh m = quadflowTakeMesh(gf, pool);
+    const int irregular = quadflow::interior_valences(m.mesh).irregular();
+    quadflowCommitMesh(gf, m, pool);
+    return irregular;
+  }
+
+  // A split surface that may be meshed again: its split mesh held aside
+  struct SplitSurface {
+    GFace *gf = nullptr;
+    quadflow::CandidateQuality coarse, split;
+    int irregular = 0; // the split mesh's interior irregular vertices
+    QuadflowNodePool pool;
+    QuadflowSurfaceMesh held;
+  };
+
+  // What remeshWorseSurfaces did
+  struct Remeshed {
+    std::vector<int> tried, kept; // surfaces meshed again, and kept so
+    int unmended = 0; // a surface the split made invalid, still so; 0: none
+    int irregularChange = 0; // interior irregular vertices more (or fewer)
+  };
+
+  // The surfaces whose split mesh is worse than the coarse one (invalid, or a
+  // lower minimum: split_needs_remesh) meshed again one by one at the model's
+  // size from their split curves, as Mesh2D meshes a surface (its chain,
+  // then cavity remeshing); the curves stay, so the neighbours keep their
+  // split meshes. The new mesh is kept where remesh_replaces_split says, the
+  // split one put back elsewhere; a surface valid before the split that
+  // neither mends is unmended (the model is then thrown away).
+  Remeshed
+  remeshWorseSurfaces(GModel *m,
+                      std::vector<std::unique_ptr<SplitSurface>> &worse,
+                      QuadflowRun &run)
+  {
+    Remeshed r;
+    // the surfaces' hook reports to the current run: one of their own (a run
+    // left by an exception ends at the next quadflowBeforeMesh2D)
+    current = std::make_unique<QuadflowRun>(quadflowSettings().modelTimeBudget);
+    current->parity.method = QUADFLOW_PARITY_NONE;
+    current->keptCurves.keep();
+    for(auto &w : worse) {
+      r.tried.push_back(w->gf->tag());
+      w->held = quadflowTakeMesh(w->gf, w->pool);
+      meshGFace mesher;
+      mesher(w->gf, false);
+    }
+    const std::unique_ptr<QuadflowRun> alone = std::move(current);
+    alone->keptCurves.release();
+    if(quadflowSettings().topology)
+      quadflowImproveTopology(m, alone->reports, alone->budget);
+    for(auto &w : worse) {
+      const int tag = w->gf->tag();
+      if(quadflow::remesh_replaces_split(w->split,
+                                         quadflowMeasureFace(w->gf))) {
+        run.reports[tag] = alone->reports[tag];
+        r.irregularChange += interiorIrregular(w->gf) - w->irregular;
+        r.kept.push_back(tag);
+        continue;
+      }
+      if(w->split.min_sicn <= 0. && w->coarse.min_sicn > 0.) {
+        r.unmended = tag;
+        return r;
+      }
+      deMeshGFace dem;
+      dem(w->gf);
+      quadflowCommitMesh(w->gf, w->held, w->pool);
+    }
+    return r;
+  }
+
+  // The split surfaces that split_needs_remesh names (not those of a periodic
+  // pair), smoothed first; t sums what the smoother did
+  std::vector<std::unique_ptr<SplitSurface>> smoothSplitSurfaces(
+    GModel *m, const std::map<GFace *, quadflow::CandidateQuality> &coarse,
+    Smoothed &t)
+  {
+    std::vector<std::unique_ptr<SplitSurface>> worse;
+    for(GFace *gf : m->getFaces()) {
+      if(!quadflowMeshesSurface(gf) || !gf->getNumMeshElements()) continue;
+      const int irregularBefore = t.irregularAfter;
+      const quadflow::CandidateQuality smoothed = smoothSurface(gf, t);
+      const auto before = coarse.find(gf);
+      if(before == coarse.end() || periodicPart(gf) ||
+         !quadflow::split_needs_remesh(before->second, smoothed))
+        continue;
+      worse.push_back(std::make_unique<SplitSurface>());
+      worse.back()->gf = gf;
+      worse.back()->coarse = before->second;
+      worse.back()->split = smoothed;
+      worse.back()->irregular = t.irregularAfter - irregularBefore;
+    }
+    return worse;
+  }
+
+  void printRemeshed(const Remeshed &r, double seconds)
+  {
+    if(r.tried.empty()) return;
+    const std::string tried = quadflow::describe_tag_ranges(r.tried);
+    if(r.unmended) {
+      Msg::Warning("Quadflow: the subdivision left an invalid element on "
+                   "surface %d, valid before it, and meshing it again from the "
+                   "split curves did not mend it: the model is meshed again "
+                   "without the subdivision (Mesh.QuadflowSubdivide)",
+                   r.unmended);
+      return;
+    }
+    Msg::Info("Quadflow: subdivision: %zu surfaces the split made worse (%s) "
+              "meshed again at the model's size from the split curves, %zu of "
+              "them kept so (%s), the others split (%.3g s)",
+              r.tried.size(), tried.c_str(), r.kept.size(),
+              r.kept.empty() ? "none" :
+                               quadflow::describe_tag_ranges(r.kept).c_str(),
+              seconds);
+  }
+
   // With Mesh.QuadflowSubdivide: every quad split into four, then each
   // quadflow surface smoothed, as the split put the new nodes where the coarse
-  // quads' shapes say. A surface valid before and not after fails the split.
-  SplitOutcome subdivideCoarseMesh(GModel *m)
+  // quads' shapes say; the surfaces it made worse meshed again from their
+  // split curves (remeshWorseSurfaces). A surface valid before the split, not
+  // after it and not mended fails the split.
+  SplitOutcome subdivideCoarseMesh(GModel *m, QuadflowRun &run)
   {
     SplitOutcome outcome;
     if(!(outcome.asked = quadflowEndCoarseMesh())) return outcome;
-    const std::set<GFace *> valid = validSurfaces(m);
+    const std::map<GFace *, quadflow::CandidateQuality> coarse =
+      coarseQualities(m);
     const QuadflowSubdivided split = quadflowSubdivide(m);
     const double start = TimeOfDay();
     Smoothed t;
-    std::vector<int> broken; // valid before the split, not after it
-    for(GFace *gf : m->getFaces()) {
-      if(!quadflowMeshesSurface(gf) || !gf->getNumMeshElements()) continue;
-      const quadflow::CandidateQuality smoothed = smoothSurface(gf, t);
-      if(smoothed.min_sicn <= 0. && valid.count(gf))
-        broken.push_back(gf->tag());
-    }
+    std::vector<std::unique_ptr<SplitSurface>> worse =
+      smoothSplitSurfaces(m, coarse, t);
     Msg::Info("Quadflow: subdivision: %zu quads split into %zu (%.3g s); "
               "smoothing: %d surfaces smoothed, %d left as they were, SICN "
               "min %.4g -> %.4g, mean %.4g -> %.4g (%.3g s)",
@@ -708,16 +835,15 @@ namespace {
               t.kept, t.minBefore, t.minAfter,
               t.elements ? t.sumBefore / t.elements : 0.,
               t.elements ? t.sumAfter / t.elements : 0., TimeOfDay() - start);
-    outcome.irregular = t.irregularAfter;
-    if(broken.empty()) return outcome;
-    std::sort(broken.begin(), broken.end());
-    Msg::Warning("Quadflow: the subdivision left an invalid element on %zu "
-                 "surface%s valid before it (%s): the model is meshed again "
-                 "without it (Mesh.QuadflowSubdivide)",
-                 broken.size(), broken.size() > 1 ? "s" : "",
-                 quadflow::describe_tag_ranges(broken).c_str());
-    quadflowSplitFailed();
-    outcome.failed = true;
+    const double remeshStart = TimeOfDay();
+    const Remeshed r =
+      worse.empty() ? Remeshed() : remeshWorseSurfaces(m, worse, run);
+    printRemeshed(r, TimeOfDay() - remeshStart);
+    outcome.irregular = t.irregularAfter + r.irregularChange;
+    if(r.unmended) {
+      quadflowSplitFailed();
+      outcome.failed = true;
+    }
     return outcome;
   }
 
@@ -728,7 +854,7 @@ void quadflowAfterMesh2D(GModel *m)
   MeshGFaceKeepCurves(false);
   if(!quadflowIsActive(m) || !current) return;
   const std::unique_ptr<QuadflowRun> ended = std::move(current);
-  const QuadflowRun &run = *ended;
+  QuadflowRun &run = *ended;
   const double surfacesSeconds = TimeOfDay() - run.surfacesStart;
   const double topologyStart = TimeOfDay();
   QuadflowTopologyTotals topology;
@@ -736,7 +862,7 @@ void quadflowAfterMesh2D(GModel *m)
     topology = quadflowImproveTopology(m, run.reports, run.budget);
   topology.seconds = TimeOfDay() - topologyStart;
   const double postStart = TimeOfDay();
-  const SplitOutcome split = subdivideCoarseMesh(m);
+  const SplitOutcome split = subdivideCoarseMesh(m, run);
   if(split.failed) return; // this mesh is thrown away
   const std::vector<quadflow::SurfaceMeshReport> reports = finalReports(m, run);
   const quadflow::MeshSummary s = quadflow::summarize_meshes(reports);

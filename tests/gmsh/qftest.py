@@ -248,6 +248,15 @@ def off_surface(path, msh, tolerance):
     return far
 
 
+def tag_list(ranges):
+    """The tags of a log's "1, 5-7, 10" (quadflow's ranges of entity tags; "none": none)."""
+    tags = []
+    for part in ([] if ranges == "none" else ranges.split(",")):
+        first, _, last = part.strip().partition("-")
+        tags += range(int(first), int(last or first) + 1)
+    return tags
+
+
 def measure(msh):
     """Counts, qualities and boundary nodes of a written mesh."""
     gmsh.clear()

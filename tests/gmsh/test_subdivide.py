@@ -28,9 +28,12 @@ translate (within 1e-12), so that a periodic condition still holds on the writte
 
 Where the split leaves an element invalid that the coarse mesh had not (a plate with two
 bosses, every edge above the plate filleted with radius 0.1, meshed at size 1: the new nodes
-of a thin fillet's quads put on the CAD fold one of them): a warning naming the surfaces, and
-the model meshed again without the split, the same nodes and elements as with the option at
-0, valid; a generate() after it meshes again (GenerateMesh's lock released).
+of a thin fillet's quads put on the CAD fold one of them, surface 24): the surfaces the split
+made worse (invalid, or a minimum SICN more than 0.02 below the coarse mesh's) are named and
+meshed again from their split curves, surface 24 among them, and the model is not meshed again
+without the split; the mesh is valid, all-quad and conforming (every edge of the closed
+solid's mesh in two elements), its irregular vertices those of the stage line, and it is
+neither the option-0 mesh nor the split alone (the split stays on the other surfaces).
 
 Where it cannot apply, in one process with OpenCASCADE geometry: a transfinite curve, and a
 surface meshed by another algorithm, each get a warning naming the entity and the mesh the
@@ -54,8 +57,12 @@ MODELS = {
 QUADS_RANGE = (0.7, 1.5)
 SPLIT_LINE = r"Quadflow: subdivision: (\d+) quads split into (\d+)"
 COARSE_LINE = r"Quadflow: curves and surfaces meshed at 2 times the size"
-FAILED_LINE = (r"Quadflow: the subdivision left an invalid element on \d+ surfaces? valid "
-               r"before it \([-0-9, ]+\): the model is meshed again without it")
+FAILED_LINE = (r"Quadflow: the subdivision left an invalid element on surface \d+, valid "
+               r"before it, and meshing it again .* the model is meshed again without")
+REMESHED_LINE = (r"Quadflow: subdivision: (\d+) surfaces the split made worse \(([-0-9, ]+)\) "
+                 r"meshed again at the model's size from the split curves, (\d+) of them "
+                 r"kept so \(([-0-9, ]+|none)\)")
+BROKEN_SURFACE = 24  # the fillet torus the split folds
 FILLET_RADIUS = 0.1
 FILLET_SIZE = 1.
 STAGE_LINE = (r"Quadflow: interior irregular vertices: .* (\d+) after the subdivision "
@@ -195,8 +202,24 @@ def filleted_bosses(occ):
     occ.synchronize()
 
 
+def open_edges(msh):
+    """Edges of a written surface mesh used by one element only (none on a closed solid's
+    conforming mesh)."""
+    gmsh.clear()
+    gmsh.open(msh)
+    uses = Counter()
+    for _, tag in gmsh.model.getEntities(2):
+        for t, _, nodes in zip(*gmsh.model.mesh.getElements(2, tag)):
+            corners = 4 if t == qftest.MSH_QUA_4 else 3
+            for e in range(0, len(nodes), corners):
+                ring = [int(n) for n in nodes[e:e + corners]]
+                for i in range(corners):
+                    uses[frozenset((ring[i], ring[(i + 1) % corners]))] += 1
+    return sum(1 for n in uses.values() if n == 1)
+
+
 def check_split_that_fails():
-    meshes = []
+    meshes, logs = [], []
     for subdivide in (0, 1):
         gmsh.clear()
         filleted_bosses(gmsh.model.occ)
@@ -204,22 +227,35 @@ def check_split_that_fails():
         msh = os.path.join(qftest.OUT, "bosses-subdivide%d.msh" % subdivide)
         gmsh.write(msh)
         meshes.append(msh)
-    check(re.search(FAILED_LINE, log) is not None and not re.search(STAGE_LINE, log),
-          "a split that leaves an invalid element: a warning naming the surfaces, the model "
-          "meshed again without it")
+        logs.append(log)
+    log = logs[1]
+    remeshed = re.search(REMESHED_LINE, log)
+    kept = qftest.tag_list(remeshed.group(4)) if remeshed else []
+    check(remeshed is not None and BROKEN_SURFACE in kept and
+          len(qftest.tag_list(remeshed.group(2))) == int(remeshed.group(1)) > len(kept) and
+          not re.search(FAILED_LINE, log) and re.search(STAGE_LINE, log),
+          "a split that leaves an invalid element: the surfaces it made worse named and "
+          "meshed again from the split curves, the one it folded (%d) among those kept so, "
+          "not all of them, the model not meshed again" % BROKEN_SURFACE)
     m = qftest.measure(meshes[1])
-    again = qftest.mesh_difference(meshes[0], meshes[1])
+    stage = re.findall(STAGE_LINE, log)
+    check(m["min"] > 0. and m["triangles"] == 0 and stage and int(stage[-1]) == m["irregular"],
+          "... valid and all-quad (min SICN %.3f, %d triangles), the stage count the mesh's "
+          "(%s, %d)" % (m["min"], m["triangles"], stage[-1:], m["irregular"]))
+    gaps = open_edges(meshes[1])
+    check(gaps == 0, "... conforming: every edge of the closed solid's mesh in two elements "
+          "(%d in one)" % gaps)
+    again = set(kept)
+    gmsh.clear()
+    gmsh.open(meshes[1])
+    not_four = [tag for _, tag in gmsh.model.getEntities(2) if tag not in again and
+                sum(len(t) for t in gmsh.model.mesh.getElements(2, tag)[1]) % 4]
+    check(qftest.mesh_difference(meshes[0], meshes[1]) != 0. and not not_four,
+          "... the split kept on the other surfaces: not the option-0 mesh, four quads for "
+          "each coarse one on every surface not meshed again (not: %s)" % not_four)
     if not gmsh.isInitialized():  # mesh_difference ends its own session
         gmsh.initialize(readConfigFiles=False)
         gmsh.option.setNumber("General.Terminal", 0)
-    check(again == 0. and m["min"] > 0. and m["triangles"] == 0,
-          "... the nodes and elements of the option at 0, valid and all-quad (difference %s, "
-          "min SICN %.3f)" % (again, m["min"]))
-    gmsh.clear()
-    filleted_bosses(gmsh.model.occ)
-    gmsh.option.setNumber("Mesh.QuadflowSubdivide", 1)
-    gmsh.model.mesh.generate(2)
-    check(len(gmsh.model.mesh.getNodes()[0]) > 0, "... and a generate() after it meshes")
 
 
 def check_where_it_cannot_apply():
