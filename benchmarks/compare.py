@@ -333,6 +333,10 @@ def method_pairs(rows, method):
     return pairs
 
 
+# quad counts this close are comparable (the structure issue's 20%)
+COMPARABLE_QUADS = 0.2
+
+
 def structure_summary(rows, methods):
     """Lines on irregular vertices: per method, per kind of quadflow face, what quadflow's
     cavity remeshing changed, and quadflow against QQS model by model, per quad, with the
@@ -401,7 +405,85 @@ def structure_summary(rows, methods):
                          median(ratio), sum(1 for x in ratio if x <= 0.8), len(ratio),
                          sum(1 for x in ratio if x <= 1.), median(quads), min(quads), max(quads),
                          len(more), "; ".join(more) if more else "none"))
+        close = [(x, a, b) for x, (a, b) in zip(ratio, pairs)
+                 if abs(a["quads"] / b["quads"] - 1.) <= COMPARABLE_QUADS]
+        if close:
+            lines.append("... at quad counts within %d%% of QQS's (%d models): median %.2f, at "
+                         "most 0.8 on %d, at most 1 on %d; time ratio median %.2f" % (
+                             100 * COMPARABLE_QUADS, len(close),
+                             median([x for x, _, _ in close]),
+                             sum(1 for x, _, _ in close if x <= 0.8),
+                             sum(1 for x, _, _ in close if x <= 1.),
+                             median([a["seconds"] / b["seconds"] for _, a, b in close])))
     return lines
+
+
+def run_method(gmsh, gmsh_exe, model, name, method, margs, size, args, work, label):
+    """One run of gmsh on model with a method at size (Mesh.MeshSizeMax): its row (status,
+    time, peak memory, Gmsh's stage times, quadflow's log figures, the mesh's measures) and the
+    SICN of its elements."""
+    out = os.path.join(work, "%s-%s.msh" % (name, re.sub(r"\W+", "_", method)))
+    if os.path.exists(out):
+        os.remove(out)
+    cmd = [gmsh_exe, model, "-2", "-setnumber", "Mesh.MeshSizeMax", str(size),
+           "-nt", str(args.threads), "-o", out] + margs
+    t0 = time.time()
+    status, log, peak = run_timed(cmd, args.timeout)
+    seconds = time.time() - t0
+    row = {"model": name, "method": method, "status": status, "seconds": seconds,
+           "peak_mb": peak, "size": size}
+    values = []
+    # Gmsh's own stage times, for every method
+    for stage in ("1D", "2D"):
+        wall = re.findall(r"Done meshing %s \(Wall ([\d.e+-]+)s" % stage, log)
+        if wall:
+            row["t_mesh_" + stage] = float(wall[-1])
+    if method == "quadflow":
+        row.update(quadflow_log(log))
+    if os.path.exists(out):
+        try:
+            stats, values = measure(gmsh, out, row.get("pattern_tags", ()))
+            row.update(stats)
+        except Exception as e:
+            # a file the run left half written (killed, crashed) or wrong: Gmsh cannot read
+            # it back
+            row["status"] = "unreadable mesh" if status == "ok" else \
+                status + ", unreadable mesh"
+            print("%s: %s" % (out, e), flush=True)
+            try:
+                gmsh.finalize()
+            except Exception:
+                pass
+    print("%s %-24s %-32s %-8s %6.1fs quads %s tris %s invalid %s min SICN %s"
+          % (label, name, method, status, seconds, row.get("quads"), row.get("triangles"),
+             row.get("invalid"), "%.3f" % row["sicn_min"] if "sicn_min" in row else "-"),
+          flush=True)
+    return row, values
+
+
+# quad counts scale as the inverse square of the size; a few tries reach 20% (the structure
+# issue's comparable quad counts) on every benchmark model
+MATCH_TRIES = 3
+
+
+def match_quads(row, values, target, size, gmsh, gmsh_exe, model, name, margs, args, work,
+                label):
+    """quadflow's run again at sizes scaled by sqrt(quads / target) until its quad count is
+    within args.match_quads of target (QQS's), MATCH_TRIES runs at most; the run closest to
+    target, with the number of runs made."""
+    best, runs = (row, values), 1
+    off = lambda r: abs(r["quads"] / target - 1.)
+    while off(best[0]) > args.match_quads and runs <= MATCH_TRIES:
+        size *= (best[0]["quads"] / target) ** 0.5
+        again = run_method(gmsh, gmsh_exe, model, name, "quadflow", margs, size, args, work,
+                           label + " matching QQS's %d quads:" % target)
+        runs += 1
+        if again[0]["status"] != "ok" or not again[0].get("quads"):
+            break
+        if off(again[0]) < off(best[0]):
+            best = again
+    best[0]["match_runs"] = runs
+    return best
 
 
 def median(values):
@@ -430,6 +512,10 @@ def main():
                     help="quadflow's size as a multiple of --size (e.g. 0.75 for about as many "
                          "quads as QQS at the default size, to compare structure and time at "
                          "comparable quad counts)")
+    ap.add_argument("--match-quads", type=float, default=0., metavar="FRACTION",
+                    help="quadflow meshed again at a scaled size until its quad count is within "
+                         "FRACTION of QQS's (e.g. 0.2), model by model, to compare structure and "
+                         "time at comparable quad counts (QQS runs first)")
     ap.add_argument("--quick", action="store_true",
                     help="6 models of the Gmsh benchmarks and ../shared/models only")
     ap.add_argument("models", nargs="*")
@@ -486,47 +572,27 @@ def main():
                   % (k + 1, len(models), name), flush=True)
             continue
         diag, nsurf, ncurv = read
-        for method, margs, mult in methods:
-            out = os.path.join(work, "%s-%s.msh" % (name, re.sub(r"\W+", "_", method)))
-            if os.path.exists(out):
-                os.remove(out)
+        made = {}
+        # QQS first when quadflow is to match its quad count (the rows keep the order)
+        order = sorted(methods, key=lambda m: not m[0].startswith("QQS")) \
+            if args.match_quads else methods
+        for method, margs, mult in order:
             size = args.size * diag * mult
-            cmd = [gmsh_exe, model, "-2", "-setnumber", "Mesh.MeshSizeMax", str(size),
-                   "-nt", str(args.threads), "-o", out] + margs
-            t0 = time.time()
-            status, log, peak = run_timed(cmd, args.timeout)
-            seconds = time.time() - t0
-            row = {"model": name, "surfaces": nsurf, "curves": ncurv, "method": method,
-                   "status": status, "seconds": seconds, "peak_mb": peak}
-            # Gmsh's own stage times, for every method
-            for stage in ("1D", "2D"):
-                wall = re.findall(r"Done meshing %s \(Wall ([\d.e+-]+)s" % stage, log)
-                if wall:
-                    row["t_mesh_" + stage] = float(wall[-1])
-            if method == "quadflow":
-                row.update(quadflow_log(log))
-            if os.path.exists(out):
-                try:
-                    stats, values = measure(gmsh, out, row.get("pattern_tags", ()))
-                    row.update(stats)
-                    sicn.setdefault(method, []).extend(values)
-                except Exception as e:
-                    # a file the run left half written (killed, crashed) or wrong: Gmsh
-                    # cannot read it back
-                    row["status"] = "unreadable mesh" if status == "ok" else \
-                        status + ", unreadable mesh"
-                    print("%s: %s" % (out, e), flush=True)
-                    try:
-                        gmsh.finalize()
-                    except Exception:
-                        pass
-            rows.append(row)
-            print("[%d/%d] %-24s %-32s %-8s %6.1fs quads %s tris %s invalid %s min SICN %s"
-                  % (k + 1, len(models), name, method, status, seconds, row.get("quads"),
-                     row.get("triangles"), row.get("invalid"),
-                     "%.3f" % row["sicn_min"] if "sicn_min" in row else "-"), flush=True)
+            row, values = run_method(gmsh, gmsh_exe, model, name, method, margs, size, args,
+                                     work, "[%d/%d]" % (k + 1, len(models)))
+            qqs = next((r for m, r in made.items() if m.startswith("QQS")), None)
+            if args.match_quads and method == "quadflow" and qqs and row.get("quads") and \
+                    qqs.get("quads") and qqs["status"] == "ok":
+                row, values = match_quads(row, values, qqs["quads"], size, gmsh, gmsh_exe,
+                                          model, name, margs, args, work,
+                                          "[%d/%d]" % (k + 1, len(models)))
+            row.update({"surfaces": nsurf, "curves": ncurv})
+            made[method] = row
+            sicn.setdefault(method, []).extend(values)
+        rows += [made[method] for method, _, _ in methods]
 
-    keys = ["model", "surfaces", "curves", "method", "status", "seconds", "peak_mb", "quads",
+    keys = ["model", "surfaces", "curves", "method", "status", "seconds", "peak_mb", "size",
+            "match_runs", "quads",
             "triangles", "invalid", "unmeshed", "sicn_min", "sicn_avg", "sicn_p5",
             "sicn_bound", "n_irregular", "n_val3", "n_val5", "n_val_other", "n_interior",
             "n_irregular_pattern", "n_interior_pattern", "n_irregular_other", "n_interior_other",

@@ -47,6 +47,14 @@ def counts(path):
     return n
 
 
+def diagonal(path):
+    qftest.gmsh.initialize(readConfigFiles=False)
+    qftest.gmsh.option.setNumber("General.Terminal", 0)
+    d = qftest.diagonal(path)
+    qftest.gmsh.finalize()
+    return d
+
+
 models = [os.path.join(qftest.BENCHMARKS, m) for m in sys.argv[1:]]
 names = [os.path.basename(m).split(".")[0] for m in models]
 work = os.path.join(qftest.OUT, "benchmark")
@@ -161,6 +169,23 @@ rows = read_csv(out) if os.path.exists(os.path.join(out, "benchmark.csv")) else 
 check(rc == 0 and len(rows) == 1 and rows[0]["polished_nodes"] == "0",
       "--quadflow-set Mesh.QuadflowPolish 0: quadflow's run polished no node (%s)"
       % [r.get("polished_nodes") for r in rows])
+# --match-quads: quadflow at a quarter of the size would have about 16 times QQS's quads
+# (which meshes at twice the size); meshed again until within 20% of them, rows in the usual order
+out = os.path.join(work, "match-quads")
+rc, log = compare(out, ["--methods", "quadflow,QQS", "--quadflow-size", "0.25",
+                        "--match-quads", "0.2", models[0]])
+rows = read_csv(out) if os.path.exists(os.path.join(out, "benchmark.csv")) else []
+check(rc == 0 and [r["method"] for r in rows] == ["quadflow", "QQS (11)"],
+      "--match-quads: exits with 0, a quadflow row then a QQS row (%s)"
+      % [r["method"] for r in rows])
+if len(rows) == 2:
+    ratio = int(rows[0]["n_quads"] or 0) / max(int(rows[1]["n_quads"] or 0), 1)
+    check(int(rows[0]["match_runs"] or 0) >= 2 and abs(ratio - 1.) <= 0.2 and
+          float(rows[0]["size"]) > 1.5 * 0.25 * 0.02 * diagonal(models[0]),
+          "... quadflow meshed again (%s runs) at a larger size (%s) to %.2f times QQS's quads"
+          % (rows[0]["match_runs"], rows[0]["size"], ratio))
+    check("at quad counts within 20% of QQS's (1 models)" in log,
+          "... and the summary's figures at comparable quad counts")
 # a method that exits 0 but leaves a mesh file Gmsh cannot read: a row that says so, the run
 # goes on (QQS left one on Top.stp that stopped a full run with a traceback)
 fake = os.path.join(work, "fake-build")
