@@ -18,6 +18,7 @@
 #include <lemon/matching.h>
 
 #include "quadflow/gf2_system.h"
+#include "quadflow/mixed_mesh.h"
 #include "quadflow/time_budget.h"
 
 namespace quadflow {
@@ -295,9 +296,6 @@ private:
     int a, c;
     double cost;
   };
-  static uint64_t key(int a, int c) {
-    return (uint64_t(uint32_t(std::min(a, c))) << 32) | uint32_t(std::max(a, c));
-  }
   int node_of(int a) const { return local_[terminals_[a]]; }
   bool add_pair(int a, int c, double path);
   int price_paths(const std::vector<double> &p);
@@ -323,7 +321,7 @@ private:
 bool TJoin::add_pair(int a, int c, double path) {
   const double d = std::min(path, out_[a] + out_[c]);
   if (!std::isfinite(d)) return false;
-  auto [it, fresh] = candidates_.emplace(key(a, c), int(pairs_.size()));
+  auto [it, fresh] = candidates_.emplace(undirected_edge_key(a, c), int(pairs_.size()));
   if (fresh) pairs_.push_back({std::min(a, c), std::max(a, c), d});
   else pairs_[it->second].cost = std::min(pairs_[it->second].cost, d);
   return fresh;
@@ -402,7 +400,8 @@ int TJoin::price_paths(const std::vector<double> &p) {
         within_[a].push_back({term_of_[v], search_.dist(v)});
     }
     for (auto [c, d] : within_[a])
-      if (d < p[a] + p[c] - pricing_tolerance(p[a] + p[c]) && !candidates_.count(key(a, c)))
+      if (d < p[a] + p[c] - pricing_tolerance(p[a] + p[c]) &&
+          !candidates_.count(undirected_edge_key(a, c)))
         added += add_pair(a, c, d);
   }
   return added;
@@ -421,7 +420,8 @@ int TJoin::price_outside(const std::vector<double> &p) {
     const double limit = p[a] - out_[a];
     for (auto [s, c] : slack) {
       if (s >= limit - pricing_tolerance(limit)) break;
-      if (c != a && !candidates_.count(key(a, c))) added += add_pair(a, c, kLocked);
+      if (c != a && !candidates_.count(undirected_edge_key(a, c)))
+        added += add_pair(a, c, kLocked);
     }
   }
   return added;
