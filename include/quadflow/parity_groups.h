@@ -28,7 +28,8 @@ struct ParityCurves {
 struct ParityGroups {
   std::vector<std::vector<int>> surface_variables;  ///< #S lists of variable ids
   std::vector<int> root;                 ///< #V the curve standing for each variable
-  std::vector<std::vector<int>> copies;  ///< #V the root's periodic copies on the surfaces
+  std::vector<std::vector<int>> copies;  ///< #V the periodic copies on the surfaces of the
+                                         ///< root and of the curves tied to it
   std::vector<std::vector<int>> tied;    ///< #V the curves tied to the root on the surfaces
   std::vector<char> locked;              ///< #V the group may not flip
   bool softened = false;                 ///< ties and held curves were left out

@@ -90,10 +90,13 @@ ParityGroups group_parity_curves(const ParityCurves &curves, bool with_ties)
   }
   g.copies.resize(g.root.size());
   g.tied.resize(g.root.size());
+  // a copy belongs to the group of its master, which may be tied to the root (a periodic
+  // tube's copy: its circles copy circles that flip with the master tube's first circle)
   for(const auto &surface : curves.surface_curves)
     for(int id : surface) {
       const int master = master_of(curves, id), root = tie_root(curves, id, with_ties);
-      if(master != id && variable_of.count(master)) g.copies[variable_of[master]].push_back(id);
+      const auto group = variable_of.find(tie_root(curves, master, with_ties));
+      if(master != id && group != variable_of.end()) g.copies[group->second].push_back(id);
       if(root != id && variable_of.count(root)) g.tied[variable_of[root]].push_back(id);
     }
   for(std::size_t v = 0; v < g.root.size(); v++) {

@@ -351,13 +351,14 @@ namespace {
       return;
     }
     remeshCurve(ge, segments);
-    for(GEdge *c : copies) {
-      meshGEdge mesher;
-      mesher(c);
-    }
     for(GEdge *t : inMeshingOrder(p, p.groups.tied[v])) {
       unmeshSurfacesAlong(t, report);
       remeshCurve(t, segments);
+    }
+    // the copies last: some copy a tied curve
+    for(GEdge *c : copies) {
+      meshGEdge mesher;
+      mesher(c);
     }
     if((int)ge->lines.size() != segments)
       Msg::Warning("Quadflow: parity: curve %d has %d segments instead of %d",

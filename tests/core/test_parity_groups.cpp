@@ -65,6 +65,27 @@ TEST_CASE("group_parity_curves: tied curves flip together unless the ties are dr
   CHECK(g.tied[0] == std::vector<int>{1, 2});
 }
 
+TEST_CASE("group_parity_curves: the copies of a tied curve are the group's copies",
+          "[parity_groups]")
+{
+  // a tube (circles 0 and 1, 1 tied to 0) and its periodic copy (circles 2 and 3, copies of 0
+  // and 1): one variable, both copies made anew when it flips
+  ParityCurves c = free_curves(4, {{0, 1}, {2, 3}});
+  c.follows[1] = 0;
+  c.master[2] = 0;
+  c.master[3] = 1;
+  const ParityGroups g = group_parity_curves(c, true);
+  REQUIRE(g.root == std::vector<int>{0});
+  CHECK(g.surface_variables == std::vector<std::vector<int>>{{0, 0}, {0, 0}});
+  CHECK(g.tied[0] == std::vector<int>{1});
+  CHECK(g.copies[0] == std::vector<int>{2, 3});
+  // without the ties: two variables, each with its own copy
+  const ParityGroups apart = group_parity_curves(c, false);
+  REQUIRE(apart.root == std::vector<int>{0, 1});
+  CHECK(apart.copies[0] == std::vector<int>{2});
+  CHECK(apart.copies[1] == std::vector<int>{3});
+}
+
 TEST_CASE("group_parity_curves: held curves stay unless the ties are dropped",
           "[parity_groups]")
 {

@@ -248,6 +248,27 @@ def off_surface(path, msh, tolerance):
     return far
 
 
+def periodic_twin_bosses(occ, radius=2., fillet=0.1):
+    """A 20 x 20 x 2 plate with two bosses of the given radius, 5 high, 10 apart along x, every
+    edge above the plate filleted; the fillet round the second boss's top a periodic copy of the
+    first's (translation 10 along x). Returns (master, copy) surface tags."""
+    plate = occ.addBox(0, 0, 0, 20, 20, 2)
+    bosses = [(3, occ.addCylinder(x, 10, 2, 0, 0, 5, radius)) for x in (5, 15)]
+    solid, _ = occ.fuse([(3, plate)], bosses)
+    occ.synchronize()
+    above = [t for _, t in gmsh.model.getEntities(1)
+             if gmsh.model.getBoundingBox(1, t)[5] > 1e-6]
+    occ.fillet([solid[0][1]], above, [fillet])
+    occ.synchronize()
+    tops = sorted((gmsh.model.getBoundingBox(2, t)[0], t) for _, t in gmsh.model.getEntities(2)
+                  if gmsh.model.getType(2, t) == "Torus" and
+                  gmsh.model.getBoundingBox(2, t)[2] > 6)
+    master, copy = tops[0][1], tops[1][1]
+    gmsh.model.mesh.setPeriodic(2, [copy], [master],
+                                [1, 0, 0, 10, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])
+    return master, copy
+
+
 def tag_list(ranges):
     """The tags of a log's "1, 5-7, 10" (quadflow's ranges of entity tags; "none": none)."""
     tags = []
