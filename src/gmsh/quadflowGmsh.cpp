@@ -751,7 +751,14 @@ namespace {
       const int tag = w->gf->tag();
       if(quadflow::remesh_replaces_split(w->split,
                                          quadflowMeasureFace(w->gf))) {
-        run.reports[tag] = alone->reports[tag];
+        // its method, time and triangles now the new mesh's; the stage counts
+        // of irregular vertices stay the coarse mesh's, as the stage line
+        // tells the coarse stages, then the count after the subdivision
+        quadflow::SurfaceMeshReport &report = run.reports[tag];
+        const quadflow::SurfaceMeshReport coarseReport = report;
+        report = alone->reports[tag];
+        report.irregular_made = coarseReport.irregular_made;
+        report.irregular_finished = coarseReport.irregular_finished;
         r.irregularChange += interiorIrregular(w->gf) - w->irregular;
         r.kept.push_back(tag);
         continue;
@@ -767,11 +774,12 @@ namespace {
     return r;
   }
 
-  // The split surfaces that split_needs_remesh names (not those of a periodic
-  // pair), smoothed first; t sums what the smoother did
+  // The split surfaces that split_needs_remesh names, smoothed first (t sums
+  // what the smoother did). Those of a periodic pair are not: the first one
+  // the split made invalid, valid before, is unmendable.
   std::vector<std::unique_ptr<SplitSurface>> smoothSplitSurfaces(
     GModel *m, const std::map<GFace *, quadflow::CandidateQuality> &coarse,
-    Smoothed &t)
+    Smoothed &t, int &unmendable)
   {
     std::vector<std::unique_ptr<SplitSurface>> worse;
     for(GFace *gf : m->getFaces()) {
@@ -779,9 +787,15 @@ namespace {
       const int irregularBefore = t.irregularAfter;
       const quadflow::CandidateQuality smoothed = smoothSurface(gf, t);
       const auto before = coarse.find(gf);
-      if(before == coarse.end() || periodicPart(gf) ||
+      if(before == coarse.end() ||
          !quadflow::split_needs_remesh(before->second, smoothed))
         continue;
+      if(periodicPart(gf)) {
+        if(smoothed.min_sicn <= 0. && before->second.min_sicn > 0. &&
+           !unmendable)
+          unmendable = gf->tag();
+        continue;
+      }
       worse.push_back(std::make_unique<SplitSurface>());
       worse.back()->gf = gf;
       worse.back()->coarse = before->second;
@@ -793,16 +807,17 @@ namespace {
 
   void printRemeshed(const Remeshed &r, double seconds)
   {
-    if(r.tried.empty()) return;
-    const std::string tried = quadflow::describe_tag_ranges(r.tried);
     if(r.unmended) {
       Msg::Warning("Quadflow: the subdivision left an invalid element on "
                    "surface %d, valid before it, and meshing it again from the "
-                   "split curves did not mend it: the model is meshed again "
-                   "without the subdivision (Mesh.QuadflowSubdivide)",
+                   "split curves did not mend it (or it is one of a periodic "
+                   "pair): the model is meshed again without the subdivision "
+                   "(Mesh.QuadflowSubdivide)",
                    r.unmended);
       return;
     }
+    if(r.tried.empty()) return;
+    const std::string tried = quadflow::describe_tag_ranges(r.tried);
     Msg::Info("Quadflow: subdivision: %zu surfaces the split made worse (%s) "
               "meshed again at the model's size from the split curves, %zu of "
               "them kept so (%s), the others split (%.3g s)",
@@ -826,8 +841,9 @@ namespace {
     const QuadflowSubdivided split = quadflowSubdivide(m);
     const double start = TimeOfDay();
     Smoothed t;
+    int unmendable = 0;
     std::vector<std::unique_ptr<SplitSurface>> worse =
-      smoothSplitSurfaces(m, coarse, t);
+      smoothSplitSurfaces(m, coarse, t, unmendable);
     Msg::Info("Quadflow: subdivision: %zu quads split into %zu (%.3g s); "
               "smoothing: %d surfaces smoothed, %d left as they were, SICN "
               "min %.4g -> %.4g, mean %.4g -> %.4g (%.3g s)",
@@ -836,8 +852,11 @@ namespace {
               t.elements ? t.sumBefore / t.elements : 0.,
               t.elements ? t.sumAfter / t.elements : 0., TimeOfDay() - start);
     const double remeshStart = TimeOfDay();
-    const Remeshed r =
-      worse.empty() ? Remeshed() : remeshWorseSurfaces(m, worse, run);
+    Remeshed r;
+    if(unmendable)
+      r.unmended = unmendable;
+    else if(!worse.empty())
+      r = remeshWorseSurfaces(m, worse, run);
     printRemeshed(r, TimeOfDay() - remeshStart);
     outcome.irregular = t.irregularAfter + r.irregularChange;
     if(r.unmended) {

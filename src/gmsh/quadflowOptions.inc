@@ -57,10 +57,12 @@
     "doubled while they are meshed), then split every quad into four, new nodes on the CAD "
     "(straight with Mesh.SecondOrderLinear), and smooth, as the quasi-structured quad "
     "algorithm does: fewer irregular vertices per quad, in less time, for a lower SICN on "
-    "curved and thin surfaces meshed coarse; where the split leaves an element invalid, the "
-    "model is meshed again without it. Only when quadflow meshes every surface (none "
-    "transfinite, extruded, discrete or in a compound) and the curves are meshed in the same "
-    "call (0: off)" },
+    "curved and thin surfaces meshed coarse; a surface the split leaves invalid or with a "
+    "minimum SICN more than 0.02 below its coarse mesh's is meshed again at the mesh size "
+    "from its split curves and keeps the better mesh (the model is meshed again without the "
+    "split only where that leaves a surface invalid). Only when quadflow meshes every "
+    "surface (none transfinite, extruded, discrete or in a compound) and the curves are "
+    "meshed in the same call (0: off)" },
   { F|O, "QuadflowUnmeshedError" , opt_mesh_quadflow_unmeshed_error , 1. ,
     "QuadFlow: a surface left without any element once every method of the fallback chain "
     "and the curve splits have failed on it is an error, named, and gmsh exits with 1 (0: "

@@ -35,6 +35,12 @@ without the split; the mesh is valid, all-quad and conforming (every edge of the
 solid's mesh in two elements), its irregular vertices those of the stage line, and it is
 neither the option-0 mesh nor the split alone (the split stays on the other surfaces).
 
+Where a surface valid before the split is left invalid and cannot be meshed again alone (the
+same plate with two equal bosses, the fillet round the second's top a periodic copy of the
+first's: the split folds the first): a warning naming it, and the model meshed again without
+the split, the same nodes and elements as with the option at 0, valid; a generate() after it
+meshes again (GenerateMesh's lock released).
+
 Where it cannot apply, in one process with OpenCASCADE geometry: a transfinite curve, and a
 surface meshed by another algorithm, each get a warning naming the entity and the mesh the
 option at 0 gives; curves meshed before the surfaces (generate(1), then generate(2)) an Info
@@ -57,7 +63,7 @@ MODELS = {
 QUADS_RANGE = (0.7, 1.5)
 SPLIT_LINE = r"Quadflow: subdivision: (\d+) quads split into (\d+)"
 COARSE_LINE = r"Quadflow: curves and surfaces meshed at 2 times the size"
-FAILED_LINE = (r"Quadflow: the subdivision left an invalid element on surface \d+, valid "
+FAILED_LINE = (r"Quadflow: the subdivision left an invalid element on surface (\d+), valid "
                r"before it, and meshing it again .* the model is meshed again without")
 REMESHED_LINE = (r"Quadflow: subdivision: (\d+) surfaces the split made worse \(([-0-9, ]+)\) "
                  r"meshed again at the model's size from the split curves, (\d+) of them "
@@ -258,6 +264,36 @@ def check_split_that_fails():
         gmsh.option.setNumber("General.Terminal", 0)
 
 
+def check_unmended_split():
+    meshes, logs = [], []
+    for subdivide in (0, 1):
+        gmsh.clear()
+        master, _ = qftest.periodic_twin_bosses(gmsh.model.occ)
+        log, _ = mesh_log(subdivide, FILLET_SIZE)
+        msh = os.path.join(qftest.OUT, "twin-bosses-subdivide%d.msh" % subdivide)
+        gmsh.write(msh)
+        meshes.append(msh)
+        logs.append(log)
+    failed = re.search(FAILED_LINE, logs[1])
+    check(failed is not None and int(failed.group(1)) == master and
+          not re.search(STAGE_LINE, logs[1]),
+          "a split that folds a fillet of a periodic pair (%d, not meshed again alone): a "
+          "warning naming it, the model meshed again without the split" % master)
+    m = qftest.measure(meshes[1])
+    again = qftest.mesh_difference(meshes[0], meshes[1])
+    if not gmsh.isInitialized():  # mesh_difference ends its own session
+        gmsh.initialize(readConfigFiles=False)
+        gmsh.option.setNumber("General.Terminal", 0)
+    check(again == 0. and m["min"] > 0. and m["triangles"] == 0,
+          "... the nodes and elements of the option at 0, valid and all-quad (difference %s, "
+          "min SICN %.3f)" % (again, m["min"]))
+    gmsh.clear()
+    qftest.periodic_twin_bosses(gmsh.model.occ)
+    gmsh.option.setNumber("Mesh.QuadflowSubdivide", 1)
+    gmsh.model.mesh.generate(2)
+    check(len(gmsh.model.mesh.getNodes()[0]) > 0, "... and a generate() after it meshes")
+
+
 def check_where_it_cannot_apply():
     not_applied(transfinite_curve, "a transfinite curve",
                 r"Mesh.QuadflowSubdivide not applied: curve 1 is transfinite")
@@ -289,6 +325,7 @@ def main():
         check_model(model, *MODELS[model])
     check_periodic()
     check_split_that_fails()
+    check_unmended_split()
     check_where_it_cannot_apply()
     gmsh.finalize()
     qftest.finish()
