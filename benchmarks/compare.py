@@ -4,13 +4,18 @@ by side, each run in its own process with a time limit, and prints a Markdown ta
 
   python3 benchmarks/compare.py [--build build] [--size 0.02] [--timeout 600]
                                 [--out build/benchmark] [--methods quadflow,QQS]
-                                [--threads 1] [MODEL ...]
+                                [--threads 1] [--quadflow-size 0.85]
+                                [--quadflow-set Mesh.QuadflowSubdivide 1] [--match-quads 0.2]
+                                [MODEL ...]
 
 Default models: every CAD file (STEP, BREP, IGES; the .gz ones decompressed) of the Gmsh
 source's benchmarks/ folder, plus ../shared/models when it exists. --quick: the 6 benchmark
 models the tests use plus ../shared/models (28 models). The target size is a fraction of the bounding-box
 diagonal (Mesh.MeshSizeMax). Quasi-structured quad (11) and Frontal + Blossom + subdivision end
-with a midpoint subdivision that halves the size, so they get twice the size.
+with a midpoint subdivision that halves the size, so they get twice the size. --match-quads F
+runs QQS first and meshes quadflow again, at its size scaled by sqrt(quads / QQS's quads), until
+its quad count is within F of QQS's (three more runs at most; the closest is kept, its size and
+run count in the CSV), to compare structure and time at comparable quad counts.
 
 Writes into --out: benchmark.csv and benchmark.md (a row per model and method: surfaces,
 quads, triangles, invalid elements, min / mean / 5th-percentile SICN, interior irregular
