@@ -108,18 +108,24 @@ namespace {
 
 }  // namespace
 
-bool split_needs_remesh(const CandidateQuality &coarse, const CandidateQuality &split)
+SplitRemesh split_remesh_reason(const CandidateQuality &coarse, const CandidateQuality &split)
 {
-  return split.min_sicn <= 0. || split.min_sicn < coarse.min_sicn - kSplitSICNLoss;
+  if(split.min_sicn <= 0. || split.min_sicn < coarse.min_sicn - kSplitSICNLoss)
+    return SplitRemesh::damaged;
+  return split.min_sicn < kTopologyFairSICN ? SplitRemesh::poor : SplitRemesh::none;
 }
 
-bool remesh_replaces_split(const CandidateQuality &split, const CandidateQuality &remesh)
+bool remesh_replaces_split(const StructuredQuality &split, const StructuredQuality &remesh,
+                           SplitRemesh reason)
 {
-  if(remesh.elements() == 0 || remesh.min_sicn <= 0. || remesh.triangles > split.triangles)
+  const CandidateQuality &s = split.quality, &r = remesh.quality;
+  if(reason == SplitRemesh::none || r.elements() == 0 || r.min_sicn <= 0. ||
+     r.triangles > s.triangles)
     return false;
-  if(split.min_sicn <= 0.) return true;
-  const double min_gain = remesh.min_sicn - split.min_sicn;
-  const double mean_gain = mean_sicn(remesh) - mean_sicn(split);
+  if(s.min_sicn <= 0.) return true;
+  if(reason == SplitRemesh::poor && remesh.irregular > split.irregular) return false;
+  const double min_gain = r.min_sicn - s.min_sicn;
+  const double mean_gain = mean_sicn(r) - mean_sicn(s);
   return (min_gain > kSplitSICNLoss && mean_gain >= -kSplitSICNLoss) ||
          (mean_gain > kSplitSICNLoss && min_gain >= -kSplitSICNLoss);
 }
