@@ -155,24 +155,16 @@ std::vector<char> select_topology_changes(const std::vector<TopologyChange> &cha
 /// issue puts on what structure may cost.
 constexpr double kSplitSICNLoss = 0.02;
 
-/// Why a surface's split and smoothed mesh is made again at the fine size from its split
-/// curves, to compare.
-enum class SplitRemesh {
-  none,     ///< it is kept
-  damaged,  ///< invalid, or a minimum SICN more than kSplitSICNLoss below the coarse mesh's
-            ///< (new nodes on a curvature the coarse quads did not follow)
-  poor,     ///< as good as the coarse mesh but below kTopologyFairSICN: a mesh at the fine
-            ///< size may do better (a coarse quad across a narrow face keeps its shape split)
-};
-
-/// Why the split mesh is to be made again, judged against the coarse mesh it was split from.
-SplitRemesh split_remesh_reason(const CandidateQuality &coarse, const CandidateQuality &split);
+/// Whether a surface's split and smoothed mesh is to be made again at the fine size from its
+/// split curves, to compare: it is invalid, or its minimum SICN is more than kSplitSICNLoss
+/// below the coarse mesh's (new nodes on a curvature the coarse quads did not follow). A split
+/// mesh as poor as its coarse mesh is not: on the benchmark models a mesh made again from the
+/// split curves is as poor (their short curves have twice the segments the fine size gives).
+bool split_needs_remesh(const CandidateQuality &coarse, const CandidateQuality &split);
 
 /// Whether the fine mesh replaces the split one: valid, no more triangles, and the split one
-/// invalid, or the fine one better by more than kSplitSICNLoss in minimum or mean SICN and not
-/// worse by more than that in the other; for a poor split, also with no more interior irregular
-/// vertices (its structure is kept unless the split damaged the surface).
-bool remesh_replaces_split(const StructuredQuality &split, const StructuredQuality &remesh,
-                           SplitRemesh reason);
+/// invalid, or the fine one better by more than kSplitSICNLoss in minimum or mean SICN and
+/// not worse by more than that in the other (the split's structure is worth that much).
+bool remesh_replaces_split(const CandidateQuality &split, const CandidateQuality &remesh);
 
 }  // namespace quadflow

@@ -108,24 +108,18 @@ namespace {
 
 }  // namespace
 
-SplitRemesh split_remesh_reason(const CandidateQuality &coarse, const CandidateQuality &split)
+bool split_needs_remesh(const CandidateQuality &coarse, const CandidateQuality &split)
 {
-  if(split.min_sicn <= 0. || split.min_sicn < coarse.min_sicn - kSplitSICNLoss)
-    return SplitRemesh::damaged;
-  return split.min_sicn < kTopologyFairSICN ? SplitRemesh::poor : SplitRemesh::none;
+  return split.min_sicn <= 0. || split.min_sicn < coarse.min_sicn - kSplitSICNLoss;
 }
 
-bool remesh_replaces_split(const StructuredQuality &split, const StructuredQuality &remesh,
-                           SplitRemesh reason)
+bool remesh_replaces_split(const CandidateQuality &split, const CandidateQuality &remesh)
 {
-  const CandidateQuality &s = split.quality, &r = remesh.quality;
-  if(reason == SplitRemesh::none || r.elements() == 0 || r.min_sicn <= 0. ||
-     r.triangles > s.triangles)
+  if(remesh.elements() == 0 || remesh.min_sicn <= 0. || remesh.triangles > split.triangles)
     return false;
-  if(s.min_sicn <= 0.) return true;
-  if(reason == SplitRemesh::poor && remesh.irregular > split.irregular) return false;
-  const double min_gain = r.min_sicn - s.min_sicn;
-  const double mean_gain = mean_sicn(r) - mean_sicn(s);
+  if(split.min_sicn <= 0.) return true;
+  const double min_gain = remesh.min_sicn - split.min_sicn;
+  const double mean_gain = mean_sicn(remesh) - mean_sicn(split);
   return (min_gain > kSplitSICNLoss && mean_gain >= -kSplitSICNLoss) ||
          (mean_gain > kSplitSICNLoss && min_gain >= -kSplitSICNLoss);
 }

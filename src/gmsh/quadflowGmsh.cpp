@@ -706,9 +706,8 @@ namespace {
   // A split surface that may be meshed again: its split mesh held aside
   struct SplitSurface {
     GFace *gf = nullptr;
-    quadflow::CandidateQuality coarse;
-    quadflow::StructuredQuality split; // with its interior irregular vertices
-    quadflow::SplitRemesh reason = quadflow::SplitRemesh::none;
+    quadflow::CandidateQuality coarse, split;
+    int irregular = 0; // the split mesh's interior irregular vertices
     QuadflowNodePool pool;
     QuadflowSurfaceMesh held;
   };
@@ -720,8 +719,8 @@ namespace {
     int irregularChange = 0; // interior irregular vertices more (or fewer)
   };
 
-  // The surfaces whose split mesh is damaged or poor (split_remesh_reason)
-  // meshed again one by one at the model's
+  // The surfaces whose split mesh is worse than the coarse one (invalid, or a
+  // lower minimum: split_needs_remesh) meshed again one by one at the model's
   // size from their split curves, as Mesh2D meshes a surface (its chain,
   // then cavity remeshing); the curves stay, so the neighbours keep their
   // split meshes. The new mesh is kept where remesh_replaces_split says, the
@@ -750,9 +749,8 @@ namespace {
       quadflowImproveTopology(m, alone->reports, alone->budget);
     for(auto &w : worse) {
       const int tag = w->gf->tag();
-      const quadflow::StructuredQuality remeshed{quadflowMeasureFace(w->gf),
-                                                 interiorIrregular(w->gf)};
-      if(quadflow::remesh_replaces_split(w->split, remeshed, w->reason)) {
+      if(quadflow::remesh_replaces_split(w->split,
+                                         quadflowMeasureFace(w->gf))) {
         // its method, time and triangles now the new mesh's; the stage counts
         // of irregular vertices stay the coarse mesh's, as the stage line
         // tells the coarse stages, then the count after the subdivision
@@ -761,11 +759,11 @@ namespace {
         report = alone->reports[tag];
         report.irregular_made = coarseReport.irregular_made;
         report.irregular_finished = coarseReport.irregular_finished;
-        r.irregularChange += remeshed.irregular - w->split.irregular;
+        r.irregularChange += interiorIrregular(w->gf) - w->irregular;
         r.kept.push_back(tag);
         continue;
       }
-      if(w->split.quality.min_sicn <= 0. && w->coarse.min_sicn > 0.) {
+      if(w->split.min_sicn <= 0. && w->coarse.min_sicn > 0.) {
         r.unmended = tag;
         return r;
       }
@@ -776,7 +774,7 @@ namespace {
     return r;
   }
 
-  // The split surfaces that split_remesh_reason names, smoothed first (t sums
+  // The split surfaces that split_needs_remesh names, smoothed first (t sums
   // what the smoother did). Those of a periodic pair are not: the first one
   // the split made invalid, valid before, is unmendable.
   std::vector<std::unique_ptr<SplitSurface>> smoothSplitSurfaces(
@@ -789,10 +787,9 @@ namespace {
       const int irregularBefore = t.irregularAfter;
       const quadflow::CandidateQuality smoothed = smoothSurface(gf, t);
       const auto before = coarse.find(gf);
-      if(before == coarse.end()) continue;
-      const quadflow::SplitRemesh reason =
-        quadflow::split_remesh_reason(before->second, smoothed);
-      if(reason == quadflow::SplitRemesh::none) continue;
+      if(before == coarse.end() ||
+         !quadflow::split_needs_remesh(before->second, smoothed))
+        continue;
       if(periodicPart(gf)) {
         if(smoothed.min_sicn <= 0. && before->second.min_sicn > 0. &&
            !unmendable)
@@ -802,8 +799,8 @@ namespace {
       worse.push_back(std::make_unique<SplitSurface>());
       worse.back()->gf = gf;
       worse.back()->coarse = before->second;
-      worse.back()->split = {smoothed, t.irregularAfter - irregularBefore};
-      worse.back()->reason = reason;
+      worse.back()->split = smoothed;
+      worse.back()->irregular = t.irregularAfter - irregularBefore;
     }
     return worse;
   }
@@ -821,19 +818,18 @@ namespace {
     }
     if(r.tried.empty()) return;
     const std::string tried = quadflow::describe_tag_ranges(r.tried);
-    Msg::Info(
-      "Quadflow: subdivision: %zu surfaces the split made worse or left "
-      "below SICN %g (%s) meshed again at the model's size from the "
-      "split curves, %zu of them kept so (%s), the others split (%.3g s)",
-      r.tried.size(), quadflow::kTopologyFairSICN, tried.c_str(), r.kept.size(),
-      r.kept.empty() ? "none" : quadflow::describe_tag_ranges(r.kept).c_str(),
-      seconds);
+    Msg::Info("Quadflow: subdivision: %zu surfaces the split made worse (%s) "
+              "meshed again at the model's size from the split curves, %zu of "
+              "them kept so (%s), the others split (%.3g s)",
+              r.tried.size(), tried.c_str(), r.kept.size(),
+              r.kept.empty() ? "none" :
+                               quadflow::describe_tag_ranges(r.kept).c_str(),
+              seconds);
   }
 
   // With Mesh.QuadflowSubdivide: every quad split into four, then each
   // quadflow surface smoothed, as the split put the new nodes where the coarse
-  // quads' shapes say; the surfaces it made worse or left poor meshed again
-  // from their
+  // quads' shapes say; the surfaces it made worse meshed again from their
   // split curves (remeshWorseSurfaces). A surface valid before the split, not
   // after it and not mended fails the split.
   SplitOutcome subdivideCoarseMesh(GModel *m, QuadflowRun &run)
