@@ -682,14 +682,11 @@ namespace {
     int irregular = 0;
   };
 
-  // A surface of a periodic pair: meshed again alone, it would no longer be
-  // its master's copy (or its copies' master)
-  bool periodicPart(GFace *gf)
+  // Whether the split left invalid a surface that was valid before it
+  bool brokeValidSurface(const quadflow::CandidateQuality &coarse,
+                         const quadflow::CandidateQuality &split)
   {
-    if(gf->getMeshMaster() != gf) return true;
-    for(GFace *other : gf->model()->getFaces())
-      if(other != gf && other->getMeshMaster() == gf) return true;
-    return false;
+    return split.min_sicn <= 0. && coarse.min_sicn > 0.;
   }
 
   // The interior irregular vertices of the mesh gf holds (taken out and put
@@ -763,7 +760,7 @@ namespace {
         r.kept.push_back(tag);
         continue;
       }
-      if(w->split.min_sicn <= 0. && w->coarse.min_sicn > 0.) {
+      if(brokeValidSurface(w->coarse, w->split)) {
         r.unmended = tag;
         return r;
       }
@@ -775,12 +772,14 @@ namespace {
   }
 
   // The split surfaces that split_needs_remesh names, smoothed first (t sums
-  // what the smoother did). Those of a periodic pair are not: the first one
-  // the split made invalid, valid before, is unmendable.
+  // what the smoother did). Those of a periodic pair are not (meshed again
+  // alone, one would no longer be its master's copy, or its copies' master):
+  // the first one the split made invalid, valid before, is unmendable.
   std::vector<std::unique_ptr<SplitSurface>> smoothSplitSurfaces(
     GModel *m, const std::map<GFace *, quadflow::CandidateQuality> &coarse,
     Smoothed &t, int &unmendable)
   {
+    const std::set<GFace *> periodic = quadflowPeriodicSurfaces(m);
     std::vector<std::unique_ptr<SplitSurface>> worse;
     for(GFace *gf : m->getFaces()) {
       if(!quadflowMeshesSurface(gf) || !gf->getNumMeshElements()) continue;
@@ -790,9 +789,8 @@ namespace {
       if(before == coarse.end() ||
          !quadflow::split_needs_remesh(before->second, smoothed))
         continue;
-      if(periodicPart(gf)) {
-        if(smoothed.min_sicn <= 0. && before->second.min_sicn > 0. &&
-           !unmendable)
+      if(periodic.count(gf)) {
+        if(brokeValidSurface(before->second, smoothed) && !unmendable)
           unmendable = gf->tag();
         continue;
       }

@@ -177,6 +177,17 @@ std::set<GEdge *> quadflowPeriodicCurves(GModel *m)
   return periodic;
 }
 
+std::set<GFace *> quadflowPeriodicSurfaces(GModel *m)
+{
+  std::set<GFace *> periodic;
+  for(GFace *gf : m->getFaces())
+    if(gf->getMeshMaster() != gf) {
+      periodic.insert(gf);
+      periodic.insert(dynamic_cast<GFace *>(gf->getMeshMaster()));
+    }
+  return periodic;
+}
+
 int quadflowBoundarySegments(GFace *gf)
 {
   int n = 0;

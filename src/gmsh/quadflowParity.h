@@ -78,4 +78,8 @@ bool quadflowCurveLocked(GEdge *ge);
 // is the master's, so neither may be meshed again alone
 std::set<GEdge *> quadflowPeriodicCurves(GModel *m);
 
+// The same for surfaces: a periodic copy or the master of one, whose mesh may
+// not be made again alone
+std::set<GFace *> quadflowPeriodicSurfaces(GModel *m);
+
 #endif

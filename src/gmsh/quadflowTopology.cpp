@@ -24,6 +24,7 @@
 #include "meshQuadQuasiStructured.h"
 #include "quadflowHooks.h"
 #include "quadflowOptions.h"
+#include "quadflowParity.h"
 #include "quadflowSurfaceMesh.h"
 #include "quadflow/method_choice.h"
 #include "quadflow/quad_valence.h"
@@ -279,12 +280,7 @@ namespace {
   surfacesToRemesh(GModel *m,
                    const std::map<int, quadflow::SurfaceMeshReport> &reports)
   {
-    std::set<GFace *> periodic;
-    for(GFace *gf : m->getFaces())
-      if(gf->getMeshMaster() != gf) {
-        periodic.insert(gf);
-        periodic.insert(dynamic_cast<GFace *>(gf->getMeshMaster()));
-      }
+    const std::set<GFace *> periodic = quadflowPeriodicSurfaces(m);
     std::vector<GFace *> faces;
     for(GFace *gf : m->getFaces()) {
       const auto r = reports.find(gf->tag());
