@@ -155,16 +155,40 @@ std::vector<char> select_topology_changes(const std::vector<TopologyChange> &cha
 /// issue puts on what structure may cost.
 constexpr double kSplitSICNLoss = 0.02;
 
-/// Whether a surface's split and smoothed mesh is to be made again at the fine size from its
-/// split curves, to compare: it is invalid, or its minimum SICN is more than kSplitSICNLoss
-/// below the coarse mesh's (new nodes on a curvature the coarse quads did not follow). A split
-/// mesh as poor as its coarse mesh is not: on the benchmark models a mesh made again from the
-/// split curves is as poor (their short curves have twice the segments the fine size gives).
-bool split_needs_remesh(const CandidateQuality &coarse, const CandidateQuality &split);
+/// Why a surface's split and smoothed mesh is made again at the fine size from its split
+/// curves, to compare.
+enum class SplitRemesh {
+  none,     ///< it is kept
+  damaged,  ///< invalid, or a minimum SICN more than kSplitSICNLoss below the coarse mesh's
+            ///< (new nodes on a curvature the coarse quads did not follow)
+  poor,     ///< as good as the coarse mesh but below kTopologyFairSICN: a mesh at the fine
+            ///< size may do better (a coarse quad across a narrow face keeps its shape split)
+};
+
+/// Why the split mesh is to be made again, judged against the coarse mesh it was split from.
+SplitRemesh split_remesh_reason(const CandidateQuality &coarse, const CandidateQuality &split);
+
+/// The poor split surfaces meshed again hold at most this share of the model's quads (the
+/// worst one excepted). Cavity remeshing of a fine mesh costs more than its quads' share of the
+/// coarse pass: A319 at 1.7% of the diagonal has 75% of its split quads on poor surfaces, and
+/// meshing all of them again took 204 s against 28 s for the whole model (7a5c224).
+constexpr double kPoorRemeshQuadShare = 0.1;
+
+/// Which of the poor split surfaces (reason SplitRemesh::poor) to mesh again: the lowest
+/// minimum SICN first (the model's minimum is the worst surface's), while the quads of those
+/// taken stay within kPoorRemeshQuadShare of model_quads; the worst one is always taken.
+/// @param[in] poor         #P split surfaces' qualities
+/// @param[in] model_quads  the quads of the whole split model
+/// @return #P flags, 1 for the surfaces to mesh again
+std::vector<char> select_poor_remeshes(const std::vector<CandidateQuality> &poor,
+                                       int model_quads);
 
 /// Whether the fine mesh replaces the split one: valid, no more triangles, and the split one
-/// invalid, or the fine one better by more than kSplitSICNLoss in minimum or mean SICN and
-/// not worse by more than that in the other (the split's structure is worth that much).
-bool remesh_replaces_split(const CandidateQuality &split, const CandidateQuality &remesh);
+/// invalid, or the fine one better by more than kSplitSICNLoss in minimum or mean SICN and not
+/// worse by more than that in the other (in the mean, by more than half its minimum's gain when
+/// that is larger); for a poor split, also with no more interior irregular vertices (its
+/// structure is kept unless the split damaged the surface).
+bool remesh_replaces_split(const StructuredQuality &split, const StructuredQuality &remesh,
+                           SplitRemesh reason);
 
 }  // namespace quadflow

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <numeric>
 
 namespace quadflow {
 
@@ -108,20 +109,48 @@ namespace {
 
 }  // namespace
 
-bool split_needs_remesh(const CandidateQuality &coarse, const CandidateQuality &split)
+SplitRemesh split_remesh_reason(const CandidateQuality &coarse, const CandidateQuality &split)
 {
-  return split.min_sicn <= 0. || split.min_sicn < coarse.min_sicn - kSplitSICNLoss;
+  if(split.min_sicn <= 0. || split.min_sicn < coarse.min_sicn - kSplitSICNLoss)
+    return SplitRemesh::damaged;
+  return split.min_sicn < kTopologyFairSICN ? SplitRemesh::poor : SplitRemesh::none;
 }
 
-bool remesh_replaces_split(const CandidateQuality &split, const CandidateQuality &remesh)
+bool remesh_replaces_split(const StructuredQuality &split, const StructuredQuality &remesh,
+                           SplitRemesh reason)
 {
-  if(remesh.elements() == 0 || remesh.min_sicn <= 0. || remesh.triangles > split.triangles)
+  const CandidateQuality &s = split.quality, &r = remesh.quality;
+  if(reason == SplitRemesh::none || r.elements() == 0 || r.min_sicn <= 0. ||
+     r.triangles > s.triangles)
     return false;
-  if(split.min_sicn <= 0.) return true;
-  const double min_gain = remesh.min_sicn - split.min_sicn;
-  const double mean_gain = mean_sicn(remesh) - mean_sicn(split);
-  return (min_gain > kSplitSICNLoss && mean_gain >= -kSplitSICNLoss) ||
+  if(s.min_sicn <= 0.) return true;
+  if(reason == SplitRemesh::poor && remesh.irregular > split.irregular) return false;
+  const double min_gain = r.min_sicn - s.min_sicn;
+  const double mean_gain = mean_sicn(r) - mean_sicn(s);
+  // a minimum raised much may cost the mean up to half of what it gains: the model's
+  // minimum is its worst surface's (ring.brep: 0.0009 -> 0.134, mean 0.200 -> 0.144)
+  const double mean_loss_allowed = std::max(kSplitSICNLoss, min_gain / 2);
+  return (min_gain > kSplitSICNLoss && mean_gain >= -mean_loss_allowed) ||
          (mean_gain > kSplitSICNLoss && min_gain >= -kSplitSICNLoss);
+}
+
+std::vector<char> select_poor_remeshes(const std::vector<CandidateQuality> &poor,
+                                       int model_quads)
+{
+  std::vector<std::size_t> order(poor.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return poor[a].min_sicn < poor[b].min_sicn;
+  });
+  const double allowed = kPoorRemeshQuadShare * model_quads;
+  std::vector<char> taken(poor.size(), 0);
+  int quads = 0;
+  for(std::size_t i : order) {
+    if(quads > 0 && quads + poor[i].quads > allowed) break;
+    taken[i] = 1;
+    quads += std::max(poor[i].quads, 1);
+  }
+  return taken;
 }
 
 double topology_floor(double surface_min, double model_min)

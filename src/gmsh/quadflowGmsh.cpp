@@ -623,6 +623,8 @@ namespace {
     int irregularBefore = 0, irregularAfter = 0; // interior ones
     double minBefore = 1., minAfter = 1., sumBefore = 0., sumAfter = 0.;
     std::size_t elements = 0;
+    int quads = 0; // the split model's, after smoothing
+    std::size_t poorLeftSplit = 0; // poor surfaces select_poor_remeshes left
   };
 
   // The smoother (and the polish, when asked) on one surface's mesh, kept
@@ -703,21 +705,43 @@ namespace {
   // A split surface that may be meshed again: its split mesh held aside
   struct SplitSurface {
     GFace *gf = nullptr;
-    quadflow::CandidateQuality coarse, split;
-    int irregular = 0; // the split mesh's interior irregular vertices
+    quadflow::CandidateQuality coarse;
+    quadflow::StructuredQuality split; // with its interior irregular vertices
+    quadflow::SplitRemesh reason = quadflow::SplitRemesh::none;
     QuadflowNodePool pool;
     QuadflowSurfaceMesh held;
   };
+
+  // Why a split surface meshed again keeps its split mesh or the new one,
+  // at verbosity 99
+  void debugRemeshed(const SplitSurface &w,
+                     const quadflow::StructuredQuality &remeshed, bool replaces)
+  {
+    const auto mean = [](const quadflow::CandidateQuality &q) {
+      return q.elements() ? q.sum_sicn / q.elements() : 0.;
+    };
+    const quadflow::CandidateQuality &a = w.split.quality,
+                                     &b = remeshed.quality;
+    Msg::Debug("Quadflow: surface %d (split %s): split mesh %d quads %d "
+               "triangles, SICN min %g mean %g, %d irregular; meshed again %d "
+               "quads %d triangles, SICN min %g mean %g, %d irregular: %s kept",
+               w.gf->tag(),
+               w.reason == quadflow::SplitRemesh::poor ? "poor" : "damaged",
+               a.quads, a.triangles, a.min_sicn, mean(a), w.split.irregular,
+               b.quads, b.triangles, b.min_sicn, mean(b), remeshed.irregular,
+               replaces ? "the new mesh" : "the split mesh");
+  }
 
   // What remeshWorseSurfaces did
   struct Remeshed {
     std::vector<int> tried, kept; // surfaces meshed again, and kept so
     int unmended = 0; // a surface the split made invalid, still so; 0: none
     int irregularChange = 0; // interior irregular vertices more (or fewer)
+    std::size_t poorLeftSplit = 0; // poor surfaces not tried (Smoothed)
   };
 
-  // The surfaces whose split mesh is worse than the coarse one (invalid, or a
-  // lower minimum: split_needs_remesh) meshed again one by one at the model's
+  // The surfaces whose split mesh is damaged or poor (split_remesh_reason)
+  // meshed again one by one at the model's
   // size from their split curves, as Mesh2D meshes a surface (its chain,
   // then cavity remeshing); the curves stay, so the neighbours keep their
   // split meshes. The new mesh is kept where remesh_replaces_split says, the
@@ -746,8 +770,12 @@ namespace {
       quadflowImproveTopology(m, alone->reports, alone->budget);
     for(auto &w : worse) {
       const int tag = w->gf->tag();
-      if(quadflow::remesh_replaces_split(w->split,
-                                         quadflowMeasureFace(w->gf))) {
+      const quadflow::StructuredQuality remeshed{quadflowMeasureFace(w->gf),
+                                                 interiorIrregular(w->gf)};
+      const bool replaces =
+        quadflow::remesh_replaces_split(w->split, remeshed, w->reason);
+      debugRemeshed(*w, remeshed, replaces);
+      if(replaces) {
         // its method, time and triangles now the new mesh's; the stage counts
         // of irregular vertices stay the coarse mesh's, as the stage line
         // tells the coarse stages, then the count after the subdivision
@@ -756,11 +784,11 @@ namespace {
         report = alone->reports[tag];
         report.irregular_made = coarseReport.irregular_made;
         report.irregular_finished = coarseReport.irregular_finished;
-        r.irregularChange += interiorIrregular(w->gf) - w->irregular;
+        r.irregularChange += remeshed.irregular - w->split.irregular;
         r.kept.push_back(tag);
         continue;
       }
-      if(brokeValidSurface(w->coarse, w->split)) {
+      if(brokeValidSurface(w->coarse, w->split.quality)) {
         r.unmended = tag;
         return r;
       }
@@ -771,10 +799,36 @@ namespace {
     return r;
   }
 
-  // The split surfaces that split_needs_remesh names, smoothed first (t sums
-  // what the smoother did). Those of a periodic pair are not (meshed again
-  // alone, one would no longer be its master's copy, or its copies' master):
-  // the first one the split made invalid, valid before, is unmendable.
+  // The poor split surfaces that select_poor_remeshes leaves out, out of
+  // worse (their split meshes stay); returns how many
+  std::size_t
+  dropPoorBeyondShare(std::vector<std::unique_ptr<SplitSurface>> &worse,
+                      int modelQuads)
+  {
+    std::vector<quadflow::CandidateQuality> poor;
+    for(const auto &w : worse)
+      if(w->reason == quadflow::SplitRemesh::poor)
+        poor.push_back(w->split.quality);
+    const std::vector<char> taken =
+      quadflow::select_poor_remeshes(poor, modelQuads);
+    std::size_t k = 0, dropped = 0;
+    std::vector<std::unique_ptr<SplitSurface>> kept;
+    for(auto &w : worse) {
+      if(w->reason == quadflow::SplitRemesh::poor && !taken[k++]) {
+        dropped++;
+        continue;
+      }
+      kept.push_back(std::move(w));
+    }
+    worse = std::move(kept);
+    return dropped;
+  }
+
+  // The split surfaces that split_remesh_reason names, smoothed first (t sums
+  // what the smoother did), the poor ones as select_poor_remeshes chooses
+  // them. Those of a periodic pair are not (meshed again alone, one would no
+  // longer be its master's copy, or its copies' master): the first one the
+  // split made invalid, valid before, is unmendable.
   std::vector<std::unique_ptr<SplitSurface>> smoothSplitSurfaces(
     GModel *m, const std::map<GFace *, quadflow::CandidateQuality> &coarse,
     Smoothed &t, int &unmendable)
@@ -785,10 +839,12 @@ namespace {
       if(!quadflowMeshesSurface(gf) || !gf->getNumMeshElements()) continue;
       const int irregularBefore = t.irregularAfter;
       const quadflow::CandidateQuality smoothed = smoothSurface(gf, t);
+      t.quads += smoothed.quads;
       const auto before = coarse.find(gf);
-      if(before == coarse.end() ||
-         !quadflow::split_needs_remesh(before->second, smoothed))
-        continue;
+      if(before == coarse.end()) continue;
+      const quadflow::SplitRemesh reason =
+        quadflow::split_remesh_reason(before->second, smoothed);
+      if(reason == quadflow::SplitRemesh::none) continue;
       if(periodic.count(gf)) {
         if(brokeValidSurface(before->second, smoothed) && !unmendable)
           unmendable = gf->tag();
@@ -797,9 +853,10 @@ namespace {
       worse.push_back(std::make_unique<SplitSurface>());
       worse.back()->gf = gf;
       worse.back()->coarse = before->second;
-      worse.back()->split = smoothed;
-      worse.back()->irregular = t.irregularAfter - irregularBefore;
+      worse.back()->split = {smoothed, t.irregularAfter - irregularBefore};
+      worse.back()->reason = reason;
     }
+    t.poorLeftSplit = dropPoorBeyondShare(worse, t.quads);
     return worse;
   }
 
@@ -816,18 +873,21 @@ namespace {
     }
     if(r.tried.empty()) return;
     const std::string tried = quadflow::describe_tag_ranges(r.tried);
-    Msg::Info("Quadflow: subdivision: %zu surfaces the split made worse (%s) "
-              "meshed again at the model's size from the split curves, %zu of "
-              "them kept so (%s), the others split (%.3g s)",
-              r.tried.size(), tried.c_str(), r.kept.size(),
-              r.kept.empty() ? "none" :
-                               quadflow::describe_tag_ranges(r.kept).c_str(),
-              seconds);
+    Msg::Info(
+      "Quadflow: subdivision: %zu surfaces the split made worse or left "
+      "below SICN %g (%s) meshed again at the model's size from the "
+      "split curves, %zu of them kept so (%s), the others split; %zu more "
+      "below SICN %g left split, beyond %g of the quads (%.3g s)",
+      r.tried.size(), quadflow::kTopologyFairSICN, tried.c_str(), r.kept.size(),
+      r.kept.empty() ? "none" : quadflow::describe_tag_ranges(r.kept).c_str(),
+      r.poorLeftSplit, quadflow::kTopologyFairSICN,
+      quadflow::kPoorRemeshQuadShare, seconds);
   }
 
   // With Mesh.QuadflowSubdivide: every quad split into four, then each
   // quadflow surface smoothed, as the split put the new nodes where the coarse
-  // quads' shapes say; the surfaces it made worse meshed again from their
+  // quads' shapes say; the surfaces it made worse or left poor meshed again
+  // from their
   // split curves (remeshWorseSurfaces). A surface valid before the split, not
   // after it and not mended fails the split.
   SplitOutcome subdivideCoarseMesh(GModel *m, QuadflowRun &run)
@@ -855,6 +915,7 @@ namespace {
       r.unmended = unmendable;
     else if(!worse.empty())
       r = remeshWorseSurfaces(m, worse, run);
+    r.poorLeftSplit = t.poorLeftSplit;
     printRemeshed(r, TimeOfDay() - remeshStart);
     outcome.irregular = t.irregularAfter + r.irregularChange;
     if(r.unmended) {

@@ -58,8 +58,10 @@
     "(straight with Mesh.SecondOrderLinear), and smooth, as the quasi-structured quad "
     "algorithm does: fewer irregular vertices per quad, in less time, for a lower SICN on "
     "curved and thin surfaces meshed coarse; a surface the split leaves invalid or with a "
-    "minimum SICN more than 0.02 below its coarse mesh's is meshed again at the mesh size "
-    "from its split curves and keeps the better mesh (the model is meshed again without the "
+    "minimum SICN more than 0.02 below its coarse mesh's, and those left below SICN 0.4 (the "
+    "worst first, within a tenth of the quads), is meshed again at the mesh size from its "
+    "split curves and keeps the better mesh (for a surface below 0.4 only with no more "
+    "irregular vertices; the model is meshed again without the "
     "split only where that leaves a surface invalid). Only when quadflow meshes every "
     "surface (none transfinite, extruded, discrete or in a compound) and the curves are "
     "meshed in the same call (0: off)" },

@@ -312,40 +312,80 @@ namespace {
 
 }  // namespace
 
-TEST_CASE("split_needs_remesh: a split mesh invalid, or 0.02 below its coarse minimum",
-          "[method_choice]")
+TEST_CASE("split_remesh_reason: damaged when invalid or 0.02 below its coarse minimum, poor "
+          "below 0.4", "[method_choice]")
 {
-  using quadflow::split_needs_remesh;
+  using quadflow::split_remesh_reason;
+  using quadflow::SplitRemesh;
   const CandidateQuality coarse = quality(100, 0, 0.5);
-  CHECK_FALSE(split_needs_remesh(coarse, quality(400, 0, 0.6)));
+  CHECK(split_remesh_reason(coarse, quality(400, 0, 0.6)) == SplitRemesh::none);
   // within the loss allowed
-  CHECK_FALSE(split_needs_remesh(coarse, quality(400, 0, 0.485)));
-  CHECK(split_needs_remesh(coarse, quality(400, 0, 0.47)));
-  CHECK(split_needs_remesh(coarse, quality(400, 0, -0.2)));
+  CHECK(split_remesh_reason(coarse, quality(400, 0, 0.485)) == SplitRemesh::none);
+  CHECK(split_remesh_reason(coarse, quality(400, 0, 0.47)) == SplitRemesh::damaged);
+  CHECK(split_remesh_reason(coarse, quality(400, 0, -0.2)) == SplitRemesh::damaged);
   // as poor as a coarse mesh that was invalid already: invalid all the same
-  CHECK(split_needs_remesh(quality(100, 0, -0.5), quality(400, 0, -0.5)));
+  CHECK(split_remesh_reason(quality(100, 0, -0.5), quality(400, 0, -0.5)) ==
+        SplitRemesh::damaged);
+  // no worse than the coarse mesh, but below the fair SICN
+  CHECK(split_remesh_reason(quality(100, 0, 0.3), quality(400, 0, 0.31)) == SplitRemesh::poor);
+  CHECK(split_remesh_reason(quality(100, 0, 0.4), quality(400, 0, 0.4)) == SplitRemesh::none);
   // a poor mean alone is not a reason (a fine mesh of the same curves is as poor)
-  CHECK_FALSE(split_needs_remesh(with_mean(coarse, 0.3), with_mean(quality(400, 0, 0.5), 0.3)));
+  CHECK(split_remesh_reason(with_mean(coarse, 0.3), with_mean(quality(400, 0, 0.5), 0.3)) ==
+        SplitRemesh::none);
 }
 
 TEST_CASE("remesh_replaces_split: valid, no more triangles, better by more than 0.02",
           "[method_choice]")
 {
   using quadflow::remesh_replaces_split;
-  const CandidateQuality split = with_mean(quality(400, 0, 0.3), 0.8);
+  using quadflow::SplitRemesh;
+  using quadflow::StructuredQuality;
+  const auto damaged = SplitRemesh::damaged;
+  const StructuredQuality split{with_mean(quality(400, 0, 0.3), 0.8), 10};
+  const auto fine = [](int triangles, double min_sicn, double mean, int irregular = 10) {
+    return StructuredQuality{with_mean(quality(300, triangles, min_sicn), mean), irregular};
+  };
   // the minimum higher by more than the loss, the mean no lower than the loss allows
-  CHECK(remesh_replaces_split(split, with_mean(quality(300, 0, 0.33), 0.79)));
-  CHECK_FALSE(remesh_replaces_split(split, with_mean(quality(300, 0, 0.33), 0.77)));
-  CHECK_FALSE(remesh_replaces_split(split, with_mean(quality(300, 0, 0.31), 0.8)));
+  CHECK(remesh_replaces_split(split, fine(0, 0.33, 0.79), damaged));
+  CHECK_FALSE(remesh_replaces_split(split, fine(0, 0.33, 0.77), damaged));
+  CHECK_FALSE(remesh_replaces_split(split, fine(0, 0.31, 0.8), damaged));
+  // a minimum raised by 0.1 may cost the mean 0.05, not more
+  CHECK(remesh_replaces_split(split, fine(0, 0.4, 0.751), damaged));
+  CHECK_FALSE(remesh_replaces_split(split, fine(0, 0.4, 0.745), damaged));
   // the mean higher by more than the loss, the minimum no lower than the loss allows
-  CHECK(remesh_replaces_split(split, with_mean(quality(300, 0, 0.29), 0.85)));
-  CHECK_FALSE(remesh_replaces_split(split, with_mean(quality(300, 0, 0.27), 0.85)));
-  // never with more triangles, never invalid, never empty
-  CHECK_FALSE(remesh_replaces_split(split, with_mean(quality(300, 2, 0.6), 0.9)));
-  CHECK_FALSE(remesh_replaces_split(split, with_mean(quality(300, 0, -0.1), 0.9)));
-  CHECK_FALSE(remesh_replaces_split(split, CandidateQuality()));
+  CHECK(remesh_replaces_split(split, fine(0, 0.29, 0.85), damaged));
+  CHECK_FALSE(remesh_replaces_split(split, fine(0, 0.27, 0.85), damaged));
+  // never with more triangles, never invalid, never empty, never without a reason
+  CHECK_FALSE(remesh_replaces_split(split, fine(2, 0.6, 0.9), damaged));
+  CHECK_FALSE(remesh_replaces_split(split, fine(0, -0.1, 0.9), damaged));
+  CHECK_FALSE(remesh_replaces_split(split, StructuredQuality(), damaged));
+  CHECK_FALSE(remesh_replaces_split(split, fine(0, 0.6, 0.9), SplitRemesh::none));
+  // a damaged split trades structure for quality; a poor one does not
+  CHECK(remesh_replaces_split(split, fine(0, 0.6, 0.9, 30), damaged));
+  CHECK_FALSE(remesh_replaces_split(split, fine(0, 0.6, 0.9, 11), SplitRemesh::poor));
+  CHECK(remesh_replaces_split(split, fine(0, 0.6, 0.9, 10), SplitRemesh::poor));
   // an invalid split: any valid mesh without more triangles
-  const CandidateQuality invalid = with_mean(quality(400, 0, -0.9), 0.8);
-  CHECK(remesh_replaces_split(invalid, with_mean(quality(300, 0, 0.01), 0.5)));
-  CHECK_FALSE(remesh_replaces_split(invalid, with_mean(quality(300, 1, 0.5), 0.9)));
+  const StructuredQuality invalid{with_mean(quality(400, 0, -0.9), 0.8), 10};
+  CHECK(remesh_replaces_split(invalid, fine(0, 0.01, 0.5, 40), damaged));
+  CHECK_FALSE(remesh_replaces_split(invalid, fine(1, 0.5, 0.9), damaged));
+}
+
+TEST_CASE("select_poor_remeshes: the worst first, within a tenth of the model's quads",
+          "[method_choice]")
+{
+  using quadflow::select_poor_remeshes;
+  // minimum SICN, quads; a model of 1000 quads allows 100
+  const std::vector<CandidateQuality> poor = {quality(40, 0, 0.30), quality(50, 0, 0.10),
+                                              quality(30, 0, 0.20), quality(20, 0, 0.35)};
+  // 0.10 (50), then 0.20 (30): 80; 0.30 (40) would make 120, and the search stops there
+  // (0.35, 20 quads, would fit: the worst first, not the most that fit)
+  CHECK(select_poor_remeshes(poor, 1000) == std::vector<char>{0, 1, 1, 0});
+  CHECK(select_poor_remeshes(poor, 1300) == std::vector<char>{1, 1, 1, 0});
+  CHECK(select_poor_remeshes(poor, 10000) == std::vector<char>{1, 1, 1, 1});
+  // the worst one always, even alone above the share
+  CHECK(select_poor_remeshes(poor, 100) == std::vector<char>{0, 1, 0, 0});
+  CHECK(select_poor_remeshes({}, 100).empty());
+  // equal minima: the first in order first
+  CHECK(select_poor_remeshes({quality(60, 0, 0.2), quality(60, 0, 0.2)}, 1000) ==
+        std::vector<char>{1, 0});
 }

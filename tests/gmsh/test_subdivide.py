@@ -29,10 +29,11 @@ translate (within 1e-12), so that a periodic condition still holds on the writte
 Where the split leaves an element invalid that the coarse mesh had not (a plate with two
 bosses, every edge above the plate filleted with radius 0.1, meshed at size 1: the new nodes
 of a thin fillet's quads put on the CAD fold one of them, surface 24): the surfaces the split
-made worse (invalid, or a minimum SICN more than 0.02 below the coarse mesh's) are named and
-meshed again from their split curves, surface 24 among them, and the model is not meshed again
-without the split; the mesh is valid, all-quad and conforming (every edge of the closed
-solid's mesh in two elements), its irregular vertices those of the stage line, and it is
+made worse (invalid, or a minimum SICN more than 0.02 below the coarse mesh's) or left below
+0.4 (the worst first, within a tenth of the quads) are named and meshed again from their split
+curves, surface 24 among those kept so, and the model is not meshed again without the split;
+the mesh is valid, all-quad and conforming (every edge of the closed solid's mesh in two
+elements), its irregular vertices those of the stage line, and it is
 neither the option-0 mesh nor the split alone (the split stays on the other surfaces).
 
 Where a surface valid before the split is left invalid and cannot be meshed again alone (the
@@ -65,9 +66,11 @@ SPLIT_LINE = r"Quadflow: subdivision: (\d+) quads split into (\d+)"
 COARSE_LINE = r"Quadflow: curves and surfaces meshed at 2 times the size"
 FAILED_LINE = (r"Quadflow: the subdivision left an invalid element on surface (\d+), valid "
                r"before it, and meshing it again .* the model is meshed again without")
-REMESHED_LINE = (r"Quadflow: subdivision: (\d+) surfaces the split made worse \(([-0-9, ]+)\) "
+REMESHED_LINE = (r"Quadflow: subdivision: (\d+) surfaces the split made worse or left below "
+                 r"SICN 0.4 \(([-0-9, ]+)\) "
                  r"meshed again at the model's size from the split curves, (\d+) of them "
-                 r"kept so \(([-0-9, ]+|none)\)")
+                 r"kept so \(([-0-9, ]+|none)\), the others split; (\d+) more below SICN 0.4 "
+                 r"left split, beyond 0.1 of the quads")
 BROKEN_SURFACE = 24  # the fillet torus the split folds
 FILLET_RADIUS = 0.1
 FILLET_SIZE = 1.
