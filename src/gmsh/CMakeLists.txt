@@ -7,7 +7,7 @@ get_filename_component(QUADFLOW_ROOT ${QUADFLOW_ROOT} ABSOLUTE)
 include(${QUADFLOW_ROOT}/cmake/QuadflowSources.cmake)
 
 set(ADAPTER_SRC quadflowGmsh.cpp quadflowSurface.cpp quadflowSurfaceMesh.cpp
-  quadflowOptions.cpp quadflowParity.cpp quadflowThinBands.cpp quadflowTopology.cpp quadflowSubdivision.cpp quadflowPatterns.cpp quadflowPatternsPeriodic.cpp
+  quadflowOptions.cpp quadflowParity.cpp quadflowThinBands.cpp quadflowTopology.cpp quadflowSubdivision.cpp quadflowSplitRepair.cpp quadflowSmoothing.cpp quadflowPatterns.cpp quadflowPatternsPeriodic.cpp
   quadflowPatternsRound.cpp quadflowPatternPrediction.cpp quadflowUserSettings.cpp
   quadflowVersion.cpp)
 file(GLOB ADAPTER_HDR ${CMAKE_CURRENT_SOURCE_DIR}/*.h)

@@ -36,6 +36,7 @@
 #include "quadflowParity.h"
 #include "quadflowPatterns.h"
 #include "quadflowRun.h"
+#include "quadflowSplitRepair.h"
 #include "quadflowSubdivision.h"
 #include "quadflowSurface.h"
 #include "quadflowSurfaceMesh.h"
@@ -123,6 +124,13 @@ namespace {
   }
 
 } // namespace
+
+std::unique_ptr<QuadflowRun>
+quadflowReplaceRun(std::unique_ptr<QuadflowRun> run)
+{
+  std::swap(run, current);
+  return run;
+}
 
 bool quadflowIsActive(GModel *m)
 {
@@ -615,318 +623,6 @@ namespace {
 
 } // namespace
 
-namespace {
-
-  // What quadflowOptimizeMesh did, over the surfaces
-  struct Smoothed {
-    int smoothed = 0, kept = 0, patches = 0, polished = 0;
-    int irregularBefore = 0, irregularAfter = 0; // interior ones
-    double minBefore = 1., minAfter = 1., sumBefore = 0., sumAfter = 0.;
-    std::size_t elements = 0;
-    int quads = 0; // the split model's, after smoothing
-    std::size_t poorLeftSplit = 0; // poor surfaces select_poor_remeshes left
-  };
-
-  // The smoother (and the polish, when asked) on one surface's mesh, kept
-  // only when keep_smoothing says so; the quality of the mesh it leaves
-  quadflow::CandidateQuality smoothSurface(GFace *gf, Smoothed &total)
-  {
-    QuadflowNodePool pool;
-    QuadflowSurfaceMesh m = quadflowTakeMesh(gf, pool);
-    const quadflow::CandidateQuality before = quadflowMeasure(m);
-    total.irregularBefore += quadflow::interior_valences(m.mesh).irregular();
-    quadflow::CandidateQuality after = before;
-    quadflow::SurfaceFinishOptions options;
-    options.smooth = true;
-    options.polish = quadflowSettings().polish;
-    options.time_budget = quadflowSettings().timeBudget;
-    QuadflowFinished f = quadflowFinish(gf, m, options, pool);
-    const quadflow::CandidateQuality smoothed =
-      f.report.error.empty() ? quadflowMeasure(f.mesh) : before;
-    if(!f.report.error.empty())
-      Msg::Warning("Quadflow: surface %d not smoothed (%s)", gf->tag(),
-                   f.report.error.c_str());
-    else if(quadflow::keep_smoothing(before, smoothed)) {
-      after = smoothed;
-      m = std::move(f.mesh);
-      total.smoothed++;
-      total.patches += f.report.smoothing.patches;
-      total.polished += f.report.polish.nodes_moved;
-    }
-    else {
-      quadflowListRemovedLast(f, m);
-      total.kept++;
-    }
-    total.irregularAfter += quadflow::interior_valences(m.mesh).irregular();
-    quadflowCommitMesh(gf, m, pool);
-    total.minBefore = std::min(total.minBefore, before.min_sicn);
-    total.minAfter = std::min(total.minAfter, after.min_sicn);
-    total.sumBefore += before.sum_sicn;
-    total.sumAfter += after.sum_sicn;
-    total.elements += gf->getNumMeshElements();
-    return after;
-  }
-
-  // The quality of each quadflow surface with elements, before the split
-  std::map<GFace *, quadflow::CandidateQuality> coarseQualities(GModel *m)
-  {
-    std::map<GFace *, quadflow::CandidateQuality> coarse;
-    for(GFace *gf : m->getFaces())
-      if(quadflowMeshesSurface(gf) && gf->getNumMeshElements())
-        coarse[gf] = quadflowMeasureFace(gf);
-    return coarse;
-  }
-
-  // What the subdivision did to the interior irregular vertices (the
-  // smoother's repair of flat corners may add some), and whether it failed
-  struct SplitOutcome {
-    bool asked = false, failed = false;
-    int irregular = 0;
-  };
-
-  // Whether the split left invalid a surface that was valid before it
-  bool brokeValidSurface(const quadflow::CandidateQuality &coarse,
-                         const quadflow::CandidateQuality &split)
-  {
-    return split.min_sicn <= 0. && coarse.min_sicn > 0.;
-  }
-
-  // The interior irregular vertices of the mesh gf holds (taken out and put
-  // back as it was)
-  int interiorIrregular(GFace *gf)
-  {
-    QuadflowNodePool pool;
-    const QuadflowSurfaceMesh m = quadflowTakeMesh(gf, pool);
-    const int irregular = quadflow::interior_valences(m.mesh).irregular();
-    quadflowCommitMesh(gf, m, pool);
-    return irregular;
-  }
-
-  // A split surface that may be meshed again: its split mesh held aside
-  struct SplitSurface {
-    GFace *gf = nullptr;
-    quadflow::CandidateQuality coarse;
-    quadflow::StructuredQuality split; // with its interior irregular vertices
-    quadflow::SplitRemesh reason = quadflow::SplitRemesh::none;
-    QuadflowNodePool pool;
-    QuadflowSurfaceMesh held;
-  };
-
-  // Why a split surface meshed again keeps its split mesh or the new one,
-  // at verbosity 99
-  void debugRemeshed(const SplitSurface &w,
-                     const quadflow::StructuredQuality &remeshed, bool replaces)
-  {
-    const auto mean = [](const quadflow::CandidateQuality &q) {
-      return q.elements() ? q.sum_sicn / q.elements() : 0.;
-    };
-    const quadflow::CandidateQuality &a = w.split.quality,
-                                     &b = remeshed.quality;
-    Msg::Debug("Quadflow: surface %d (split %s): split mesh %d quads %d "
-               "triangles, SICN min %g mean %g, %d irregular; meshed again %d "
-               "quads %d triangles, SICN min %g mean %g, %d irregular: %s kept",
-               w.gf->tag(),
-               w.reason == quadflow::SplitRemesh::poor ? "poor" : "damaged",
-               a.quads, a.triangles, a.min_sicn, mean(a), w.split.irregular,
-               b.quads, b.triangles, b.min_sicn, mean(b), remeshed.irregular,
-               replaces ? "the new mesh" : "the split mesh");
-  }
-
-  // What remeshWorseSurfaces did
-  struct Remeshed {
-    std::vector<int> tried, kept; // surfaces meshed again, and kept so
-    int unmended = 0; // a surface the split made invalid, still so; 0: none
-    int irregularChange = 0; // interior irregular vertices more (or fewer)
-    std::size_t poorLeftSplit = 0; // poor surfaces not tried (Smoothed)
-  };
-
-  // The surfaces whose split mesh is damaged or poor (split_remesh_reason)
-  // meshed again one by one at the model's
-  // size from their split curves, as Mesh2D meshes a surface (its chain,
-  // then cavity remeshing); the curves stay, so the neighbours keep their
-  // split meshes. The new mesh is kept where remesh_replaces_split says, the
-  // split one put back elsewhere; a surface valid before the split that
-  // neither mends is unmended (the model is then thrown away).
-  Remeshed
-  remeshWorseSurfaces(GModel *m,
-                      std::vector<std::unique_ptr<SplitSurface>> &worse,
-                      QuadflowRun &run)
-  {
-    Remeshed r;
-    // the surfaces' hook reports to the current run: one of their own (a run
-    // left by an exception ends at the next quadflowBeforeMesh2D)
-    current = std::make_unique<QuadflowRun>(quadflowSettings().modelTimeBudget);
-    current->parity.method = QUADFLOW_PARITY_NONE;
-    current->keptCurves.keep();
-    for(auto &w : worse) {
-      r.tried.push_back(w->gf->tag());
-      w->held = quadflowTakeMesh(w->gf, w->pool);
-      meshGFace mesher;
-      mesher(w->gf, false);
-    }
-    const std::unique_ptr<QuadflowRun> alone = std::move(current);
-    alone->keptCurves.release();
-    if(quadflowSettings().topology)
-      quadflowImproveTopology(m, alone->reports, alone->budget);
-    for(auto &w : worse) {
-      const int tag = w->gf->tag();
-      const quadflow::StructuredQuality remeshed{quadflowMeasureFace(w->gf),
-                                                 interiorIrregular(w->gf)};
-      const bool replaces =
-        quadflow::remesh_replaces_split(w->split, remeshed, w->reason);
-      debugRemeshed(*w, remeshed, replaces);
-      if(replaces) {
-        // its method, time and triangles now the new mesh's; the stage counts
-        // of irregular vertices stay the coarse mesh's, as the stage line
-        // tells the coarse stages, then the count after the subdivision
-        quadflow::SurfaceMeshReport &report = run.reports[tag];
-        const quadflow::SurfaceMeshReport coarseReport = report;
-        report = alone->reports[tag];
-        report.irregular_made = coarseReport.irregular_made;
-        report.irregular_finished = coarseReport.irregular_finished;
-        r.irregularChange += remeshed.irregular - w->split.irregular;
-        r.kept.push_back(tag);
-        continue;
-      }
-      if(brokeValidSurface(w->coarse, w->split.quality)) {
-        r.unmended = tag;
-        return r;
-      }
-      deMeshGFace dem;
-      dem(w->gf);
-      quadflowCommitMesh(w->gf, w->held, w->pool);
-    }
-    return r;
-  }
-
-  // The poor split surfaces that select_poor_remeshes leaves out, out of
-  // worse (their split meshes stay); returns how many
-  std::size_t
-  dropPoorBeyondShare(std::vector<std::unique_ptr<SplitSurface>> &worse,
-                      int modelQuads)
-  {
-    std::vector<quadflow::CandidateQuality> poor;
-    for(const auto &w : worse)
-      if(w->reason == quadflow::SplitRemesh::poor)
-        poor.push_back(w->split.quality);
-    const std::vector<char> taken =
-      quadflow::select_poor_remeshes(poor, modelQuads);
-    std::size_t k = 0, dropped = 0;
-    std::vector<std::unique_ptr<SplitSurface>> kept;
-    for(auto &w : worse) {
-      if(w->reason == quadflow::SplitRemesh::poor && !taken[k++]) {
-        dropped++;
-        continue;
-      }
-      kept.push_back(std::move(w));
-    }
-    worse = std::move(kept);
-    return dropped;
-  }
-
-  // The split surfaces that split_remesh_reason names, smoothed first (t sums
-  // what the smoother did), the poor ones as select_poor_remeshes chooses
-  // them. Those of a periodic pair are not (meshed again alone, one would no
-  // longer be its master's copy, or its copies' master): the first one the
-  // split made invalid, valid before, is unmendable.
-  std::vector<std::unique_ptr<SplitSurface>> smoothSplitSurfaces(
-    GModel *m, const std::map<GFace *, quadflow::CandidateQuality> &coarse,
-    Smoothed &t, int &unmendable)
-  {
-    const std::set<GFace *> periodic = quadflowPeriodicSurfaces(m);
-    std::vector<std::unique_ptr<SplitSurface>> worse;
-    for(GFace *gf : m->getFaces()) {
-      if(!quadflowMeshesSurface(gf) || !gf->getNumMeshElements()) continue;
-      const int irregularBefore = t.irregularAfter;
-      const quadflow::CandidateQuality smoothed = smoothSurface(gf, t);
-      t.quads += smoothed.quads;
-      const auto before = coarse.find(gf);
-      if(before == coarse.end()) continue;
-      const quadflow::SplitRemesh reason =
-        quadflow::split_remesh_reason(before->second, smoothed);
-      if(reason == quadflow::SplitRemesh::none) continue;
-      if(periodic.count(gf)) {
-        if(brokeValidSurface(before->second, smoothed) && !unmendable)
-          unmendable = gf->tag();
-        continue;
-      }
-      worse.push_back(std::make_unique<SplitSurface>());
-      worse.back()->gf = gf;
-      worse.back()->coarse = before->second;
-      worse.back()->split = {smoothed, t.irregularAfter - irregularBefore};
-      worse.back()->reason = reason;
-    }
-    t.poorLeftSplit = dropPoorBeyondShare(worse, t.quads);
-    return worse;
-  }
-
-  void printRemeshed(const Remeshed &r, double seconds)
-  {
-    if(r.unmended) {
-      Msg::Warning("Quadflow: the subdivision left an invalid element on "
-                   "surface %d, valid before it, and meshing it again from the "
-                   "split curves did not mend it (or it is one of a periodic "
-                   "pair): the model is meshed again without the subdivision "
-                   "(Mesh.QuadflowSubdivide)",
-                   r.unmended);
-      return;
-    }
-    if(r.tried.empty()) return;
-    const std::string tried = quadflow::describe_tag_ranges(r.tried);
-    Msg::Info(
-      "Quadflow: subdivision: %zu surfaces the split made worse or left "
-      "below SICN %g (%s) meshed again at the model's size from the "
-      "split curves, %zu of them kept so (%s), the others split; %zu more "
-      "below SICN %g left split, beyond %g of the quads (%.3g s)",
-      r.tried.size(), quadflow::kTopologyFairSICN, tried.c_str(), r.kept.size(),
-      r.kept.empty() ? "none" : quadflow::describe_tag_ranges(r.kept).c_str(),
-      r.poorLeftSplit, quadflow::kTopologyFairSICN,
-      quadflow::kPoorRemeshQuadShare, seconds);
-  }
-
-  // With Mesh.QuadflowSubdivide: every quad split into four, then each
-  // quadflow surface smoothed, as the split put the new nodes where the coarse
-  // quads' shapes say; the surfaces it made worse or left poor meshed again
-  // from their
-  // split curves (remeshWorseSurfaces). A surface valid before the split, not
-  // after it and not mended fails the split.
-  SplitOutcome subdivideCoarseMesh(GModel *m, QuadflowRun &run)
-  {
-    SplitOutcome outcome;
-    if(!(outcome.asked = quadflowEndCoarseMesh())) return outcome;
-    const std::map<GFace *, quadflow::CandidateQuality> coarse =
-      coarseQualities(m);
-    const QuadflowSubdivided split = quadflowSubdivide(m);
-    const double start = TimeOfDay();
-    Smoothed t;
-    int unmendable = 0;
-    std::vector<std::unique_ptr<SplitSurface>> worse =
-      smoothSplitSurfaces(m, coarse, t, unmendable);
-    Msg::Info("Quadflow: subdivision: %zu quads split into %zu (%.3g s); "
-              "smoothing: %d surfaces smoothed, %d left as they were, SICN "
-              "min %.4g -> %.4g, mean %.4g -> %.4g (%.3g s)",
-              split.quadsBefore, split.quadsAfter, split.seconds, t.smoothed,
-              t.kept, t.minBefore, t.minAfter,
-              t.elements ? t.sumBefore / t.elements : 0.,
-              t.elements ? t.sumAfter / t.elements : 0., TimeOfDay() - start);
-    const double remeshStart = TimeOfDay();
-    Remeshed r;
-    if(unmendable)
-      r.unmended = unmendable;
-    else if(!worse.empty())
-      r = remeshWorseSurfaces(m, worse, run);
-    r.poorLeftSplit = t.poorLeftSplit;
-    printRemeshed(r, TimeOfDay() - remeshStart);
-    outcome.irregular = t.irregularAfter + r.irregularChange;
-    if(r.unmended) {
-      quadflowSplitFailed();
-      outcome.failed = true;
-    }
-    return outcome;
-  }
-
-} // namespace
-
 void quadflowAfterMesh2D(GModel *m)
 {
   MeshGFaceKeepCurves(false);
@@ -940,7 +636,7 @@ void quadflowAfterMesh2D(GModel *m)
     topology = quadflowImproveTopology(m, run.reports, run.budget);
   topology.seconds = TimeOfDay() - topologyStart;
   const double postStart = TimeOfDay();
-  const SplitOutcome split = subdivideCoarseMesh(m, run);
+  const QuadflowSplitOutcome split = quadflowSubdivideCoarseMesh(m, run);
   if(split.failed) return; // this mesh is thrown away
   const std::vector<quadflow::SurfaceMeshReport> reports = finalReports(m, run);
   const quadflow::MeshSummary s = quadflow::summarize_meshes(reports);
@@ -963,20 +659,4 @@ void quadflowAfterMesh2D(GModel *m)
     guiding.seconds, run.paritySeconds, surfacesSeconds, postSeconds,
     run.threads, run.threads == 1 ? "" : "s", run.mostAtOnce.load());
   guiding.seconds = 0.;
-}
-
-void quadflowOptimizeMesh(GModel *m)
-{
-  const double start = TimeOfDay();
-  Smoothed t;
-  for(GFace *gf : m->getFaces()) {
-    if(gf->getNumMeshElements() == 0 || !gf->polygons.empty()) continue;
-    smoothSurface(gf, t);
-  }
-  Msg::Info("Quadflow: Winslow smoothing: %d surfaces smoothed (%d patches, "
-            "%d nodes polished), %d left as they were; SICN min %.4g -> %.4g, "
-            "mean %.4g -> %.4g (%.3g s)",
-            t.smoothed, t.patches, t.polished, t.kept, t.minBefore, t.minAfter,
-            t.elements ? t.sumBefore / t.elements : 0.,
-            t.elements ? t.sumAfter / t.elements : 0., TimeOfDay() - start);
 }

@@ -73,4 +73,10 @@ struct QuadflowRun {
   std::unique_ptr<QuadflowRecombinedTransfinite> recombined;
 };
 
+// Makes run the one the per-surface hook reports to (quadflowMeshGFace; none
+// when null) and returns the one it was: a post-pass that meshes surfaces
+// again gives them a run of their own
+std::unique_ptr<QuadflowRun>
+quadflowReplaceRun(std::unique_ptr<QuadflowRun> run);
+
 #endif

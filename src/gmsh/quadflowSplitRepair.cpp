@@ -1,0 +1,290 @@
+// quadflow - the subdivision's post-pass (Mesh.QuadflowSubdivide): the split
+// model smoothed surface by surface, the surfaces the split made worse or left
+// poor meshed again at the fine size from their split curves, the better mesh
+// kept
+// SPDX-License-Identifier: GPL-2.0-or-later
+
+#include "quadflowSplitRepair.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "GFace.h"
+#include "GModel.h"
+#include "GmshMessage.h"
+#include "OS.h"
+#include "meshGFace.h"
+#include "quadflowGmsh.h"
+#include "quadflowOptions.h"
+#include "quadflowParity.h"
+#include "quadflowRun.h"
+#include "quadflowSmoothing.h"
+#include "quadflowSubdivision.h"
+#include "quadflowSurfaceMesh.h"
+#include "quadflowTopology.h"
+#include "quadflow/method_choice.h"
+#include "quadflow/quad_valence.h"
+
+namespace {
+
+  // The quality of each quadflow surface with elements, before the split
+  std::map<GFace *, quadflow::CandidateQuality> coarseQualities(GModel *m)
+  {
+    std::map<GFace *, quadflow::CandidateQuality> coarse;
+    for(GFace *gf : m->getFaces())
+      if(quadflowMeshesSurface(gf) && gf->getNumMeshElements())
+        coarse[gf] = quadflowMeasureFace(gf);
+    return coarse;
+  }
+
+  // Whether the split left invalid a surface that was valid before it
+  bool brokeValidSurface(const quadflow::CandidateQuality &coarse,
+                         const quadflow::CandidateQuality &split)
+  {
+    return split.min_sicn <= 0. && coarse.min_sicn > 0.;
+  }
+
+  // The interior irregular vertices of the mesh gf holds (taken out and put
+  // back as it was)
+  int interiorIrregular(GFace *gf)
+  {
+    QuadflowNodePool pool;
+    const QuadflowSurfaceMesh m = quadflowTakeMesh(gf, pool);
+    const int irregular = quadflow::interior_valences(m.mesh).irregular();
+    quadflowCommitMesh(gf, m, pool);
+    return irregular;
+  }
+
+  // A split surface that may be meshed again: its split mesh held aside
+  struct SplitSurface {
+    GFace *gf = nullptr;
+    quadflow::CandidateQuality coarse;
+    quadflow::StructuredQuality split; // with its interior irregular vertices
+    quadflow::SplitRemesh reason = quadflow::SplitRemesh::none;
+    QuadflowNodePool pool;
+    QuadflowSurfaceMesh held;
+  };
+
+  // Why a split surface meshed again keeps its split mesh or the new one,
+  // at verbosity 99
+  void debugRemeshed(const SplitSurface &w,
+                     const quadflow::StructuredQuality &remeshed, bool replaces)
+  {
+    const auto mean = [](const quadflow::CandidateQuality &q) {
+      return q.elements() ? q.sum_sicn / q.elements() : 0.;
+    };
+    const quadflow::CandidateQuality &a = w.split.quality,
+                                     &b = remeshed.quality;
+    Msg::Debug("Quadflow: surface %d (split %s): split mesh %d quads %d "
+               "triangles, SICN min %g mean %g, %d irregular; meshed again %d "
+               "quads %d triangles, SICN min %g mean %g, %d irregular: %s kept",
+               w.gf->tag(),
+               w.reason == quadflow::SplitRemesh::poor ? "poor" : "damaged",
+               a.quads, a.triangles, a.min_sicn, mean(a), w.split.irregular,
+               b.quads, b.triangles, b.min_sicn, mean(b), remeshed.irregular,
+               replaces ? "the new mesh" : "the split mesh");
+  }
+
+  // What remeshWorseSurfaces did
+  struct Remeshed {
+    std::vector<int> tried, kept; // surfaces meshed again, and kept so
+    int unmended = 0; // a surface the split made invalid, still so; 0: none
+    int irregularChange = 0; // interior irregular vertices more (or fewer)
+    std::size_t poorLeftSplit = 0; // poor surfaces not tried
+  };
+
+  // The surfaces whose split mesh is damaged or poor (split_remesh_reason)
+  // meshed again one by one at the model's
+  // size from their split curves, as Mesh2D meshes a surface (its chain,
+  // then cavity remeshing); the curves stay, so the neighbours keep their
+  // split meshes. The new mesh is kept where remesh_replaces_split says, the
+  // split one put back elsewhere; a surface valid before the split that
+  // neither mends is unmended (the model is then thrown away).
+  Remeshed
+  remeshWorseSurfaces(GModel *m,
+                      std::vector<std::unique_ptr<SplitSurface>> &worse,
+                      QuadflowRun &run)
+  {
+    Remeshed r;
+    // the surfaces' hook reports to the current run: one of their own (a run
+    // left by an exception ends at the next quadflowBeforeMesh2D)
+    auto own =
+      std::make_unique<QuadflowRun>(quadflowSettings().modelTimeBudget);
+    own->parity.method = QUADFLOW_PARITY_NONE;
+    own->keptCurves.keep();
+    quadflowReplaceRun(std::move(own));
+    for(auto &w : worse) {
+      r.tried.push_back(w->gf->tag());
+      w->held = quadflowTakeMesh(w->gf, w->pool);
+      meshGFace mesher;
+      mesher(w->gf, false);
+    }
+    const std::unique_ptr<QuadflowRun> alone = quadflowReplaceRun(nullptr);
+    alone->keptCurves.release();
+    if(quadflowSettings().topology)
+      quadflowImproveTopology(m, alone->reports, alone->budget);
+    for(auto &w : worse) {
+      const int tag = w->gf->tag();
+      const quadflow::StructuredQuality remeshed{quadflowMeasureFace(w->gf),
+                                                 interiorIrregular(w->gf)};
+      const bool replaces =
+        quadflow::remesh_replaces_split(w->split, remeshed, w->reason);
+      debugRemeshed(*w, remeshed, replaces);
+      if(replaces) {
+        // its method, time and triangles now the new mesh's; the stage counts
+        // of irregular vertices stay the coarse mesh's, as the stage line
+        // tells the coarse stages, then the count after the subdivision
+        quadflow::SurfaceMeshReport &report = run.reports[tag];
+        const quadflow::SurfaceMeshReport coarseReport = report;
+        report = alone->reports[tag];
+        report.irregular_made = coarseReport.irregular_made;
+        report.irregular_finished = coarseReport.irregular_finished;
+        r.irregularChange += remeshed.irregular - w->split.irregular;
+        r.kept.push_back(tag);
+        continue;
+      }
+      if(brokeValidSurface(w->coarse, w->split.quality)) {
+        r.unmended = tag;
+        return r;
+      }
+      deMeshGFace dem;
+      dem(w->gf);
+      quadflowCommitMesh(w->gf, w->held, w->pool);
+    }
+    return r;
+  }
+
+  // The poor split surfaces that select_poor_remeshes leaves out, out of
+  // worse (their split meshes stay); returns how many
+  std::size_t
+  dropPoorBeyondShare(std::vector<std::unique_ptr<SplitSurface>> &worse,
+                      int modelQuads)
+  {
+    std::vector<quadflow::CandidateQuality> poor;
+    for(const auto &w : worse)
+      if(w->reason == quadflow::SplitRemesh::poor)
+        poor.push_back(w->split.quality);
+    const std::vector<char> taken =
+      quadflow::select_poor_remeshes(poor, modelQuads);
+    std::size_t k = 0, dropped = 0;
+    std::vector<std::unique_ptr<SplitSurface>> kept;
+    for(auto &w : worse) {
+      if(w->reason == quadflow::SplitRemesh::poor && !taken[k++]) {
+        dropped++;
+        continue;
+      }
+      kept.push_back(std::move(w));
+    }
+    worse = std::move(kept);
+    return dropped;
+  }
+
+  // The split model smoothed, and the surfaces to mesh again
+  struct SplitSmoothing {
+    QuadflowSmoothed t; // what the smoother did
+    std::vector<std::unique_ptr<SplitSurface>> worse;
+    int unmendable = 0; // a periodic surface the split broke; 0: none
+    std::size_t poorLeftSplit = 0; // poor surfaces select_poor_remeshes left
+  };
+
+  // The split surfaces that split_remesh_reason names, smoothed first, the
+  // poor ones as select_poor_remeshes chooses them. Those of a periodic pair
+  // are not (meshed again alone, one would no longer be its master's copy, or
+  // its copies' master): the first one the split made invalid, valid before,
+  // is unmendable.
+  SplitSmoothing smoothSplitSurfaces(
+    GModel *m, const std::map<GFace *, quadflow::CandidateQuality> &coarse)
+  {
+    const std::set<GFace *> periodic = quadflowPeriodicSurfaces(m);
+    SplitSmoothing s;
+    QuadflowSmoothed &t = s.t;
+    std::vector<std::unique_ptr<SplitSurface>> &worse = s.worse;
+    int &unmendable = s.unmendable;
+    int modelQuads = 0;
+    for(GFace *gf : m->getFaces()) {
+      if(!quadflowMeshesSurface(gf) || !gf->getNumMeshElements()) continue;
+      const int irregularBefore = t.irregularAfter;
+      const quadflow::CandidateQuality smoothed = quadflowSmoothSurface(gf, t);
+      modelQuads += smoothed.quads;
+      const auto before = coarse.find(gf);
+      if(before == coarse.end()) continue;
+      const quadflow::SplitRemesh reason =
+        quadflow::split_remesh_reason(before->second, smoothed);
+      if(reason == quadflow::SplitRemesh::none) continue;
+      if(periodic.count(gf)) {
+        if(brokeValidSurface(before->second, smoothed) && !unmendable)
+          unmendable = gf->tag();
+        continue;
+      }
+      worse.push_back(std::make_unique<SplitSurface>());
+      worse.back()->gf = gf;
+      worse.back()->coarse = before->second;
+      worse.back()->split = {smoothed, t.irregularAfter - irregularBefore};
+      worse.back()->reason = reason;
+    }
+    s.poorLeftSplit = dropPoorBeyondShare(worse, modelQuads);
+    return s;
+  }
+
+  void printRemeshed(const Remeshed &r, double seconds)
+  {
+    if(r.unmended) {
+      Msg::Warning("Quadflow: the subdivision left an invalid element on "
+                   "surface %d, valid before it, and meshing it again from the "
+                   "split curves did not mend it (or it is one of a periodic "
+                   "pair): the model is meshed again without the subdivision "
+                   "(Mesh.QuadflowSubdivide)",
+                   r.unmended);
+      return;
+    }
+    if(r.tried.empty()) return;
+    const std::string tried = quadflow::describe_tag_ranges(r.tried);
+    Msg::Info(
+      "Quadflow: subdivision: %zu surfaces the split made worse or left "
+      "below SICN %g (%s) meshed again at the model's size from the "
+      "split curves, %zu of them kept so (%s), the others split; %zu more "
+      "below SICN %g left split, beyond %g of the quads (%.3g s)",
+      r.tried.size(), quadflow::kTopologyFairSICN, tried.c_str(), r.kept.size(),
+      r.kept.empty() ? "none" : quadflow::describe_tag_ranges(r.kept).c_str(),
+      r.poorLeftSplit, quadflow::kTopologyFairSICN,
+      quadflow::kPoorRemeshQuadShare, seconds);
+  }
+
+} // namespace
+
+QuadflowSplitOutcome quadflowSubdivideCoarseMesh(GModel *m, QuadflowRun &run)
+{
+  QuadflowSplitOutcome outcome;
+  if(!(outcome.asked = quadflowEndCoarseMesh())) return outcome;
+  const std::map<GFace *, quadflow::CandidateQuality> coarse =
+    coarseQualities(m);
+  const QuadflowSubdivided split = quadflowSubdivide(m);
+  const double start = TimeOfDay();
+  SplitSmoothing s = smoothSplitSurfaces(m, coarse);
+  const QuadflowSmoothed &t = s.t;
+  Msg::Info("Quadflow: subdivision: %zu quads split into %zu (%.3g s); "
+            "smoothing: %d surfaces smoothed, %d left as they were, SICN "
+            "min %.4g -> %.4g, mean %.4g -> %.4g (%.3g s)",
+            split.quadsBefore, split.quadsAfter, split.seconds, t.smoothed,
+            t.kept, t.minBefore, t.minAfter,
+            t.elements ? t.sumBefore / t.elements : 0.,
+            t.elements ? t.sumAfter / t.elements : 0., TimeOfDay() - start);
+  const double remeshStart = TimeOfDay();
+  Remeshed r;
+  if(s.unmendable)
+    r.unmended = s.unmendable;
+  else if(!s.worse.empty())
+    r = remeshWorseSurfaces(m, s.worse, run);
+  r.poorLeftSplit = s.poorLeftSplit;
+  printRemeshed(r, TimeOfDay() - remeshStart);
+  outcome.irregular = t.irregularAfter + r.irregularChange;
+  if(r.unmended) {
+    quadflowSplitFailed();
+    outcome.failed = true;
+  }
+  return outcome;
+}
