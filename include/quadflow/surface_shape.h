@@ -50,6 +50,13 @@ struct SurfaceShape {
   std::vector<int> seam_chains;  ///< tube, torus: which chains are seam occurrences
   int poles = 0;                 ///< degenerate curves in the loops (also for other)
   int seams = 0;                 ///< curves twice in a loop (also for other, on two loops)
+  /// other: two loops, a seam and no pole, a tube's wall with a hole in it. No pattern takes
+  /// it, yet the prediction takes it for a ring (likely_pattern), so that it is left out of the
+  /// guiding field: with it in, 15_cylinder_head.brep, the one model of scripts/same_meshes.py's
+  /// 82 that has such faces, came out worse at both sizes (mean SICN 0.410 -> 0.393 at Gmsh's
+  /// default size, 0.641 -> 0.633 at 2%; interior irregular vertices 1250 -> 1268 and 2023 ->
+  /// 2331).
+  bool holed_wall = false;
 };
 
 /// The kind of a surface from its loops alone.
@@ -69,13 +76,18 @@ struct LoopCorners {
   double area = 0.;  ///< |signed area| in the parameter plane
 };
 
+/// Whether likely_pattern reads the corners of the surface's loops: a disk's, a ring's, a holed
+/// wall's.
+bool prediction_reads_corners(const SurfaceShape &shape);
+
 /// Whether a surface will most likely take a whole-face pattern, from its shape and its loops'
 /// corners (before its boundary has a mesh, so without side counts): a disk with at most 5
 /// convex corners and no reflex one; a tube or a torus whose chains are single curves; a cone;
-/// a round sphere; a ring whose outer loop (the larger) has no reflex corner and whose hole
-/// has no corner.
+/// a round sphere; a ring (or a holed wall, as if it were one) whose outer loop (the larger)
+/// has no reflex corner and whose hole has no corner.
 /// @param[in] shape    from classify_surface
-/// @param[in] corners  one per loop, measured (disk and ring only; others may pass none)
+/// @param[in] corners  one per loop, measured (where prediction_reads_corners; others may pass
+///                     none)
 /// @param[in] round    a sphere's geometry is a round sphere
 bool likely_pattern(const SurfaceShape &shape, const std::vector<LoopCorners> &corners,
                     bool round);

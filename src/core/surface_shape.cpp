@@ -133,8 +133,10 @@ SurfaceShape classify_surface(const std::vector<LoopCurves> &loops)
     for(const auto &[c, k] : occurrences(l)) s.seams += k > 1;
   }
   if(s.poles) s.why = "a hole and a pole";
-  else if(s.seams)
+  else if(s.seams) {
     s.why = "a hole and a seam";
+    s.holed_wall = true;
+  }
   else
     s.kind = SurfaceKind::ring;
   return s;
@@ -152,6 +154,24 @@ std::pair<int, int> tube_circles(const SurfaceShape &shape)
   return {std::min(circles[0], circles[1]), std::max(circles[0], circles[1])};
 }
 
+bool prediction_reads_corners(const SurfaceShape &shape)
+{
+  return shape.kind == SurfaceKind::disk || shape.kind == SurfaceKind::ring || shape.holed_wall;
+}
+
+namespace {
+
+  // a ring's outer loop (the larger) with no reflex corner, its hole with no corner
+  bool ring_corners_fit(const std::vector<LoopCorners> &corners)
+  {
+    if(corners.size() != 2) return false;
+    const int outer = corners[0].area >= corners[1].area ? 0 : 1, inner = 1 - outer;
+    return corners[outer].reflex == 0 && corners[inner].convex == 0 &&
+           corners[inner].reflex == 0;
+  }
+
+}  // namespace
+
 bool likely_pattern(const SurfaceShape &shape, const std::vector<LoopCorners> &corners,
                     bool round)
 {
@@ -166,12 +186,8 @@ bool likely_pattern(const SurfaceShape &shape, const std::vector<LoopCorners> &c
   case SurfaceKind::disk:
     return corners.size() == 1 && corners[0].reflex == 0 &&
            corners[0].convex <= kMostDiskCorners;
-  case SurfaceKind::ring: {
-    if(corners.size() != 2) return false;
-    const int outer = corners[0].area >= corners[1].area ? 0 : 1, inner = 1 - outer;
-    return corners[outer].reflex == 0 && corners[inner].convex == 0 &&
-           corners[inner].reflex == 0;
-  }
+  case SurfaceKind::ring: return ring_corners_fit(corners);
+  case SurfaceKind::other: return shape.holed_wall && ring_corners_fit(corners);
   default: return false;
   }
 }

@@ -92,33 +92,18 @@ namespace qfp {
     return true;
   }
 
-  // A face with a hole and a seam (a tube's wall with a hole in it) takes no
-  // pattern, yet it is left out of the guiding field as a ring would be (by
-  // its loops' corners). With it in, 15_cylinder_head.brep, the one model of
-  // scripts/same_meshes.py's 82 that has such faces, came out worse at both
-  // sizes: mean SICN 0.410 -> 0.393 at Gmsh's default size (quad fraction
-  // 0.976 -> 0.973) and 0.641 -> 0.633 at 2%, interior irregular vertices
-  // 1250 -> 1268 and 2023 -> 2331.
-  bool judgedAsRing(const quadflow::SurfaceShape &shape, GFace *gf)
-  {
-    return shape.kind == quadflow::SurfaceKind::other &&
-           gf->edgeLoops.size() == 2 && shape.seams > 0 && shape.poles == 0;
-  }
-
   // Whether a surface will most likely get a pattern, from its CAD alone
   // (quadflow::likely_pattern on its shape and its loops' corners), or is left
-  // out of the guiding field as one (judgedAsRing). The side counts are not
+  // out of the guiding field as one (a holed wall). The side counts are not
   // known yet.
   bool likelyPattern(GFace *gf)
   {
     if(gf->getMeshMaster() != gf) return true; // a copy of its master's mesh
     if(!gf->embeddedEdges().empty() || !gf->embeddedVertices().empty())
       return false;
-    quadflow::SurfaceShape shape = quadflowSurfaceShape(gf);
-    if(judgedAsRing(shape, gf)) shape.kind = quadflow::SurfaceKind::ring;
+    const quadflow::SurfaceShape shape = quadflowSurfaceShape(gf);
     std::vector<quadflow::LoopCorners> corners;
-    if(shape.kind == quadflow::SurfaceKind::disk ||
-       shape.kind == quadflow::SurfaceKind::ring)
+    if(quadflow::prediction_reads_corners(shape))
       for(const GEdgeLoop &l : gf->edgeLoops) {
         quadflow::LoopCorners c;
         if(!cadLoopCorners(gf, l, c)) return false;

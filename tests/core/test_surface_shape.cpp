@@ -61,8 +61,12 @@ TEST_CASE("classify_surface: disks, rings and what is neither", "[surface_shape]
   // a hole in a tube's face, a hole and a pole, three loops, a curve three times
   const quadflow::SurfaceShape pipe = classify_surface({loop({1, 2, 3, 2}), loop({5})});
   CHECK(pipe.kind == SurfaceKind::other);
-  CHECK(pipe.seams == 1);  // the adapter's guiding field tells this one apart
+  CHECK(pipe.seams == 1);
   CHECK(pipe.poles == 0);
+  CHECK(pipe.holed_wall);
+  CHECK_FALSE(classify_surface({loop({1, 2, 3, 4}), loop({5})}).holed_wall);
+  CHECK_FALSE(classify_surface({loop({1, kPole}), loop({5})}).holed_wall);
+  CHECK_FALSE(classify_surface({loop({1, 2, 3, 2})}).holed_wall);  // a tube
   CHECK(kind_of({loop({1, kPole}), loop({5})}) == SurfaceKind::other);
   CHECK(kind_of({loop({1}), loop({2}), loop({3})}) == SurfaceKind::other);
   CHECK(kind_of({loop({1, 2, 1, 3, 1})}) == SurfaceKind::other);
@@ -143,6 +147,16 @@ TEST_CASE("likely_pattern: what the pattern meshers will most likely take", "[su
   // a square hole in a round face
   CHECK_FALSE(quadflow::likely_pattern(ring, {LoopCorners{0, 0, 9.}, square}, false));
   CHECK_FALSE(quadflow::likely_pattern(ring, {LoopCorners{5, 1, 4.}, circle}, false));
+  CHECK(quadflow::prediction_reads_corners(ring));
+  CHECK(quadflow::prediction_reads_corners(disk));
+  // a tube's wall with a hole: predicted as a ring, to be left out of the guiding field
+  const quadflow::SurfaceShape wall = classify_surface({loop({1, 2, 3, 2}), loop({5})});
+  CHECK(quadflow::prediction_reads_corners(wall));
+  CHECK(quadflow::likely_pattern(wall, {square, circle}, false));
+  CHECK_FALSE(quadflow::likely_pattern(wall, {square, LoopCorners{4, 0, 1.}}, false));
+  CHECK_FALSE(quadflow::prediction_reads_corners(classify_surface({loop({1, 2, 3, 2})})));
+  CHECK_FALSE(quadflow::prediction_reads_corners(
+    classify_surface({loop({1}), loop({2}), loop({3})})));
 
   CHECK(quadflow::likely_pattern(classify_surface({loop({1, 2, 3, 2})}), {}, false));
   CHECK(quadflow::likely_pattern(classify_surface({loop({1, 2, 1, 2})}), {}, false));
