@@ -22,4 +22,5 @@ set(QUADFLOW_CORE_SOURCES
   src/core/cone_layout.cpp
   src/core/surface_shape.cpp
   src/core/quad_valence.cpp
+  src/core/thin_band.cpp
 )

@@ -13,6 +13,7 @@ add_executable(test_core
   core/test_patterns.cpp
   core/test_quad_valence.cpp
   core/test_surface_shape.cpp
+  core/test_thin_band.cpp
   core/test_quality_polisher.cpp
   core/test_surface_finish.cpp
   core/test_time_budget.cpp

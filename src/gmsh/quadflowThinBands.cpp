@@ -23,6 +23,7 @@
 #include "SPoint3.h"
 #include "SVector3.h"
 #include "meshGFace.h"
+#include "quadflow/thin_band.h"
 
 using qfparity::isLocked;
 using qfparity::remeshCurve;
@@ -116,19 +117,6 @@ namespace {
     return nodes;
   }
 
-  // Mean distance from the nodes of a to the nearest node of b
-  double meanGap(const std::vector<MVertex *> &a,
-                 const std::vector<MVertex *> &b)
-  {
-    double sum = 0.;
-    for(MVertex *u : a) {
-      double d = 1e300;
-      for(MVertex *v : b) d = std::min(d, u->distance(v));
-      sum += d;
-    }
-    return a.empty() ? 0. : sum / (double)a.size();
-  }
-
   // A candidate thin band: its two sides' curves (an annulus's loops, in
   // order, or a tube's two circles), their nodes and counts, its width and
   // mean segment, the common count N and each side's curve counts
@@ -181,60 +169,48 @@ namespace {
     return true;
   }
 
-  // Thin: the two sides' counts within 20% of each other, and one layer of
-  // quads across (the ring pattern's count of segments across rounds to 1).
-  // Then both sides get the count between theirs that deviates least from what
-  // the size field asks for (N).
-  bool bandIsThin(ThinBand &b)
+  // A side's nodes, length and target count (the size field's), as
+  // measure_thin_band reads them
+  quadflow::BandSide bandSide(const std::vector<GEdge *> &curves,
+                              std::vector<MVertex *> &nodes)
   {
-    double length[2];
-    for(int l = 0; l < 2; l++) {
-      b.nodes[l] = meshNodes(b.side[l], length[l]);
-      b.n[l] = (int)b.nodes[l].size();
-    }
-    const int *n = b.n;
-    if(!n[0] || !n[1]) return false;
-    if(std::abs(n[0] - n[1]) > std::max(2., 0.2 * 0.5 * (n[0] + n[1])))
-      return false;
-    b.h = (length[0] + length[1]) / (n[0] + n[1]);
-    b.width = std::max(meanGap(b.nodes[0], b.nodes[1]),
-                       meanGap(b.nodes[1], b.nodes[0]));
-    if(!(b.width < 1.5 * b.h)) return false;
-    double target[2] = {0., 0.};
-    for(int l = 0; l < 2; l++)
-      for(GEdge *ge : b.side[l]) target[l] += targetSegments(ge);
-    auto deviation = [&](int N) {
-      return std::abs(N - target[0]) / target[0] +
-             std::abs(N - target[1]) / target[1];
-    };
-    b.N = (n[0] + n[1]) / 2;
-    if((n[0] + n[1]) % 2 && deviation(b.N + 1) < deviation(b.N)) b.N++;
-    return true;
+    quadflow::BandSide side;
+    nodes = meshNodes(curves, side.length);
+    for(MVertex *v : nodes) side.nodes.emplace_back(v->x(), v->y(), v->z());
+    for(GEdge *ge : curves) side.target += targetSegments(ge);
+    return side;
   }
 
-  // Each side's change to N spread over its longest curves, one segment each
-  // in turn; false when the curves' minimum counts forbid it
+  // Thin as measure_thin_band says; then both sides are to get its count (N)
+  bool bandIsThin(ThinBand &b)
+  {
+    const quadflow::BandSide first = bandSide(b.side[0], b.nodes[0]);
+    const quadflow::BandSide second = bandSide(b.side[1], b.nodes[1]);
+    for(int l = 0; l < 2; l++) b.n[l] = (int)b.nodes[l].size();
+    const quadflow::ThinBand band = quadflow::measure_thin_band(first, second);
+    b.h = band.segment;
+    b.width = band.width;
+    b.N = band.count;
+    return band.thin;
+  }
+
+  // Each side's change to N spread over its longest curves
+  // (spread_segment_change); false when the curves' minimum counts forbid it
   bool spreadBandCounts(ThinBand &b)
   {
     for(int l = 0; l < 2; l++) {
-      std::vector<GEdge *> order = b.side[l];
-      std::stable_sort(order.begin(), order.end(), [](GEdge *x, GEdge *y) {
-        return x->length() > y->length();
-      });
-      std::vector<int> c;
-      for(GEdge *ge : order) c.push_back((int)ge->lines.size());
-      int delta = b.N - b.n[l];
-      for(int pass = 0; delta && pass < 2 * b.N + 2; pass++)
-        for(std::size_t i = 0; i < order.size() && delta; i++) {
-          const int step = delta > 0 ? 1 : -1;
-          if(c[i] + step < std::max(1, order[i]->minimumMeshSegments()))
-            continue;
-          c[i] += step;
-          delta -= step;
-        }
-      if(delta != 0) return false;
-      for(std::size_t i = 0; i < order.size(); i++)
-        b.counts[l].push_back({order[i], c[i]});
+      std::vector<double> lengths;
+      std::vector<int> counts, minimum;
+      for(GEdge *ge : b.side[l]) {
+        lengths.push_back(ge->length());
+        counts.push_back((int)ge->lines.size());
+        minimum.push_back(ge->minimumMeshSegments());
+      }
+      const std::vector<std::pair<int, int>> made =
+        quadflow::spread_segment_change(lengths, counts, minimum, b.N);
+      if(made.empty()) return false;
+      for(const auto &[curve, count] : made)
+        b.counts[l].push_back({b.side[l][curve], count});
     }
     return true;
   }
@@ -289,24 +265,19 @@ namespace {
     return f;
   }
 
-  // On each curve of an annulus's second side, as many segments as the first
-  // side has between the nodes nearest to that curve's ends, when that adds
-  // up (facing arcs of 11 and 12 segments had drifted a whole segment apart,
-  // folding the quads between them)
+  // The counts of an annulus's second side that face the first side's nodes
+  // (facing_segment_counts), when they add up
   void facingCounts(ThinBand &b, const FacingNodes &f)
   {
-    const int M = (int)f.ref.size(), K = (int)b.loops[1].size();
-    if(K <= 1) return;
-    std::vector<std::pair<GEdge *, int>> facing;
-    int total = 0;
-    for(int i = 0; i < K; i++) {
-      GEdge *ge = b.loops[1][i].getEdge();
-      const int m = (((f.at[(i + 1) % K] - f.at[i]) * f.dir) % M + M) % M;
-      if(m < std::max(1, ge->minimumMeshSegments())) return;
-      facing.push_back({ge, m});
-      total += m;
-    }
-    if(total == M) b.counts[1] = facing;
+    std::vector<int> minimum;
+    for(const GEdgeSigned &es : b.loops[1])
+      minimum.push_back(es.getEdge()->minimumMeshSegments());
+    const std::vector<int> counts =
+      quadflow::facing_segment_counts((int)f.ref.size(), f.at, f.dir, minimum);
+    if(counts.empty()) return;
+    b.counts[1].clear();
+    for(std::size_t i = 0; i < counts.size(); i++)
+      b.counts[1].push_back({b.loops[1][i].getEdge(), counts[i]});
   }
 
   // The second side's nodes where the first side's nodes project onto it: a
