@@ -477,18 +477,37 @@ def match_quads(row, values, target, size, gmsh, gmsh_exe, model, name, margs, a
     within args.match_quads of target (QQS's), MATCH_TRIES runs at most; the run closest to
     target, with the number of runs made."""
     best, runs = (row, values), 1
+    tried = [(size, row["quads"])]
     off = lambda r: abs(r["quads"] / target - 1.)
     while off(best[0]) > args.match_quads and runs <= MATCH_TRIES:
-        size *= (best[0]["quads"] / target) ** 0.5
+        size = next_match_size(tried, target)
         again = run_method(gmsh, gmsh_exe, model, name, "quadflow", margs, size, args, work,
                            label + " matching QQS's %d quads:" % target)
         runs += 1
         if again[0]["status"] != "ok" or not again[0].get("quads"):
             break
+        tried.append((size, again[0]["quads"]))
         if off(again[0]) < off(best[0]):
             best = again
     best[0]["match_runs"] = runs
     return best
+
+
+def next_match_size(tried, target):
+    """The size to try next for target quads, from the (size, quads) runs made: between the
+    nearest runs on either side of target, by interpolation in log-log (quads about as size to
+    the power -2, but not exactly: a coarser mesh may take patterns a finer one does not);
+    beyond all of them, the nearest run's size scaled by sqrt(quads / target)."""
+    logs = [(math.log(s), math.log(q)) for s, q in tried if s > 0 and q > 0]
+    t = math.log(target)
+    above = [p for p in logs if p[1] > t]
+    below = [p for p in logs if p[1] < t]
+    if above and below:
+        a = min(above, key=lambda p: p[1] - t)
+        b = min(below, key=lambda p: t - p[1])
+        return math.exp(a[0] + (t - a[1]) * (b[0] - a[0]) / (b[1] - a[1]))
+    s, q = min(tried, key=lambda p: abs(math.log(p[1] / target)) if p[1] > 0 else math.inf)
+    return s * (q / target) ** 0.5
 
 
 def median(values):

@@ -8,6 +8,7 @@ run with a time limit shorter than any mesh gives "timeout" rows, not a hang or 
 usage: test_benchmark.py MODEL [MODEL ...] (relative to the Gmsh source's benchmarks/ folder)
 """
 import csv
+import math
 import os
 import shutil
 import subprocess
@@ -169,6 +170,18 @@ rows = read_csv(out) if os.path.exists(os.path.join(out, "benchmark.csv")) else 
 check(rc == 0 and len(rows) == 1 and rows[0]["polished_nodes"] == "0",
       "--quadflow-set Mesh.QuadflowPolish 0: quadflow's run polished no node (%s)"
       % [r.get("polished_nodes") for r in rows])
+# the size --match-quads tries next: by log-log interpolation between runs on either side of
+# QQS's count, else from the nearest run (not from the last one tried: a run farther off than
+# the best one sent 8ca87f8's matching further the same way)
+sys.path.insert(0, os.path.dirname(COMPARE))
+from compare import next_match_size  # noqa: E402
+check(abs(next_match_size([(1., 400)], 100) - 2.) < 1e-12 and
+      abs(next_match_size([(1., 400), (2., 90)], 100) - 2. ** (math.log(4) / math.log(40 / 9)))
+      < 1e-12 and
+      abs(next_match_size([(4., 120), (1., 400), (8., 60)], 100) -
+          4. * 2. ** (math.log(1.2) / math.log(2.))) < 1e-12 and
+      abs(next_match_size([(1., 400), (3., 250), (2., 300)], 100) - 3. * 2.5 ** 0.5) < 1e-12,
+      "--match-quads: the next size between the runs around the target, else from the nearest")
 # --match-quads: quadflow at a quarter of the size would have about 16 times QQS's quads
 # (which meshes at twice the size); meshed again until within 20% of them, rows in the usual order
 out = os.path.join(work, "match-quads")
