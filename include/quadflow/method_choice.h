@@ -183,6 +183,19 @@ constexpr double kPoorRemeshQuadShare = 0.1;
 std::vector<char> select_poor_remeshes(const std::vector<CandidateQuality> &poor,
                                        int model_quads);
 
+/// A poor split surface's fine mesh with more than this many times the split mesh's elements
+/// is not finished (cavity remeshing) nor compared: it is another resolution, and the cost of
+/// the pass grows with it. The split doubles every curve's segments, also those whose count
+/// the size does not set (a minimum count, the curvature), so a fine mesh of the split curves
+/// can be much finer: A319 at 1.1% of the diagonal, surface 65, 3596 split quads, 14017 in the
+/// fine mesh, whose cavity remeshing took 180 s of the model's 216 s (bfdcb56).
+constexpr double kPoorRemeshElementRatio = 1.5;
+
+/// Whether a surface's fine mesh of fine_elements, as its chain made it, is worth finishing
+/// (cavity remeshing) and comparing (remesh_replaces_split): for a poor split, at most
+/// kPoorRemeshElementRatio times the split's elements; for a damaged one, always.
+bool remesh_comparable(int split_elements, double fine_elements, SplitRemesh reason);
+
 /// Whether the fine mesh replaces the split one: valid, no more triangles, and the split one
 /// invalid, or the fine one better by more than kSplitSICNLoss in minimum or mean SICN and not
 /// worse by more than that in the other (in the mean, by more than half its minimum's gain when

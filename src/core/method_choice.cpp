@@ -116,6 +116,12 @@ SplitRemesh split_remesh_reason(const CandidateQuality &coarse, const CandidateQ
   return split.min_sicn < kTopologyFairSICN ? SplitRemesh::poor : SplitRemesh::none;
 }
 
+bool remesh_comparable(int split_elements, double fine_elements, SplitRemesh reason)
+{
+  if(reason != SplitRemesh::poor) return true;
+  return fine_elements <= kPoorRemeshElementRatio * split_elements;
+}
+
 bool remesh_replaces_split(const StructuredQuality &split, const StructuredQuality &remesh,
                            SplitRemesh reason)
 {

@@ -65,6 +65,7 @@ namespace {
     quadflow::CandidateQuality coarse;
     quadflow::StructuredQuality split; // with its interior irregular vertices
     quadflow::SplitRemesh reason = quadflow::SplitRemesh::none;
+    bool comparable = true; // its fine mesh, as remesh_comparable says
     QuadflowNodePool pool;
     QuadflowSurfaceMesh held;
   };
@@ -81,11 +82,13 @@ namespace {
                                      &b = remeshed.quality;
     Msg::Debug("Quadflow: surface %d (split %s): split mesh %d quads %d "
                "triangles, SICN min %g mean %g, %d irregular; meshed again %d "
-               "quads %d triangles, SICN min %g mean %g, %d irregular: %s kept",
+               "quads %d triangles, SICN min %g mean %g, %d irregular%s: %s "
+               "kept",
                w.gf->tag(),
                w.reason == quadflow::SplitRemesh::poor ? "poor" : "damaged",
                a.quads, a.triangles, a.min_sicn, mean(a), w.split.irregular,
                b.quads, b.triangles, b.min_sicn, mean(b), remeshed.irregular,
+               w.comparable ? "" : " (too fine to compare, not finished)",
                replaces ? "the new mesh" : "the split mesh");
   }
 
@@ -95,6 +98,7 @@ namespace {
     int unmended = 0; // a surface the split made invalid, still so; 0: none
     int irregularChange = 0; // interior irregular vertices more (or fewer)
     std::size_t poorLeftSplit = 0; // poor surfaces not tried
+    std::size_t tooFine = 0; // tried, but not remesh_comparable
   };
 
   // The surfaces whose split mesh is damaged or poor (split_remesh_reason)
@@ -125,14 +129,23 @@ namespace {
     }
     const std::unique_ptr<QuadflowRun> alone = quadflowReplaceRun(nullptr);
     alone->keptCurves.release();
+    // a fine mesh too fine to compare goes no further (no cavity remeshing)
+    for(auto &w : worse) {
+      w->comparable = quadflow::remesh_comparable(
+        w->split.quality.elements(), quadflowMeasureFace(w->gf).elements(),
+        w->reason);
+      if(w->comparable) continue;
+      alone->reports.erase(w->gf->tag());
+      r.tooFine++;
+    }
     if(quadflowSettings().topology)
       quadflowImproveTopology(m, alone->reports, alone->budget);
     for(auto &w : worse) {
       const int tag = w->gf->tag();
       const quadflow::StructuredQuality remeshed{quadflowMeasureFace(w->gf),
                                                  interiorIrregular(w->gf)};
-      const bool replaces =
-        quadflow::remesh_replaces_split(w->split, remeshed, w->reason);
+      const bool replaces = w->comparable && quadflow::remesh_replaces_split(
+                                               w->split, remeshed, w->reason);
       debugRemeshed(*w, remeshed, replaces);
       if(replaces) {
         // its method, time and triangles now the new mesh's; the stage counts
@@ -247,11 +260,13 @@ namespace {
       "Quadflow: subdivision: %zu surfaces the split made worse or left "
       "below SICN %g (%s) meshed again at the model's size from the "
       "split curves, %zu of them kept so (%s), the others split; %zu more "
-      "below SICN %g left split, beyond %g of the quads (%.3g s)",
+      "below SICN %g left split, beyond %g of the quads; %zu meshed more "
+      "than %g times finer, not compared (%.3g s)",
       r.tried.size(), quadflow::kTopologyFairSICN, tried.c_str(), r.kept.size(),
       r.kept.empty() ? "none" : quadflow::describe_tag_ranges(r.kept).c_str(),
       r.poorLeftSplit, quadflow::kTopologyFairSICN,
-      quadflow::kPoorRemeshQuadShare, seconds);
+      quadflow::kPoorRemeshQuadShare, r.tooFine,
+      quadflow::kPoorRemeshElementRatio, seconds);
   }
 
 } // namespace

@@ -370,6 +370,19 @@ TEST_CASE("remesh_replaces_split: valid, no more triangles, better by more than 
   CHECK_FALSE(remesh_replaces_split(invalid, fine(1, 0.5, 0.9), damaged));
 }
 
+TEST_CASE("remesh_comparable: a poor split's fine mesh within 1.5 times its elements",
+          "[method_choice]")
+{
+  using quadflow::remesh_comparable;
+  using quadflow::SplitRemesh;
+  CHECK(remesh_comparable(3596, 3600, SplitRemesh::poor));
+  CHECK(remesh_comparable(3596, 5394, SplitRemesh::poor));
+  CHECK_FALSE(remesh_comparable(3596, 5394.5, SplitRemesh::poor));
+  CHECK_FALSE(remesh_comparable(3596, 14017, SplitRemesh::poor));
+  // a damaged split's fine mesh goes on whatever its size: it may mend an invalid surface
+  CHECK(remesh_comparable(3596, 14017, SplitRemesh::damaged));
+}
+
 TEST_CASE("select_poor_remeshes: the worst first, within a tenth of the model's quads",
           "[method_choice]")
 {

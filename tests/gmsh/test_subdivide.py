@@ -70,7 +70,8 @@ REMESHED_LINE = (r"Quadflow: subdivision: (\d+) surfaces the split made worse or
                  r"SICN 0.4 \(([-0-9, ]+)\) "
                  r"meshed again at the model's size from the split curves, (\d+) of them "
                  r"kept so \(([-0-9, ]+|none)\), the others split; (\d+) more below SICN 0.4 "
-                 r"left split, beyond 0.1 of the quads")
+                 r"left split, beyond 0.1 of the quads; (\d+) meshed more than 1.5 times finer, "
+                 r"not compared")
 BROKEN_SURFACE = 24  # the fillet torus the split folds
 FILLET_RADIUS = 0.1
 FILLET_SIZE = 1.
