@@ -13,9 +13,10 @@ source's benchmarks/ folder, plus ../shared/models when it exists. --quick: the 
 models the tests use plus ../shared/models (28 models). The target size is a fraction of the bounding-box
 diagonal (Mesh.MeshSizeMax). Quasi-structured quad (11) and Frontal + Blossom + subdivision end
 with a midpoint subdivision that halves the size, so they get twice the size. --match-quads F
-runs QQS first and meshes quadflow again, at its size scaled by sqrt(quads / QQS's quads), until
-its quad count is within F of QQS's (three more runs at most; the closest is kept, its size and
-run count in the CSV), to compare structure and time at comparable quad counts.
+runs QQS first and meshes quadflow again until its quad count is within F of QQS's (three more
+runs at most; the next size interpolated between the runs on either side of QQS's count, or the
+nearest run's scaled by sqrt(quads / QQS's quads); the closest is kept, its size and run count
+in the CSV), to compare structure and time at comparable quad counts.
 
 Writes into --out: benchmark.csv and benchmark.md (a row per model and method: surfaces,
 quads, triangles, invalid elements, min / mean / 5th-percentile SICN, interior irregular
