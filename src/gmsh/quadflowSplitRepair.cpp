@@ -102,12 +102,12 @@ namespace {
   };
 
   // The surfaces whose split mesh is damaged or poor (split_remesh_reason)
-  // meshed again one by one at the model's
-  // size from their split curves, as Mesh2D meshes a surface (its chain,
-  // then cavity remeshing); the curves stay, so the neighbours keep their
-  // split meshes. The new mesh is kept where remesh_replaces_split says, the
-  // split one put back elsewhere; a surface valid before the split that
-  // neither mends is unmended (the model is then thrown away).
+  // meshed again one by one at the model's size from their split curves, as
+  // Mesh2D meshes a surface (its chain, then cavity remeshing, which a fine
+  // mesh remesh_comparable rejects skips); the curves stay, so the neighbours
+  // keep their split meshes. The new mesh is kept where remesh_replaces_split
+  // says, the split one put back elsewhere; a surface valid before the split
+  // that neither mends is unmended (the model is then thrown away).
   Remeshed
   remeshWorseSurfaces(GModel *m,
                       std::vector<std::unique_ptr<SplitSurface>> &worse,
