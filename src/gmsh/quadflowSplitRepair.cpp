@@ -75,21 +75,18 @@ namespace {
   void debugRemeshed(const SplitSurface &w,
                      const quadflow::StructuredQuality &remeshed, bool replaces)
   {
-    const auto mean = [](const quadflow::CandidateQuality &q) {
-      return q.elements() ? q.sum_sicn / q.elements() : 0.;
-    };
     const quadflow::CandidateQuality &a = w.split.quality,
                                      &b = remeshed.quality;
-    Msg::Debug("Quadflow: surface %d (split %s): split mesh %d quads %d "
-               "triangles, SICN min %g mean %g, %d irregular; meshed again %d "
-               "quads %d triangles, SICN min %g mean %g, %d irregular%s: %s "
-               "kept",
-               w.gf->tag(),
-               w.reason == quadflow::SplitRemesh::poor ? "poor" : "damaged",
-               a.quads, a.triangles, a.min_sicn, mean(a), w.split.irregular,
-               b.quads, b.triangles, b.min_sicn, mean(b), remeshed.irregular,
-               w.comparable ? "" : " (too fine to compare, not finished)",
-               replaces ? "the new mesh" : "the split mesh");
+    Msg::Debug(
+      "Quadflow: surface %d (split %s): split mesh %d quads %d "
+      "triangles, SICN min %g mean %g, %d irregular; meshed again %d "
+      "quads %d triangles, SICN min %g mean %g, %d irregular%s: %s "
+      "kept",
+      w.gf->tag(), w.reason == quadflow::SplitRemesh::poor ? "poor" : "damaged",
+      a.quads, a.triangles, a.min_sicn, quadflowMeanSICN(a), w.split.irregular,
+      b.quads, b.triangles, b.min_sicn, quadflowMeanSICN(b), remeshed.irregular,
+      w.comparable ? "" : " (too fine to compare, not finished)",
+      replaces ? "the new mesh" : "the split mesh");
   }
 
   // What remeshWorseSurfaces did

@@ -471,6 +471,11 @@ quadflow::CandidateQuality quadflowMeasureFace(GFace *gf)
   return q;
 }
 
+double quadflowMeanSICN(const quadflow::CandidateQuality &q)
+{
+  return q.elements() ? q.sum_sicn / q.elements() : 0.;
+}
+
 quadflow::SurfaceGeometry quadflowGeometry(GFace *gf, QuadflowSurfaceMesh &m)
 {
   // A plane's normal is the same everywhere: taken once, at the centre of an

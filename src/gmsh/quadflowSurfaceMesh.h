@@ -86,6 +86,9 @@ quadflow::CandidateQuality quadflowMeasure(const QuadflowSurfaceMesh &m);
 // The same measure of the mesh gf holds (the same in either orientation).
 quadflow::CandidateQuality quadflowMeasureFace(GFace *gf);
 
+// The mean SICN of a measured mesh, for the log (0 with no element).
+double quadflowMeanSICN(const quadflow::CandidateQuality &q);
+
 // The surface as the core's stages see it (projection from a guess, from
 // anywhere, the normal), with the normals of the candidate's nodes set from
 // it.

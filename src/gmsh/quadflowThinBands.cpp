@@ -118,12 +118,11 @@ namespace {
   }
 
   // A candidate thin band: its two sides' curves (an annulus's loops, in
-  // order, or a tube's two circles), their nodes and counts, its width and
+  // order, or a tube's two circles), their segment counts, its width and
   // mean segment, the common count N and each side's curve counts
   struct ThinBand {
     std::vector<GEdge *> side[2];
     std::vector<GEdgeSigned> loops[2]; // an annulus's loops, empty for a tube
-    std::vector<MVertex *> nodes[2];
     int n[2] = {0, 0};
     double width = 0., h = 0.;
     int N = 0;
@@ -171,12 +170,11 @@ namespace {
 
   // A side's nodes, length and target count (the size field's), as
   // measure_thin_band reads them
-  quadflow::BandSide bandSide(const std::vector<GEdge *> &curves,
-                              std::vector<MVertex *> &nodes)
+  quadflow::BandSide bandSide(const std::vector<GEdge *> &curves)
   {
     quadflow::BandSide side;
-    nodes = meshNodes(curves, side.length);
-    for(MVertex *v : nodes) side.nodes.emplace_back(v->x(), v->y(), v->z());
+    for(MVertex *v : meshNodes(curves, side.length))
+      side.nodes.emplace_back(v->x(), v->y(), v->z());
     for(GEdge *ge : curves) side.target += targetSegments(ge);
     return side;
   }
@@ -184,9 +182,10 @@ namespace {
   // Thin as measure_thin_band says; then both sides are to get its count (N)
   bool bandIsThin(ThinBand &b)
   {
-    const quadflow::BandSide first = bandSide(b.side[0], b.nodes[0]);
-    const quadflow::BandSide second = bandSide(b.side[1], b.nodes[1]);
-    for(int l = 0; l < 2; l++) b.n[l] = (int)b.nodes[l].size();
+    const quadflow::BandSide first = bandSide(b.side[0]);
+    const quadflow::BandSide second = bandSide(b.side[1]);
+    b.n[0] = (int)first.nodes.size();
+    b.n[1] = (int)second.nodes.size();
     const quadflow::ThinBand band = quadflow::measure_thin_band(first, second);
     b.h = band.segment;
     b.width = band.width;

@@ -191,11 +191,6 @@ namespace {
     q = after;
   }
 
-  double meanSICN(const quadflow::CandidateQuality &q)
-  {
-    return q.elements() ? q.sum_sicn / q.elements() : 0.;
-  }
-
   // The change from w's mesh to one with quality after, as
   // select_topology_changes weighs it
   quadflow::TopologyChange changeOf(const SurfaceWork &w,
@@ -258,7 +253,8 @@ namespace {
         w.gf->tag(), boldness, t.floored ? ", floored" : "",
         kept ? "taken" : "undone", w.before.irregular, after.irregular,
         w.before.quality.min_sicn, q.min_sicn, floor,
-        meanSICN(w.before.quality), meanSICN(q), TimeOfDay() - t0, remeshed);
+        quadflowMeanSICN(w.before.quality), quadflowMeanSICN(q),
+        TimeOfDay() - t0, remeshed);
       // a bolder pass that removed nothing leaves nothing for a more
       // careful one to remove
       if(!kept && after.irregular >= w.before.irregular) break;
