@@ -66,15 +66,13 @@ namespace qfp {
       SVector3 A; // the apex's position
       std::vector<std::pair<MVertex *, double>> seamNodes; // rim to apex
       int R = 0; // the seam's segments
-      // the periodic parameter (P) and the other one (Q), and the period
-      int P = 0, Q = 1;
+      int Q = 1; // the parameter that is not periodic (dev.periodic is)
       double period = 0.;
       std::vector<MVertex *> rim; // rim[n] = rim[0]
-      std::vector<Eigen::Vector2d> rimUV; // its periodic parameter unwrapped
       int n = 0; // the rim's segments
       std::vector<Eigen::Vector2d> seamUV;
-      double qApex = 0.; // the apex's parameter Q
-      std::vector<double> psi, rho; // each rim node's angle and distance
+      // the rim's (u, v) and the developed plane
+      quadflow::ConeDevelopment dev;
       double theta = 0.; // the angle at the apex along the rim
       double apexAngle = 0.; // the same on a curve close to the apex
 
@@ -83,6 +81,12 @@ namespace qfp {
         return SVector3(v->x(), v->y(), v->z()) - A;
       }
       double distance(MVertex *v) const { return fromApex(v).norm(); }
+      // a developed point on the surface
+      GPoint point(double r, double angle) const
+      {
+        const Eigen::Vector2d uv = quadflow::cone_uv(dev, r, angle);
+        return gf->point(uv.x(), uv.y());
+      }
     };
 
     double angleBetween(const SVector3 &d0, const SVector3 &d1)
@@ -126,9 +130,11 @@ namespace qfp {
       const double tmid = 0.5 * (ts.low() + ts.high());
       const SPoint2 s1 = c.seam->reparamOnFace(c.gf, tmid, 1),
                     s2 = c.seam->reparamOnFace(c.gf, tmid, -1);
-      c.P = std::abs(s1.x() - s2.x()) >= std::abs(s1.y() - s2.y()) ? 0 : 1;
-      c.Q = 1 - c.P;
-      c.period = std::abs(c.P == 0 ? s1.x() - s2.x() : s1.y() - s2.y());
+      const int P =
+        std::abs(s1.x() - s2.x()) >= std::abs(s1.y() - s2.y()) ? 0 : 1;
+      c.dev.periodic = P;
+      c.Q = 1 - P;
+      c.period = std::abs(P == 0 ? s1.x() - s2.x() : s1.y() - s2.y());
       if(!(c.period > 0.)) return "a seam with one parametric curve";
       return "";
     }
@@ -138,6 +144,7 @@ namespace qfp {
     // line 0) or end (radial line k)
     std::string readConeRim(ConeFace &c)
     {
+      std::vector<Eigen::Vector2d> &rimUV = c.dev.rim_uv;
       for(std::size_t k = 1; k + 1 < c.loop.size(); k++) {
         std::vector<std::pair<MVertex *, double>> nodes;
         if(!orientedCurveNodes(c.loop[k].first, c.loop[k].second, nodes))
@@ -146,12 +153,12 @@ namespace qfp {
           if(c.rim.back() != nodes.front().first)
             return "a rim that does not join";
           c.rim.pop_back();
-          c.rimUV.pop_back();
+          rimUV.pop_back();
         }
         for(const auto &[v, t] : nodes) {
           const SPoint2 p = c.loop[k].first->reparamOnFace(c.gf, t, 1);
           c.rim.push_back(v);
-          c.rimUV.emplace_back(p.x(), p.y());
+          rimUV.emplace_back(p.x(), p.y());
         }
       }
       c.n = (int)c.rim.size() - 1;
@@ -159,18 +166,19 @@ namespace qfp {
          c.rim.back() != c.rim.front())
         return "a rim that does not close at the seam";
       if(c.n < 4 || c.n % 2) return "an odd or too short rim";
+      const int P = c.dev.periodic;
       for(int j = 1; j <= c.n; j++) {
-        double &p = c.rimUV[j][c.P];
-        p += c.period * std::round((c.rimUV[j - 1][c.P] - p) / c.period);
+        double &p = rimUV[j][P];
+        p += c.period * std::round((rimUV[j - 1][P] - p) / c.period);
       }
-      if(std::abs(std::abs(c.rimUV[c.n][c.P] - c.rimUV[0][c.P]) - c.period) >
+      if(std::abs(std::abs(rimUV[c.n][P] - rimUV[0][P]) - c.period) >
          1e-6 * c.period)
         return "a rim that does not go once around";
       for(const auto &[v, t] : c.seamNodes) {
         const SPoint2 p = c.seam->reparamOnFace(c.gf, t, 1);
         c.seamUV.emplace_back(p.x(), p.y());
       }
-      c.qApex = c.seamUV.back()[c.Q];
+      c.dev.apex_q = c.seamUV.back()[c.Q];
       return "";
     }
 
@@ -181,8 +189,8 @@ namespace qfp {
       double angle = 0.;
       SVector3 previous;
       for(int j = 0; j <= c.n; j++) {
-        Eigen::Vector2d uv = c.rimUV[j];
-        uv[c.Q] = c.qApex + 0.02 * (uv[c.Q] - c.qApex);
+        Eigen::Vector2d uv = c.dev.rim_uv[j];
+        uv[c.Q] = c.dev.apex_q + 0.02 * (uv[c.Q] - c.dev.apex_q);
         const GPoint g = c.gf->point(uv.x(), uv.y());
         const SVector3 d = SVector3(g.x(), g.y(), g.z()) - c.A;
         if(!g.succeeded() || !(d.norm() > 0.)) return c.theta;
@@ -192,42 +200,23 @@ namespace qfp {
       return angle;
     }
 
+    Eigen::Vector3d position(MVertex *v)
+    {
+      return Eigen::Vector3d(v->x(), v->y(), v->z());
+    }
+
     // The developed plane: each rim node's distance to the apex and angle about
     // it, the whole angle along the rim and near the apex
     std::string developCone(ConeFace &c)
     {
-      c.psi.assign(c.n + 1, 0.);
-      c.rho.resize(c.n + 1);
-      for(int j = 0; j <= c.n; j++) {
-        c.rho[j] = c.distance(c.rim[j]);
-        if(!(c.rho[j] > 0.)) return "a rim node at the apex";
-        if(j)
-          c.psi[j] = c.psi[j - 1] + angleBetween(c.fromApex(c.rim[j - 1]),
-                                                 c.fromApex(c.rim[j]));
-      }
-      c.theta = c.psi[c.n];
-      if(!(c.theta > 0.)) return "a flat apex";
+      std::vector<Eigen::Vector3d> rim;
+      for(MVertex *v : c.rim) rim.push_back(position(v));
+      const std::string why =
+        quadflow::develop_cone_rim(position(c.apex), rim, c.dev);
+      if(!why.empty()) return why;
+      c.theta = c.dev.psi[c.n];
       c.apexAngle = angleNearApex(c);
       return "";
-    }
-
-    // A point of the developed plane back on the surface: its angle gives the
-    // generatrix (between two rim nodes), its distance the place along it
-    GPoint coneSurfacePoint(const ConeFace &c, double r, double angle)
-    {
-      int j = (int)(std::upper_bound(c.psi.begin(), c.psi.end(), angle) -
-                    c.psi.begin());
-      j = std::max(1, std::min(c.n, j));
-      const double w = c.psi[j] > c.psi[j - 1] ?
-                         (angle - c.psi[j - 1]) / (c.psi[j] - c.psi[j - 1]) :
-                         0.;
-      const Eigen::Vector2d uvRim =
-        c.rimUV[j - 1] + (c.rimUV[j] - c.rimUV[j - 1]) * w;
-      const double rr = c.rho[j - 1] + (c.rho[j] - c.rho[j - 1]) * w;
-      Eigen::Vector2d uv = uvRim;
-      uv[c.Q] =
-        c.qApex + (uvRim[c.Q] - c.qApex) * std::max(0., std::min(1., r / rr));
-      return c.gf->point(uv.x(), uv.y());
     }
 
     // The radial lines from the rim (m = 0) to the apex (m = R) at the cuts,
@@ -237,11 +226,12 @@ namespace qfp {
                          std::vector<std::vector<MVertex *>> &line,
                          std::vector<std::vector<Eigen::Vector2d>> &developed)
     {
+      const std::vector<double> &psi = c.dev.psi, &rho = c.dev.rho;
       const int k = (int)cut.size() - 1;
       line.assign(k + 1, {});
       developed.assign(k + 1, {});
       for(int i = 0; i <= k; i++) {
-        const double along = c.psi[cut[i]];
+        const double along = psi[cut[i]];
         for(int m = 0; m <= c.R; m++) {
           MVertex *v = nullptr;
           if(m == c.R)
@@ -252,9 +242,8 @@ namespace qfp {
             v = c.seamNodes[m].first;
           else {
             // as far down the generatrix as the seam's node m
-            const double f = c.distance(c.seamNodes[m].first) / c.rho[0];
-            v = c.out->addNode(c.gf,
-                               coneSurfacePoint(c, f * c.rho[cut[i]], along));
+            const double f = c.distance(c.seamNodes[m].first) / rho[0];
+            v = c.out->addNode(c.gf, c.point(f * rho[cut[i]], along));
             if(!v) return false;
           }
           line[i].push_back(v);
@@ -264,40 +253,10 @@ namespace qfp {
       return true;
     }
 
-    // In the sectors' order, the face cut open along the seam runs clockwise
-    // in (u, v) or counter-clockwise: the quads must turn as Su x Sv does
-    bool coneSectorsReversed(const ConeFace &c)
-    {
-      std::vector<SPoint2> open;
-      Eigen::Vector2d uv;
-      uv[c.P] = 0.5 * (c.rimUV[0][c.P] + c.rimUV[c.n][c.P]);
-      uv[c.Q] = c.qApex;
-      open.emplace_back(uv.x(), uv.y());
-      for(int m = c.R - 1; m > 0; m--) {
-        uv = c.seamUV[m];
-        uv[c.P] = c.rimUV[0][c.P];
-        open.emplace_back(uv.x(), uv.y());
-      }
-      for(int j = 0; j <= c.n; j++)
-        open.emplace_back(c.rimUV[j].x(), c.rimUV[j].y());
-      for(int m = 1; m < c.R; m++) {
-        uv = c.seamUV[m];
-        uv[c.P] = c.rimUV[c.n][c.P];
-        open.emplace_back(uv.x(), uv.y());
-      }
-      return signedArea(open) < 0.;
-    }
-
-    Eigen::Vector2d polarToPlane(const Eigen::Vector2d &polar)
-    {
-      return Eigen::Vector2d(polar[0] * std::cos(polar[1]),
-                             polar[0] * std::sin(polar[1]));
-    }
-
     // Sector i (apex, down line i, along the rim, up line i + 1) meshed with
-    // tri3, placed harmonically in the developed plane; false (why) when it
-    // cannot be, the mesh made so far then cleared (addPatternMesh says why
-    // when the pattern's nodes could not be added)
+    // tri3 as quadflow::cone_sector lays it out; false (why) when it cannot
+    // be, the mesh made so far then cleared (addPatternMesh says why when the
+    // pattern's nodes could not be added)
     bool
     meshConeSector(const ConeFace &c, const quadflow::Pattern &tri,
                    const std::vector<int> &cut, int i, bool reversed,
@@ -306,47 +265,26 @@ namespace qfp {
                    std::string &why)
     {
       std::vector<MVertex *> nodes;
-      std::vector<Eigen::Vector2d> at;
-      auto add = [&](MVertex *v, const Eigen::Vector2d &polar) {
-        nodes.push_back(v);
-        at.push_back(polarToPlane(polar));
-      };
-      for(int m = c.R; m > 0; m--) add(line[i][m], developed[i][m]);
-      for(int j = cut[i]; j < cut[i + 1]; j++)
-        add(c.rim[j], Eigen::Vector2d(c.rho[j], c.psi[j]));
-      for(int m = 0; m < c.R; m++) add(line[i + 1][m], developed[i + 1][m]);
-      if(reversed) {
-        std::reverse(nodes.begin() + 1, nodes.end());
-        std::reverse(at.begin() + 1, at.end());
-      }
-      const std::vector<int> sides = {c.R, cut[i + 1] - cut[i], c.R};
-      const quadflow::ChordSolution sol = quadflow::quantize_chords(
-        tri.w, sides, quadflow::chord_targets(tri, sides));
-      if(sol.status != quadflow::ChordStatus::Solved) {
+      for(int m = c.R; m > 0; m--) nodes.push_back(line[i][m]);
+      for(int j = cut[i]; j < cut[i + 1]; j++) nodes.push_back(c.rim[j]);
+      for(int m = 0; m < c.R; m++) nodes.push_back(line[i + 1][m]);
+      if(reversed) std::reverse(nodes.begin() + 1, nodes.end());
+      const quadflow::ConeSector sector =
+        quadflow::cone_sector(tri, c.dev, cut, i, reversed, developed);
+      if(!sector.why.empty()) {
         c.out->clear();
-        why = "a sector no tri3 takes";
+        why = sector.why;
         return false;
       }
-      const quadflow::PatternMesh mesh = quadflow::pattern_mesh(tri, sol.s);
-      if(mesh.boundary_nodes != (int)nodes.size()) {
-        c.out->clear();
-        why = "a sector's boundary does not match (a bug)";
-        return false;
-      }
-      const std::vector<Eigen::Vector2d> x =
-        quadflow::harmonic_positions(mesh, at);
-      // angles run from 0 to theta, beyond pi too
-      const double middle = 0.5 * (c.psi[cut[i]] + c.psi[cut[i + 1]]);
+      const int first = sector.mesh.boundary_nodes;
       return addPatternMesh(
-        c.gf, *c.out, mesh, nodes,
+        c.gf, *c.out, sector.mesh, nodes,
         [&](int v) {
-          const double r = x[v].norm(), angle = std::atan2(x[v].y(), x[v].x());
-          return coneSurfacePoint(
-            c, r, angle + 2 * M_PI * std::round((middle - angle) / (2 * M_PI)));
+          const Eigen::Vector2d &uv = sector.uv[v - first];
+          return c.gf->point(uv.x(), uv.y());
         },
         why);
     }
-
   } // namespace
 
   // The lateral face of a cone: one loop of a rim (closed, any curves), the
@@ -372,7 +310,8 @@ namespace qfp {
     c.out = &out;
     for(auto step : {readConeLoop, readConeSeam, readConeRim, developCone})
       if(const std::string why = step(c); !why.empty()) return skip(why);
-    const std::vector<int> cut = quadflow::cone_cuts(c.psi, c.apexAngle, c.R);
+    const std::vector<int> cut =
+      quadflow::cone_cuts(c.dev.psi, c.apexAngle, c.R);
     if(cut.empty())
       return skip("a seam of " + std::to_string(c.R) +
                   " segments for a rim of " + std::to_string(c.n));
@@ -387,7 +326,7 @@ namespace qfp {
       out.clear();
       return skip("a node off the surface's parametrization");
     }
-    const bool reversed = coneSectorsReversed(c);
+    const bool reversed = quadflow::cone_sectors_reversed(c.dev, c.seamUV);
     for(int i = 0; i < k; i++) {
       std::string why;
       if(!meshConeSector(c, *tri, cut, i, reversed, line, developed, why))

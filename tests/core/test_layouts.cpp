@@ -2,6 +2,7 @@
 // cone_layout.h.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -243,4 +244,153 @@ TEST_CASE("cone_cuts: sectors of about equal angles, even, that tri3 takes", "[l
   CHECK(quadflow::cone_cuts(gap, M_PI, 10).empty());
   // a seam of one segment: no tri3 fits
   CHECK(quadflow::cone_cuts(psi, 2 * M_PI, 1).empty());
+}
+
+namespace {
+
+// A right circular cone of half-angle 45 degrees, its apex at (0, 0, 1) over a rim of n nodes
+// on the unit circle (rim[n] = rim[0]), parametrized by u = the angle about the axis
+// (periodic) and v = the height (0 at the rim, 1 at the apex), u running along the rim.
+struct UnitCone {
+  Vector3d apex{0., 0., 1.};
+  std::vector<Vector3d> rim;
+  quadflow::ConeDevelopment dev;
+  std::vector<Vector2d> seam_uv;  // from the rim to the apex, R segments
+
+  UnitCone(int n, int R)
+  {
+    for(int j = 0; j <= n; j++) {
+      const double u = 2 * M_PI * j / n;
+      rim.emplace_back(std::cos(u), std::sin(u), 0.);
+      dev.rim_uv.emplace_back(u, 0.);
+    }
+    dev.periodic = 0;
+    dev.apex_q = 1.;
+    for(int m = 0; m <= R; m++) seam_uv.emplace_back(0., double(m) / R);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("develop_cone_rim: distances to the apex and the angle along the rim", "[layouts]")
+{
+  UnitCone cone(16, 4);
+  REQUIRE(quadflow::develop_cone_rim(cone.apex, cone.rim, cone.dev) == "");
+  REQUIRE(cone.dev.rho.size() == 17);
+  for(double r : cone.dev.rho) CHECK(r == Approx(std::sqrt(2.)));
+  // developed, a 45-degree cone is a disk of radius sqrt(2) less a sector: its whole angle is
+  // the rim's length over that radius, 2 pi / sqrt(2) (the chords slightly less)
+  const double chord = 2 * std::sin(M_PI / 16);
+  CHECK(cone.dev.psi.front() == 0.);
+  CHECK(cone.dev.psi.back() == Approx(16 * 2 * std::asin(chord / 2 / std::sqrt(2.))));
+  CHECK(cone.dev.psi.back() == Approx(2 * M_PI / std::sqrt(2.)).epsilon(0.01));
+  for(std::size_t j = 1; j < cone.dev.psi.size(); j++)
+    CHECK(cone.dev.psi[j] > cone.dev.psi[j - 1]);
+
+  std::vector<Vector3d> touching = cone.rim;
+  touching[3] = cone.apex;
+  CHECK(quadflow::develop_cone_rim(cone.apex, touching, cone.dev) == "a rim node at the apex");
+  const std::vector<Vector3d> flat(17, Vector3d(1., 0., 0.));
+  CHECK(quadflow::develop_cone_rim(cone.apex, flat, cone.dev) == "a flat apex");
+}
+
+TEST_CASE("cone_uv: along the generatrix at the angle, clamped to the rim and the apex",
+          "[layouts]")
+{
+  UnitCone cone(8, 4);
+  REQUIRE(quadflow::develop_cone_rim(cone.apex, cone.rim, cone.dev) == "");
+  const std::vector<double> &psi = cone.dev.psi;
+  const double rho = cone.dev.rho[0];
+  // at a rim node's angle, half way to the apex
+  const Vector2d half = quadflow::cone_uv(cone.dev, rho / 2, psi[3]);
+  CHECK(half.x() == Approx(2 * M_PI * 3 / 8));
+  CHECK(half.y() == Approx(0.5));
+  // between two rim nodes: their parameters interpolated
+  const Vector2d between = quadflow::cone_uv(cone.dev, rho, 0.5 * (psi[5] + psi[6]));
+  CHECK(between.x() == Approx(2 * M_PI * 5.5 / 8));
+  CHECK(between.y() == Approx(0.).margin(1e-12));
+  // beyond the rim: on it; at the apex: the apex's parameter
+  CHECK(quadflow::cone_uv(cone.dev, 2 * rho, psi[2]).y() == 0.);
+  CHECK(quadflow::cone_uv(cone.dev, 0., psi[2]).y() == 1.);
+  // angles past either end: the first or the last generatrix's side
+  CHECK(quadflow::cone_uv(cone.dev, rho, -0.1).x() < 0.);
+  CHECK(quadflow::cone_uv(cone.dev, rho, psi.back() + 0.1).x() > 2 * M_PI);
+}
+
+TEST_CASE("cone_sectors_reversed: the face cut open along the seam, clockwise in (u, v)",
+          "[layouts]")
+{
+  UnitCone cone(8, 4);
+  // u grows along the rim: the cut-open face (down the seam at u = 0, along the rim, up at
+  // 2 pi) runs counter-clockwise
+  CHECK_FALSE(quadflow::cone_sectors_reversed(cone.dev, cone.seam_uv));
+  // u falls along the rim: clockwise
+  for(Vector2d &uv : cone.dev.rim_uv) uv.x() = -uv.x();
+  CHECK(quadflow::cone_sectors_reversed(cone.dev, cone.seam_uv));
+  // the other parameter periodic: the same rim, v and u swapped, mirrors the plane
+  UnitCone swapped(8, 4);
+  for(Vector2d &uv : swapped.dev.rim_uv) uv = Vector2d(uv.y(), uv.x());
+  for(Vector2d &uv : swapped.seam_uv) uv = Vector2d(uv.y(), uv.x());
+  swapped.dev.periodic = 1;
+  CHECK(quadflow::cone_sectors_reversed(swapped.dev, swapped.seam_uv));
+}
+
+namespace {
+
+// The radial lines of a unit cone at the cuts, as the adapter makes them: R + 1 developed
+// points (distance, angle) from the rim to the apex, equally spaced
+std::vector<std::vector<Vector2d>> radialLines(const UnitCone &cone, const std::vector<int> &cut,
+                                               int R)
+{
+  std::vector<std::vector<Vector2d>> line(cut.size());
+  for(std::size_t i = 0; i < cut.size(); i++)
+    for(int m = 0; m <= R; m++)
+      line[i].emplace_back(cone.dev.rho[cut[i]] * (R - m) / R, cone.dev.psi[cut[i]]);
+  return line;
+}
+
+}  // namespace
+
+TEST_CASE("cone_sector: tri3 in a sector, its nodes inside it in (u, v)", "[layouts]")
+{
+  const int n = 24, R = 5;
+  UnitCone cone(n, R);
+  REQUIRE(quadflow::develop_cone_rim(cone.apex, cone.rim, cone.dev) == "");
+  const std::vector<int> cut = quadflow::cone_cuts(cone.dev.psi, 2 * M_PI, R);
+  REQUIRE(cut == std::vector<int>({0, 6, 12, 18, 24}));
+  const std::vector<std::vector<Vector2d>> line = radialLines(cone, cut, R);
+  for(int i = 0; i < 4; i++) {
+    const quadflow::ConeSector s = quadflow::cone_sector(named("tri3"), cone.dev, cut, i,
+                                                         false, line);
+    REQUIRE(s.why == "");
+    // its boundary: the apex, R - 1 nodes down line i, the rim's 6 segments, R nodes up
+    CHECK(s.mesh.boundary_nodes == 1 + (R - 1) + 6 + R);
+    REQUIRE(s.uv.size() == std::size_t(s.mesh.node_count - s.mesh.boundary_nodes));
+    REQUIRE(!s.uv.empty());
+    for(const Vector2d &uv : s.uv) {
+      CHECK(uv.x() > 2 * M_PI * cut[i] / n);
+      CHECK(uv.x() < 2 * M_PI * cut[i + 1] / n);
+      CHECK(uv.y() > 0.);
+      CHECK(uv.y() < 1.);
+    }
+    // the sector's boundary runs counter-clockwise in (u, v), and so do its quads
+    int inner = 0;
+    for(const auto &q : s.mesh.quads) {
+      if(*std::min_element(q.begin(), q.end()) < s.mesh.boundary_nodes) continue;
+      double area = 0.;
+      for(int c = 0; c < 4; c++) {
+        const Vector2d &a = s.uv[q[c] - s.mesh.boundary_nodes],
+                       &b = s.uv[q[(c + 1) % 4] - s.mesh.boundary_nodes];
+        area += a.x() * b.y() - a.y() * b.x();
+      }
+      CHECK(area > 0.);
+      inner++;
+    }
+    CHECK(inner > 0);
+  }
+  // a sector whose rim needs more chords than its sides allow: refused, with the reason
+  const std::vector<int> whole = {0, 24};
+  const quadflow::ConeSector wide = quadflow::cone_sector(named("tri3"), cone.dev, whole, 0,
+                                                          false, radialLines(cone, whole, 2));
+  CHECK(wide.why == "a sector no tri3 takes");
 }
