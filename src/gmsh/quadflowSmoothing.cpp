@@ -41,6 +41,7 @@ quadflow::CandidateQuality quadflowSmoothSurface(GFace *gf,
     total.smoothed++;
     total.patches += f.report.smoothing.patches;
     total.polished += f.report.polish.nodes_moved;
+    total.cornersRepaired += f.report.removal.corners_repaired;
   }
   else {
     quadflowListRemovedLast(f, m);

@@ -15,6 +15,7 @@ class GFace;
 struct QuadflowSmoothed {
   int smoothed = 0, kept = 0, patches = 0, polished = 0;
   int irregularBefore = 0, irregularAfter = 0; // interior ones
+  int cornersRepaired = 0; // elements re-split for a frozen corner, kept
   double minBefore = 1., minAfter = 1., sumBefore = 0., sumAfter = 0.;
   std::size_t elements = 0;
 };

@@ -63,6 +63,7 @@ namespace {
   struct SplitSurface {
     GFace *gf = nullptr;
     quadflow::CandidateQuality coarse;
+    quadflow::CandidateQuality smoothed; // the split's, as it was smoothed
     quadflow::StructuredQuality split; // with its interior irregular vertices
     quadflow::SplitRemesh reason = quadflow::SplitRemesh::none;
     bool comparable = true; // its fine mesh, as remesh_comparable says
@@ -176,8 +177,7 @@ namespace {
   {
     std::vector<quadflow::CandidateQuality> poor;
     for(const auto &w : worse)
-      if(w->reason == quadflow::SplitRemesh::poor)
-        poor.push_back(w->split.quality);
+      if(w->reason == quadflow::SplitRemesh::poor) poor.push_back(w->smoothed);
     const std::vector<char> taken =
       quadflow::select_poor_remeshes(poor, modelQuads);
     std::size_t k = 0, dropped = 0;
@@ -199,41 +199,81 @@ namespace {
     std::vector<std::unique_ptr<SplitSurface>> worse;
     int unmendable = 0; // a periodic surface the split broke; 0: none
     std::size_t poorLeftSplit = 0; // poor surfaces select_poor_remeshes left
+    // surfaces kept split whose frozen corners the smoothing repaired, with
+    // more irregular vertices (by tag; the reports say nothing more)
+    std::map<int, quadflow::SurfaceMeshReport> repaired;
+    QuadflowTopologyTotals topology; // cavity remeshing on those
   };
 
-  // The split surfaces that split_remesh_reason names, smoothed first, the
-  // poor ones as select_poor_remeshes chooses them. Those of a periodic pair
-  // are not (meshed again alone, one would no longer be its master's copy, or
-  // its copies' master): the first one the split made invalid, valid before,
-  // is unmendable.
-  SplitSmoothing smoothSplitSurfaces(
-    GModel *m, const std::map<GFace *, quadflow::CandidateQuality> &coarse)
+  // A split surface smoothed: its quality (which says whether it is meshed
+  // again), and its quality and interior irregular vertices after cavity
+  // remeshing where that ran (the split mesh compared with a fine one)
+  struct SmoothedSurface {
+    GFace *gf = nullptr;
+    quadflow::CandidateQuality smoothed;
+    quadflow::StructuredQuality q;
+  };
+
+  // Every split surface smoothed, and those whose frozen corners the smoothing
+  // repaired with more irregular vertices than the split had (a quad split
+  // into five costs four of valence 3 and one of 5) given cavity remeshing
+  // again, now on the fine mesh: i03o_m3 at 1.7% of the diagonal, 213 -> 348
+  // in the smoothing, on 27 repaired elements
+  std::vector<SmoothedSurface> smoothAll(GModel *m, SplitSmoothing &s,
+                                         const quadflow::TimeBudget &budget)
   {
-    const std::set<GFace *> periodic = quadflowPeriodicSurfaces(m);
-    SplitSmoothing s;
+    std::vector<SmoothedSurface> all;
     QuadflowSmoothed &t = s.t;
-    std::vector<std::unique_ptr<SplitSurface>> &worse = s.worse;
-    int &unmendable = s.unmendable;
-    int modelQuads = 0;
     for(GFace *gf : m->getFaces()) {
       if(!quadflowMeshesSurface(gf) || !gf->getNumMeshElements()) continue;
       const int irregularBefore = t.irregularAfter;
-      const quadflow::CandidateQuality smoothed = quadflowSmoothSurface(gf, t);
-      modelQuads += smoothed.quads;
+      const int splitIrregular = t.irregularBefore;
+      const quadflow::CandidateQuality q = quadflowSmoothSurface(gf, t);
+      const int irregular = t.irregularAfter - irregularBefore;
+      all.push_back({gf, q, {q, irregular}});
+      if(irregular > t.irregularBefore - splitIrregular)
+        s.repaired[gf->tag()] = {};
+    }
+    if(!quadflowSettings().topology || s.repaired.empty()) return all;
+    s.topology = quadflowImproveTopology(m, s.repaired, budget);
+    for(SmoothedSurface &w : all)
+      if(s.repaired.count(w.gf->tag()))
+        w.q = {quadflowMeasureFace(w.gf), interiorIrregular(w.gf)};
+    return all;
+  }
+
+  // The split surfaces smoothed (smoothAll), then those that
+  // split_remesh_reason names, the poor ones as select_poor_remeshes chooses
+  // them. Those of a periodic pair are not (meshed again alone, one would no
+  // longer be its master's copy, or its copies' master): the first one the
+  // split made invalid, valid before, is unmendable.
+  SplitSmoothing smoothSplitSurfaces(
+    GModel *m, const std::map<GFace *, quadflow::CandidateQuality> &coarse,
+    const quadflow::TimeBudget &budget)
+  {
+    const std::set<GFace *> periodic = quadflowPeriodicSurfaces(m);
+    SplitSmoothing s;
+    std::vector<std::unique_ptr<SplitSurface>> &worse = s.worse;
+    int modelQuads = 0;
+    for(const SmoothedSurface &w : smoothAll(m, s, budget)) {
+      GFace *gf = w.gf;
+      const quadflow::CandidateQuality &smoothed = w.smoothed;
+      modelQuads += w.q.quality.quads;
       const auto before = coarse.find(gf);
       if(before == coarse.end()) continue;
       const quadflow::SplitRemesh reason =
         quadflow::split_remesh_reason(before->second, smoothed);
       if(reason == quadflow::SplitRemesh::none) continue;
       if(periodic.count(gf)) {
-        if(brokeValidSurface(before->second, smoothed) && !unmendable)
-          unmendable = gf->tag();
+        if(brokeValidSurface(before->second, smoothed) && !s.unmendable)
+          s.unmendable = gf->tag();
         continue;
       }
       worse.push_back(std::make_unique<SplitSurface>());
       worse.back()->gf = gf;
       worse.back()->coarse = before->second;
-      worse.back()->split = {smoothed, t.irregularAfter - irregularBefore};
+      worse.back()->smoothed = smoothed;
+      worse.back()->split = w.q;
       worse.back()->reason = reason;
     }
     s.poorLeftSplit = dropPoorBeyondShare(worse, modelQuads);
@@ -276,15 +316,24 @@ QuadflowSplitOutcome quadflowSubdivideCoarseMesh(GModel *m, QuadflowRun &run)
     coarseQualities(m);
   const QuadflowSubdivided split = quadflowSubdivide(m);
   const double start = TimeOfDay();
-  SplitSmoothing s = smoothSplitSurfaces(m, coarse);
+  SplitSmoothing s = smoothSplitSurfaces(m, coarse, run.budget);
   const QuadflowSmoothed &t = s.t;
   Msg::Info("Quadflow: subdivision: %zu quads split into %zu (%.3g s); "
             "smoothing: %d surfaces smoothed, %d left as they were, SICN "
-            "min %.4g -> %.4g, mean %.4g -> %.4g (%.3g s)",
+            "min %.4g -> %.4g, mean %.4g -> %.4g, interior irregular "
+            "vertices %d -> %d (%d elements re-split at a frozen corner) "
+            "(%.3g s)",
             split.quadsBefore, split.quadsAfter, split.seconds, t.smoothed,
             t.kept, t.minBefore, t.minAfter,
             t.elements ? t.sumBefore / t.elements : 0.,
-            t.elements ? t.sumAfter / t.elements : 0., TimeOfDay() - start);
+            t.elements ? t.sumAfter / t.elements : 0., t.irregularBefore,
+            t.irregularAfter, t.cornersRepaired, TimeOfDay() - start);
+  if(s.topology.surfaces)
+    Msg::Info("Quadflow: subdivision: cavity remeshing on the %d split "
+              "surfaces whose frozen corners the smoothing repaired, %d "
+              "changed, interior irregular vertices %d -> %d on them (%.3g s)",
+              s.topology.surfaces, s.topology.kept, s.topology.irregularBefore,
+              s.topology.irregularAfter, s.topology.seconds);
   const double remeshStart = TimeOfDay();
   Remeshed r;
   if(s.unmendable)
@@ -293,7 +342,8 @@ QuadflowSplitOutcome quadflowSubdivideCoarseMesh(GModel *m, QuadflowRun &run)
     r = remeshWorseSurfaces(m, s.worse, run);
   r.poorLeftSplit = s.poorLeftSplit;
   printRemeshed(r, TimeOfDay() - remeshStart);
-  outcome.irregular = t.irregularAfter + r.irregularChange;
+  outcome.irregular = t.irregularAfter + s.topology.irregularAfter -
+                      s.topology.irregularBefore + r.irregularChange;
   if(r.unmended) {
     quadflowSplitFailed();
     outcome.failed = true;

@@ -13,6 +13,10 @@ gmsh executable, one thread):
 - the same mesh byte for byte with -nt 2;
 - the log's last count of interior irregular vertices (after the subdivision and its
   smoothing) is the written mesh's;
+- where the split's smoothing re-split frozen corners with more interior irregular vertices
+  (the log's smoothing line, A -> B), cavity remeshing ran again on those split surfaces
+  (its line, X -> Y on them, Y below X) and the count after the subdivision is below B
+  (mambo_s34: 128 -> 138 in the smoothing, 23 -> 19 on the 5 surfaces, 134 at the end);
 - interior irregular vertices per quad below the option's at 0 and at most a bound set from
   QQS's figure for the same model. Measured here (build of the commit that added the option,
   2026-12-23): mambo_s34 138 of 7904 quads (0.0175) against 165 of 7396 (0.0223) at 0;
@@ -77,6 +81,11 @@ FILLET_RADIUS = 0.1
 FILLET_SIZE = 1.
 STAGE_LINE = (r"Quadflow: interior irregular vertices: .* (\d+) after the subdivision "
               r"\(Mesh.QuadflowSubdivide\)")
+SMOOTHING_LINE = (r"Quadflow: subdivision: .*; smoothing: .* interior irregular vertices "
+                  r"(\d+) -> (\d+) \((\d+) elements re-split at a frozen corner\)")
+REPAIRED_TOPOLOGY_LINE = (r"Quadflow: subdivision: cavity remeshing on the (\d+) split surfaces "
+                          r"whose frozen corners the smoothing repaired, (\d+) changed, "
+                          r"interior irregular vertices (\d+) -> (\d+) on them")
 
 
 def run(path, subdivide, out, threads=1):
@@ -94,6 +103,26 @@ def odd_curves(msh):
         _, tags, _ = gmsh.model.mesh.getElements(1, tag)
         segments[tag] = sum(len(t) for t in tags)
     return sorted(tag for tag, n in segments.items() if n % 2)
+
+
+def check_repaired_corners(name, log, irregular):
+    """Where the split's smoothing re-split frozen corners with more irregular vertices, cavity
+    remeshing on those surfaces took some back."""
+    smoothing = re.findall(SMOOTHING_LINE, log)
+    check(len(smoothing) == 1, "%s: the smoothing line counts irregular vertices" % name)
+    if not smoothing:
+        return
+    before, after, resplit = (int(x) for x in smoothing[0])
+    print("%s: smoothing %d -> %d irregular (%d re-split), %d at the end"
+          % (name, before, after, resplit, irregular))
+    if after <= before:
+        return
+    again = re.findall(REPAIRED_TOPOLOGY_LINE, log)
+    check(len(again) == 1 and int(again[0][3]) < int(again[0][2]),
+          "%s: cavity remeshing on the repaired split surfaces, fewer irregular vertices (%s)"
+          % (name, again))
+    check(irregular < after, "%s: fewer irregular vertices at the end (%d) than the smoothing "
+          "left (%d)" % (name, irregular, after))
 
 
 def check_model(model, qqs_per_quad, bound):
@@ -124,6 +153,7 @@ def check_model(model, qqs_per_quad, bound):
     check(len(stage) == 1 and int(stage[0]) == sub["irregular"],
           "%s: the log's count after the subdivision is the mesh's (%s, %d)"
           % (name, stage, sub["irregular"]))
+    check_repaired_corners(name, log1, sub["irregular"])
     per_quad = sub["irregular"] / sub["quads"]
     check(per_quad < plain["irregular"] / plain["quads"],
           "%s: fewer irregular vertices per quad than at 0" % name)
