@@ -8,7 +8,9 @@ lines from its header's first line to its closing brace.
 
 Default folders: src/gmsh (the adapter) and src/core with include/quadflow (the core). Prints,
 per group, the number of functions, the median, p90 and largest length, the longest
-functions, and the line count of every file (over 800 lines flagged).
+functions, and the line count of every file (over 800 lines flagged). For the adapter, also
+the lines of its functions whose body names no Gmsh type, object or call (GFace, MVertex,
+Msg, CTX, ...): what could move into the core as it is, the rest being translation.
 """
 import argparse
 import os
@@ -105,6 +107,26 @@ def files_of(targets):
                     yield os.path.join(d, name)
 
 
+# what marks a function body as one that talks to Gmsh
+GMSH_WORDS = re.compile(
+    r"\b(G(Face|Edge|Vertex|Model|Entity|Point|EdgeSigned|EdgeLoop)|"
+    r"M(Vertex|Element|Quadrangle|Triangle|Line|Edge|FaceVertex|EdgeVertex)|Msg|CTX|"
+    r"SPoint[23]|SVector3|Range|meshGFace|deMeshGFace|opt_\w+|QMT|BackgroundMesh|Field|"
+    r"TimeOfDay|PView|gf|ge|gv)\b")
+
+
+def gmsh_free_lines(paths):
+    """(lines of functions whose body names nothing of Gmsh, lines of all functions)."""
+    free = total = 0
+    for path in paths:
+        text = strip(open(path, encoding="utf-8", errors="replace").read()).split("\n")
+        for _, line, n in functions(path):
+            total += n
+            if not GMSH_WORDS.search("\n".join(text[line - 1:line - 1 + n])):
+                free += n
+    return free, total
+
+
 def percentile(values, p):
     v = sorted(values)
     return v[min(len(v) - 1, int(p * len(v)))] if v else 0
@@ -138,12 +160,15 @@ def main():
     if args.targets:
         report("selection", list(files_of(args.targets)), args.longest)
         return 0
-    adapter = report("adapter (src/gmsh)", list(files_of([os.path.join(ROOT, "src", "gmsh")])),
-                     args.longest)
+    adapter_files = list(files_of([os.path.join(ROOT, "src", "gmsh")]))
+    adapter = report("adapter (src/gmsh)", adapter_files, args.longest)
+    free, in_functions = gmsh_free_lines(adapter_files)
     core = report("core (src/core, include/quadflow)",
                   list(files_of([os.path.join(ROOT, "src", "core"),
                                  os.path.join(ROOT, "include", "quadflow")])), args.longest)
     print("adapter / core lines: %.2f" % (adapter / core if core else 0.))
+    print("adapter functions naming nothing of Gmsh: %d of their %d lines (%.0f%%)"
+          % (free, in_functions, 100. * free / in_functions if in_functions else 0.))
     return 0
 
 
