@@ -17,8 +17,11 @@ namespace quadflow {
 /// number of rim segments (tri3's rim side is twice a chord), at the rim nodes nearest equal
 /// angles. k starts at the angle at the apex over about 85 degrees (at least 2, at most 6) and
 /// grows until every sector fits: its half rim shorter than the seam (tri3's other sides), and
-/// no sector around more than 53% of the whole angle (two sectors of 160 and 200 degrees on a
-/// rim of 18 segments folded the apex quad). Empty when no k up to n / 2 fits.
+/// no sector around more than half the whole angle: the apex quad of a sector past half the
+/// turn has its three other nodes more than 180 degrees apart around the axis and folds (two
+/// sectors of 160 and 200 degrees on a rim of 18 segments; Cone_1.brep at size 18.5, a rim of
+/// 34 cut 16 and 18, SICN -0.83, the surface then left to Frontal-Delaunay with 4 triangles).
+/// Empty when no k up to n / 2 fits.
 /// @param[in] psi             #n+1 the rim nodes' angles about the apex along the rim, from 0,
 ///                            ascending; psi[n] is the whole angle along the rim
 /// @param[in] apex_angle      the whole angle seen on a curve close to the apex (a dome's

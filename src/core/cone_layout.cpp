@@ -15,7 +15,9 @@ namespace {
 constexpr double kSectorAngle = 85. * M_PI / 180.;  // about a right angle per apex quad
 constexpr int kFewestSectors = 2;
 constexpr int kMostSectorsToStart = 6;
-constexpr double kWidestSector = 0.53;  // of the whole angle
+constexpr double kWidestSector = 0.5;  // of the whole angle: past it the apex quad folds
+// a sector of exactly half (an even rim cut in two) passes, whatever the rounding of its angles
+constexpr double kAngleRounding = 1e-9;  // of the whole angle
 
 // k - 1 inner cuts at even positions nearest the angles i theta / k, each leaving room (two
 // segments per sector) for the sectors after it.
@@ -180,7 +182,7 @@ std::vector<int> cone_cuts(const std::vector<double> &psi, double apex_angle, in
     bool fits = true;
     for(int i = 0; i < k; i++)
       fits &= cut[i + 1] - cut[i] >= 2 && (cut[i + 1] - cut[i]) / 2 <= seam_segments - 1 &&
-              psi[cut[i + 1]] - psi[cut[i]] <= kWidestSector * theta;
+              psi[cut[i + 1]] - psi[cut[i]] <= (kWidestSector + kAngleRounding) * theta;
     if(fits) return cut;
   }
   return {};

@@ -292,7 +292,7 @@ namespace qfp {
   // rim to the apex (the seam one of them) into sectors, each meshed with tri3:
   // the apex gets k quads, each sector a node of valence 3. k follows the angle
   // at the apex (seen from it, on a curve close to it), about 85 degrees per
-  // sector, at least 2, none more than 53% of the way around the axis. Nodes
+  // sector, at least 2, none more than half the way around the axis. Nodes
   // are placed by a harmonic map in the developed plane (distance to the apex,
   // angle about it), mapped back along the generatrices, where the parameter
   // plane squeezes the apex into a line. The steps, in order: the loop, the

@@ -224,7 +224,7 @@ TEST_CASE("cone_cuts: sectors of about equal angles, even, that tri3 takes", "[l
   CHECK(quadflow::cone_cuts(psi, 2 * M_PI, 8) == std::vector<int>({0, 6, 12, 18, 24}));
   // a short seam: half a sector's rim must stay below it, so more sectors
   CHECK(quadflow::cone_cuts(psi, 2 * M_PI, 3) == std::vector<int>({0, 4, 8, 12, 16, 20, 24}));
-  // a pointed apex seen as 90 degrees: 2 sectors at least, but neither past 53% of the turn
+  // a pointed apex seen as 90 degrees: 2 sectors at least, but neither past half the turn
   CHECK(quadflow::cone_cuts(psi, M_PI / 2, 20) == std::vector<int>({0, 12, 24}));
   // rim nodes bunched at the start: the cuts follow the angles, not the node count
   std::vector<double> bunched;
@@ -233,7 +233,7 @@ TEST_CASE("cone_cuts: sectors of about equal angles, even, that tri3 takes", "[l
   REQUIRE(cut.size() == 5);
   for(std::size_t i = 0; i + 1 < cut.size(); i++) {
     CHECK((cut[i + 1] - cut[i]) % 2 == 0);
-    CHECK(bunched[cut[i + 1]] - bunched[cut[i]] <= 0.53 * 2 * M_PI);
+    CHECK(bunched[cut[i + 1]] - bunched[cut[i]] <= 0.5 * 2 * M_PI);
   }
   CHECK(cut[1] > 6);  // a quarter turn is past the rim's quarter
   // rim nodes too few where the angle is: the sector from 30 to 220 degrees (53% of the turn)
@@ -242,6 +242,13 @@ TEST_CASE("cone_cuts: sectors of about equal angles, even, that tri3 takes", "[l
   for(double degrees : {0., 10., 20., 30., 220., 240., 260., 280., 360.})
     gap.push_back(degrees * M_PI / 180.);
   CHECK(quadflow::cone_cuts(gap, M_PI, 10).empty());
+  // a rim of 34 equal segments (Cone_1.brep at size 18.5, 113.7 degrees developed): two even
+  // sectors are 16 and 18, the second past half the turn, whose apex quad folds: three
+  std::vector<double> odd_half;
+  for(int j = 0; j <= 34; j++) odd_half.push_back(113.7 * M_PI / 180. * j / 34);
+  const std::vector<int> three = quadflow::cone_cuts(odd_half, 113.7 * M_PI / 180., 18);
+  REQUIRE(three.size() == 4);
+  for(std::size_t i = 0; i + 1 < three.size(); i++) CHECK(three[i + 1] - three[i] <= 17);
   // a seam of one segment: no tri3 fits
   CHECK(quadflow::cone_cuts(psi, 2 * M_PI, 1).empty());
 }

@@ -91,6 +91,11 @@ SHAPES = {
     # folded the larger one's apex quad; 3 sectors instead (min SICN about 0.26)
     "sharp cone": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 2, 0.3, 0), 0.1,
                    {"cone sector", "disk0"}, 0.2),
+    # 114 degrees on a rim of 34 segments: two even sectors would be 16 and 18, the second past
+    # half the turn, and its apex quad folded (SICN -0.83: Frontal-Delaunay then, with 2
+    # triangles left); 3 sectors instead (Cone_1.brep of the Gmsh benchmarks at size 18.5 too)
+    "slender cone": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 3, 1, 0), 0.185,
+                     {"cone sector", "disk0"}),
     "frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.85), 0.1,
                 {"quad4-u on a tube", "disk0"}),
     "steep frustum": (lambda occ: occ.addCone(0, 0, 0, 0, 0, 1, 1, 0.6), 0.1,
