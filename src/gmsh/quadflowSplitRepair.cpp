@@ -63,8 +63,11 @@ namespace {
   struct SplitSurface {
     GFace *gf = nullptr;
     quadflow::CandidateQuality coarse;
-    quadflow::CandidateQuality smoothed; // the split's, as it was smoothed
-    quadflow::StructuredQuality split; // with its interior irregular vertices
+    // the split as it was smoothed, which the fine mesh is compared with, and
+    // as it is held (after cavity remeshing where that ran: no worse in
+    // structure, its minimum within kTopologySICNLoss of its own), with their
+    // interior irregular vertices
+    quadflow::StructuredQuality smoothed, split;
     quadflow::SplitRemesh reason = quadflow::SplitRemesh::none;
     bool comparable = true; // its fine mesh, as remesh_comparable says
     QuadflowNodePool pool;
@@ -104,8 +107,11 @@ namespace {
   // Mesh2D meshes a surface (its chain, then cavity remeshing, which a fine
   // mesh remesh_comparable rejects skips); the curves stay, so the neighbours
   // keep their split meshes. The new mesh is kept where remesh_replaces_split
-  // says, the split one put back elsewhere; a surface valid before the split
-  // that neither mends is unmended (the model is then thrown away).
+  // says of it against the split as it was smoothed (the cavity remeshing of
+  // its repaired corners changes no choice: a split it made better in mean
+  // beat a fine mesh better in minimum, i01o_m1 at 1.5%, 0.497 -> 0.407), the
+  // split one put back elsewhere; a surface valid before the split that
+  // neither mends is unmended (the model is then thrown away).
   Remeshed
   remeshWorseSurfaces(GModel *m,
                       std::vector<std::unique_ptr<SplitSurface>> &worse,
@@ -142,8 +148,9 @@ namespace {
       const int tag = w->gf->tag();
       const quadflow::StructuredQuality remeshed{quadflowMeasureFace(w->gf),
                                                  interiorIrregular(w->gf)};
-      const bool replaces = w->comparable && quadflow::remesh_replaces_split(
-                                               w->split, remeshed, w->reason);
+      const bool replaces =
+        w->comparable &&
+        quadflow::remesh_replaces_split(w->smoothed, remeshed, w->reason);
       debugRemeshed(*w, remeshed, replaces);
       if(replaces) {
         // its method, time and triangles now the new mesh's; the stage counts
@@ -177,7 +184,8 @@ namespace {
   {
     std::vector<quadflow::CandidateQuality> poor;
     for(const auto &w : worse)
-      if(w->reason == quadflow::SplitRemesh::poor) poor.push_back(w->smoothed);
+      if(w->reason == quadflow::SplitRemesh::poor)
+        poor.push_back(w->smoothed.quality);
     const std::vector<char> taken =
       quadflow::select_poor_remeshes(poor, modelQuads);
     std::size_t k = 0, dropped = 0;
@@ -205,13 +213,12 @@ namespace {
     QuadflowTopologyTotals topology; // cavity remeshing on those
   };
 
-  // A split surface smoothed: its quality (which says whether it is meshed
-  // again), and its quality and interior irregular vertices after cavity
-  // remeshing where that ran (the split mesh compared with a fine one)
+  // A split surface smoothed (its quality says whether it is meshed again and
+  // is compared with the fine mesh), and after cavity remeshing where that ran
+  // (the mesh held); each with its interior irregular vertices
   struct SmoothedSurface {
     GFace *gf = nullptr;
-    quadflow::CandidateQuality smoothed;
-    quadflow::StructuredQuality q;
+    quadflow::StructuredQuality smoothed, q;
   };
 
   // Every split surface smoothed, and those whose frozen corners the smoothing
@@ -230,12 +237,12 @@ namespace {
       const int splitIrregular = t.irregularBefore;
       const quadflow::CandidateQuality q = quadflowSmoothSurface(gf, t);
       const int irregular = t.irregularAfter - irregularBefore;
-      all.push_back({gf, q, {q, irregular}});
+      all.push_back({gf, {q, irregular}, {q, irregular}});
       if(irregular > t.irregularBefore - splitIrregular)
         s.repaired[gf->tag()] = {};
     }
     if(!quadflowSettings().topology || s.repaired.empty()) return all;
-    s.topology = quadflowImproveTopology(m, s.repaired, budget);
+    s.topology = quadflowImproveTopology(m, s.repaired, budget, true);
     for(SmoothedSurface &w : all)
       if(s.repaired.count(w.gf->tag()))
         w.q = {quadflowMeasureFace(w.gf), interiorIrregular(w.gf)};
@@ -257,7 +264,7 @@ namespace {
     int modelQuads = 0;
     for(const SmoothedSurface &w : smoothAll(m, s, budget)) {
       GFace *gf = w.gf;
-      const quadflow::CandidateQuality &smoothed = w.smoothed;
+      const quadflow::CandidateQuality &smoothed = w.smoothed.quality;
       modelQuads += w.q.quality.quads;
       const auto before = coarse.find(gf);
       if(before == coarse.end()) continue;
@@ -272,7 +279,7 @@ namespace {
       worse.push_back(std::make_unique<SplitSurface>());
       worse.back()->gf = gf;
       worse.back()->coarse = before->second;
-      worse.back()->smoothed = smoothed;
+      worse.back()->smoothed = w.smoothed;
       worse.back()->split = w.q;
       worse.back()->reason = reason;
     }

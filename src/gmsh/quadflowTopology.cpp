@@ -372,7 +372,7 @@ bool quadflowPrepareTopology()
 
 QuadflowTopologyTotals quadflowImproveTopology(
   GModel *m, const std::map<int, quadflow::SurfaceMeshReport> &reports,
-  const quadflow::TimeBudget &budget)
+  const quadflow::TimeBudget &budget, bool ownFloor)
 {
   QuadflowTopologyTotals totals;
 #if defined(HAVE_QUADMESHINGTOOLS)
@@ -393,6 +393,8 @@ QuadflowTopologyTotals quadflowImproveTopology(
     model.quads += q.quads;
     model.triangles += q.triangles;
   }
+  // topology_floor then keeps each surface within kTopologySICNLoss of its own
+  if(ownFloor) model.min_sicn = 1.;
   std::vector<std::unique_ptr<SurfaceWork>> work;
   for(GFace *gf : faces) {
     work.push_back(std::make_unique<SurfaceWork>());

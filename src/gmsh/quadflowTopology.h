@@ -39,13 +39,16 @@ struct QuadflowTopologyTotals {
 // until keep_topology takes one (the floor from the model's minimum SICN,
 // topology_floor) and the mean rule could select it alone, one surface after
 // the other; then the changes that keep the model's mean SICN within
-// Mesh.QuadflowTopologyMeanLoss (select_topology_changes) are committed. The irregular vertices kept are
-// those at the singularities of the guiding field on a surface (none when it
-// was left out of it). Each surface's remeshing stops trying cavities after
-// Mesh.QuadflowTimeBudget or when budget (the model's) runs out; the surfaces
-// after that are skipped.
+// Mesh.QuadflowTopologyMeanLoss (select_topology_changes) are committed. The
+// irregular vertices kept are those at the singularities of the guiding field
+// on a surface (none when it was left out of it). Each surface's remeshing
+// stops trying cavities after Mesh.QuadflowTimeBudget or when budget (the
+// model's) runs out; the surfaces after that are skipped. ownFloor: each
+// surface's floor from its own minimum alone (as if the model's were 1), for a
+// pass on some surfaces while others, poorer, may still be meshed again (the
+// subdivision's post-pass).
 QuadflowTopologyTotals quadflowImproveTopology(
   GModel *m, const std::map<int, quadflow::SurfaceMeshReport> &reports,
-  const quadflow::TimeBudget &budget);
+  const quadflow::TimeBudget &budget, bool ownFloor = false);
 
 #endif
