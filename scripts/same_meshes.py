@@ -74,8 +74,7 @@ def diagonal(gmsh_exe, model, timeout):
               "gmsh.open(sys.argv[1])\n"
               "b = gmsh.model.getBoundingBox(-1, -1)\n"
               "print(sum((b[i + 3] - b[i]) ** 2 for i in range(3)) ** 0.5)\n")
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.path.dirname(os.path.abspath(gmsh_exe))
+    env = build_env(gmsh_exe)
     try:
         p = subprocess.run([sys.executable, "-c", script, model], stdout=subprocess.PIPE,
                            stderr=subprocess.DEVNULL, text=True, timeout=timeout, env=env,
@@ -83,6 +82,18 @@ def diagonal(gmsh_exe, model, timeout):
         return float(p.stdout.split()[-1]) if p.returncode == 0 and p.stdout.split() else None
     except (subprocess.TimeoutExpired, ValueError):
         return None
+
+
+def build_env(gmsh_exe):
+    """The environment of a run of that build: its libgmsh and Python module before any other.
+    A copy of a build (to mesh with it while the tree is built again) holds a gmsh whose
+    RUNPATH still names the original folder, which the rebuild changes under the runs."""
+    env = dict(os.environ)
+    here = os.path.dirname(os.path.abspath(gmsh_exe))
+    env["PYTHONPATH"] = here
+    env["LD_LIBRARY_PATH"] = os.pathsep.join(
+        [here] + [p for p in env.get("LD_LIBRARY_PATH", "").split(os.pathsep) if p])
+    return env
 
 
 def mesh_one(gmsh_exe, model, out, timeout, options=()):
@@ -104,7 +115,7 @@ def mesh_one(gmsh_exe, model, out, timeout, options=()):
         try:
             p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                text=True, errors="replace", timeout=timeout,
-                               stdin=subprocess.DEVNULL)
+                               stdin=subprocess.DEVNULL, env=build_env(gmsh_exe))
             code, log = str(p.returncode), p.stdout
         except subprocess.TimeoutExpired as e:
             out_text = e.stdout or b""
