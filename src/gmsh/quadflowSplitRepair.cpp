@@ -63,11 +63,7 @@ namespace {
   struct SplitSurface {
     GFace *gf = nullptr;
     quadflow::CandidateQuality coarse;
-    // the split as it was smoothed, which the fine mesh is compared with, and
-    // as it is held (after cavity remeshing where that ran: no worse in
-    // structure, its minimum within kTopologySICNLoss of its own), with their
-    // interior irregular vertices
-    quadflow::StructuredQuality smoothed, split;
+    quadflow::StructuredQuality split; // with its interior irregular vertices
     quadflow::SplitRemesh reason = quadflow::SplitRemesh::none;
     bool comparable = true; // its fine mesh, as remesh_comparable says
     QuadflowNodePool pool;
@@ -107,11 +103,8 @@ namespace {
   // Mesh2D meshes a surface (its chain, then cavity remeshing, which a fine
   // mesh remesh_comparable rejects skips); the curves stay, so the neighbours
   // keep their split meshes. The new mesh is kept where remesh_replaces_split
-  // says of it against the split as it was smoothed (the cavity remeshing of
-  // its repaired corners changes no choice: a split it made better in mean
-  // beat a fine mesh better in minimum, i01o_m1 at 1.5%, 0.497 -> 0.407), the
-  // split one put back elsewhere; a surface valid before the split that
-  // neither mends is unmended (the model is then thrown away).
+  // says, the split one put back elsewhere; a surface valid before the split
+  // that neither mends is unmended (the model is then thrown away).
   Remeshed
   remeshWorseSurfaces(GModel *m,
                       std::vector<std::unique_ptr<SplitSurface>> &worse,
@@ -148,9 +141,8 @@ namespace {
       const int tag = w->gf->tag();
       const quadflow::StructuredQuality remeshed{quadflowMeasureFace(w->gf),
                                                  interiorIrregular(w->gf)};
-      const bool replaces =
-        w->comparable &&
-        quadflow::remesh_replaces_split(w->smoothed, remeshed, w->reason);
+      const bool replaces = w->comparable && quadflow::remesh_replaces_split(
+                                               w->split, remeshed, w->reason);
       debugRemeshed(*w, remeshed, replaces);
       if(replaces) {
         // its method, time and triangles now the new mesh's; the stage counts
@@ -185,7 +177,7 @@ namespace {
     std::vector<quadflow::CandidateQuality> poor;
     for(const auto &w : worse)
       if(w->reason == quadflow::SplitRemesh::poor)
-        poor.push_back(w->smoothed.quality);
+        poor.push_back(w->split.quality);
     const std::vector<char> taken =
       quadflow::select_poor_remeshes(poor, modelQuads);
     std::size_t k = 0, dropped = 0;
@@ -210,24 +202,19 @@ namespace {
     // surfaces kept split whose frozen corners the smoothing repaired, with
     // more irregular vertices (by tag; the reports say nothing more)
     std::map<int, quadflow::SurfaceMeshReport> repaired;
-    QuadflowTopologyTotals topology; // cavity remeshing on those
   };
 
-  // A split surface smoothed (its quality says whether it is meshed again and
-  // is compared with the fine mesh), and after cavity remeshing where that ran
-  // (the mesh held); each with its interior irregular vertices
+  // A split surface smoothed: its quality and interior irregular vertices
   struct SmoothedSurface {
     GFace *gf = nullptr;
-    quadflow::StructuredQuality smoothed, q;
+    quadflow::StructuredQuality q;
   };
 
-  // Every split surface smoothed, and those whose frozen corners the smoothing
+  // Every split surface smoothed; those whose frozen corners the smoothing
   // repaired with more irregular vertices than the split had (a quad split
-  // into five costs four of valence 3 and one of 5) given cavity remeshing
-  // again, now on the fine mesh: i03o_m3 at 1.7% of the diagonal, 213 -> 348
-  // in the smoothing, on 27 repaired elements
-  std::vector<SmoothedSurface> smoothAll(GModel *m, SplitSmoothing &s,
-                                         const quadflow::TimeBudget &budget)
+  // into five costs four of valence 3 and one of 5: i03o_m3 at 1.7% of the
+  // diagonal, 213 -> 348 on 27 repaired elements) listed in s.repaired
+  std::vector<SmoothedSurface> smoothAll(GModel *m, SplitSmoothing &s)
   {
     std::vector<SmoothedSurface> all;
     QuadflowSmoothed &t = s.t;
@@ -237,15 +224,10 @@ namespace {
       const int splitIrregular = t.irregularBefore;
       const quadflow::CandidateQuality q = quadflowSmoothSurface(gf, t);
       const int irregular = t.irregularAfter - irregularBefore;
-      all.push_back({gf, {q, irregular}, {q, irregular}});
+      all.push_back({gf, {q, irregular}});
       if(irregular > t.irregularBefore - splitIrregular)
         s.repaired[gf->tag()] = {};
     }
-    if(!quadflowSettings().topology || s.repaired.empty()) return all;
-    s.topology = quadflowImproveTopology(m, s.repaired, budget, true);
-    for(SmoothedSurface &w : all)
-      if(s.repaired.count(w.gf->tag()))
-        w.q = {quadflowMeasureFace(w.gf), interiorIrregular(w.gf)};
     return all;
   }
 
@@ -255,17 +237,16 @@ namespace {
   // longer be its master's copy, or its copies' master): the first one the
   // split made invalid, valid before, is unmendable.
   SplitSmoothing smoothSplitSurfaces(
-    GModel *m, const std::map<GFace *, quadflow::CandidateQuality> &coarse,
-    const quadflow::TimeBudget &budget)
+    GModel *m, const std::map<GFace *, quadflow::CandidateQuality> &coarse)
   {
     const std::set<GFace *> periodic = quadflowPeriodicSurfaces(m);
     SplitSmoothing s;
     std::vector<std::unique_ptr<SplitSurface>> &worse = s.worse;
     int modelQuads = 0;
-    for(const SmoothedSurface &w : smoothAll(m, s, budget)) {
+    for(const SmoothedSurface &w : smoothAll(m, s)) {
       GFace *gf = w.gf;
-      const quadflow::CandidateQuality &smoothed = w.smoothed.quality;
-      modelQuads += w.q.quality.quads;
+      const quadflow::CandidateQuality &smoothed = w.q.quality;
+      modelQuads += smoothed.quads;
       const auto before = coarse.find(gf);
       if(before == coarse.end()) continue;
       const quadflow::SplitRemesh reason =
@@ -279,7 +260,6 @@ namespace {
       worse.push_back(std::make_unique<SplitSurface>());
       worse.back()->gf = gf;
       worse.back()->coarse = before->second;
-      worse.back()->smoothed = w.smoothed;
       worse.back()->split = w.q;
       worse.back()->reason = reason;
     }
@@ -313,6 +293,31 @@ namespace {
       quadflow::kPoorRemeshElementRatio, seconds);
   }
 
+  // Cavity remeshing, on the split mesh, of the surfaces whose frozen corners
+  // the smoothing repaired and that kept their split mesh: after the surfaces
+  // meshed again, so that it changes none of their choices (the pass numbers
+  // the nodes again, after which a fine mesh came out otherwise, and a split
+  // better in mean beat a fine mesh better in minimum: i01o_m1 at 1.5%, min
+  // 0.497 -> 0.407), each surface's floor from its own minimum
+  QuadflowTopologyTotals
+  remeshRepaired(GModel *m, std::map<int, quadflow::SurfaceMeshReport> repaired,
+                 const Remeshed &r, QuadflowRun &run)
+  {
+    for(int tag : r.kept) repaired.erase(tag);
+    if(r.unmended || !quadflowSettings().topology || repaired.empty())
+      return {};
+    const QuadflowTopologyTotals c =
+      quadflowImproveTopology(m, repaired, run.budget, true);
+    if(c.surfaces)
+      Msg::Info("Quadflow: subdivision: cavity remeshing on the %d split "
+                "surfaces whose frozen corners the smoothing repaired, %d "
+                "changed, interior irregular vertices %d -> %d on them "
+                "(%.3g s)",
+                c.surfaces, c.kept, c.irregularBefore, c.irregularAfter,
+                c.seconds);
+    return c;
+  }
+
 } // namespace
 
 QuadflowSplitOutcome quadflowSubdivideCoarseMesh(GModel *m, QuadflowRun &run)
@@ -323,7 +328,7 @@ QuadflowSplitOutcome quadflowSubdivideCoarseMesh(GModel *m, QuadflowRun &run)
     coarseQualities(m);
   const QuadflowSubdivided split = quadflowSubdivide(m);
   const double start = TimeOfDay();
-  SplitSmoothing s = smoothSplitSurfaces(m, coarse, run.budget);
+  SplitSmoothing s = smoothSplitSurfaces(m, coarse);
   const QuadflowSmoothed &t = s.t;
   Msg::Info("Quadflow: subdivision: %zu quads split into %zu (%.3g s); "
             "smoothing: %d surfaces smoothed, %d left as they were, SICN "
@@ -335,12 +340,6 @@ QuadflowSplitOutcome quadflowSubdivideCoarseMesh(GModel *m, QuadflowRun &run)
             t.elements ? t.sumBefore / t.elements : 0.,
             t.elements ? t.sumAfter / t.elements : 0., t.irregularBefore,
             t.irregularAfter, t.cornersRepaired, TimeOfDay() - start);
-  if(s.topology.surfaces)
-    Msg::Info("Quadflow: subdivision: cavity remeshing on the %d split "
-              "surfaces whose frozen corners the smoothing repaired, %d "
-              "changed, interior irregular vertices %d -> %d on them (%.3g s)",
-              s.topology.surfaces, s.topology.kept, s.topology.irregularBefore,
-              s.topology.irregularAfter, s.topology.seconds);
   const double remeshStart = TimeOfDay();
   Remeshed r;
   if(s.unmendable)
@@ -349,8 +348,9 @@ QuadflowSplitOutcome quadflowSubdivideCoarseMesh(GModel *m, QuadflowRun &run)
     r = remeshWorseSurfaces(m, s.worse, run);
   r.poorLeftSplit = s.poorLeftSplit;
   printRemeshed(r, TimeOfDay() - remeshStart);
-  outcome.irregular = t.irregularAfter + s.topology.irregularAfter -
-                      s.topology.irregularBefore + r.irregularChange;
+  const QuadflowTopologyTotals c = remeshRepaired(m, s.repaired, r, run);
+  outcome.irregular =
+    t.irregularAfter + r.irregularChange + c.irregularAfter - c.irregularBefore;
   if(r.unmended) {
     quadflowSplitFailed();
     outcome.failed = true;
