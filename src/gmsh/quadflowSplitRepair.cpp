@@ -199,8 +199,8 @@ namespace {
     std::vector<std::unique_ptr<SplitSurface>> worse;
     int unmendable = 0; // a periodic surface the split broke; 0: none
     std::size_t poorLeftSplit = 0; // poor surfaces select_poor_remeshes left
-    // surfaces kept split whose frozen corners the smoothing repaired, with
-    // more irregular vertices (by tag; the reports say nothing more)
+    // surfaces whose frozen corners the smoothing repaired, with more
+    // irregular vertices (by tag; the reports say nothing more)
     std::map<int, quadflow::SurfaceMeshReport> repaired;
   };
 
