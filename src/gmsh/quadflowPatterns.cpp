@@ -63,6 +63,13 @@ namespace qfp {
     return true;
   }
 
+  std::vector<Eigen::Vector3d> positions(const std::vector<MVertex *> &nodes)
+  {
+    std::vector<Eigen::Vector3d> p;
+    for(const MVertex *v : nodes) p.emplace_back(v->x(), v->y(), v->z());
+    return p;
+  }
+
   SVector3 unit(const SVector3 &v)
   {
     const double n = norm(v);

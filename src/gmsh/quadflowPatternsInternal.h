@@ -53,6 +53,8 @@ namespace qfp {
   const quadflow::CatalogueReading &catalogue();
   // the nodes of a curve in the order of its parameter, end points included
   bool curveNodes(GEdge *ge, std::vector<MVertex *> &nodes);
+  // the nodes' positions, in order
+  std::vector<Eigen::Vector3d> positions(const std::vector<MVertex *> &nodes);
   SVector3 unit(const SVector3 &v);
   SVector3 tangent(const LoopCurve &c, bool atEnd);
   SVector3 segment(MVertex *a, MVertex *b);

@@ -200,19 +200,12 @@ namespace qfp {
       return angle;
     }
 
-    Eigen::Vector3d position(MVertex *v)
-    {
-      return Eigen::Vector3d(v->x(), v->y(), v->z());
-    }
-
     // The developed plane: each rim node's distance to the apex and angle about
     // it, the whole angle along the rim and near the apex
     std::string developCone(ConeFace &c)
     {
-      std::vector<Eigen::Vector3d> rim;
-      for(MVertex *v : c.rim) rim.push_back(position(v));
-      const std::string why =
-        quadflow::develop_cone_rim(position(c.apex), rim, c.dev);
+      const std::string why = quadflow::develop_cone_rim(
+        positions({c.apex}).front(), positions(c.rim), c.dev);
       if(!why.empty()) return why;
       c.theta = c.dev.psi[c.n];
       c.apexAngle = angleNearApex(c);

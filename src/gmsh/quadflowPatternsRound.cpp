@@ -73,13 +73,6 @@ namespace qfp {
       return SVector3(v.x(), v.y(), v.z());
     }
 
-    std::vector<Eigen::Vector3d> positions(const std::vector<MVertex *> &nodes)
-    {
-      std::vector<Eigen::Vector3d> p;
-      for(const MVertex *v : nodes) p.emplace_back(v->x(), v->y(), v->z());
-      return p;
-    }
-
     // The seam meshed again, its nodes where the grid crosses it (nodes gets
     // them and the poles); false, the seam unchanged, when a point does not
     // project on it
