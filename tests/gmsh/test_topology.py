@@ -25,6 +25,10 @@ With it on:
 - the log's irregular vertices stage by stage (as the methods made them, after the
   triangle-free finish, after cavity remeshing) end at the written mesh's count, with the pass
   off and on, and without the finish the methods' own count is the mesh's;
+- no warning from cavity remeshing's search for a cavity's sides: mambo_s34's surface 22 has a
+  seam, and a cavity grown all around one of its nodes printed "cavity bdr edge not found
+  around vertex N, shoud NOT happen" 133 times (the cavity is dropped; patch 0016 says so at
+  verbosity 99 only);
 - the model's minimum SICN is at most 0.02 lower, its mean SICN at most
   Mesh.QuadflowTopologyMeanLoss (0.01 by default) lower (the rules of
   quadflow::topology_floor and select_topology_changes);
@@ -80,6 +84,9 @@ def check_model(model, expected_md5, qqs_per_quad, bound):
     check(qftest.md5(off_msh) == expected_md5, "%s: with the option at 0, the mesh of 9739ee0 byte "
           "for byte (md5 %s, expected %s)" % (name, qftest.md5(off_msh), expected_md5))
     off, on = qftest.measure(off_msh), qftest.measure(on_msh)
+    sides = [l for l in log1.splitlines() if l.startswith("Warning") and "cavity sides" in l]
+    check(not sides, "%s: no warning from the search for a cavity's sides (%d: %s)"
+          % (name, len(sides), sides[:1]))
     line = re.findall(CAVITY_LINE, log1)
     check(len(line) == 1, "%s: one cavity line in the log" % name)
     changed, surfaces, before, after = (int(x) for x in line[0]) if line else (0, 0, 0, 0)
