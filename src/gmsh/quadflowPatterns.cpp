@@ -24,6 +24,7 @@
 #include "MVertex.h"
 #include "SVector3.h"
 #include "quadflow/chord_quantizer.h"
+#include "quadflow/element_quality.h"
 #include "quadflow/pattern_catalogue.h"
 #include "quadflow/pattern_mesh.h"
 #include "quadflow/surface_shape.h"
@@ -231,6 +232,139 @@ namespace qfp {
     return true;
   }
 
+  // Sweeps of relaxPatternOnSurface at most, and the move (a fraction of the
+  // mesh's mean edge) below which a sweep ends it
+  const int kRelaxSweeps = 200;
+  const double kRelaxTolerance = 1e-3;
+  // Step halvings a node's move onto the surface may take before it stays put
+  const int kRelaxHalvings = 6;
+  // Su and Sv this close to parallel (the sine squared of their angle) span no
+  // tangent plane: a pole
+  const double kDegenerateTangents = 1e-12;
+
+  SPoint3 pointAt(GFace *gf, const SPoint2 &uv)
+  {
+    const GPoint g = gf->point(uv);
+    return SPoint3(g.x(), g.y(), g.z());
+  }
+
+  // One Gauss-Newton step from uv towards the surface point nearest target:
+  // the move in (u, v) whose tangent image is target's offset projected on
+  // the tangent plane, halved until it brings the point closer. False where
+  // the tangent plane degenerates (a pole).
+  bool stepTowards(GFace *gf, SPoint2 &uv, const SPoint3 &target)
+  {
+    const GPoint at = gf->point(uv);
+    const SVector3 r(target.x() - at.x(), target.y() - at.y(),
+                     target.z() - at.z());
+    const Pair<SVector3, SVector3> d = gf->firstDer(uv);
+    const double a = dot(d.first(), d.first()), b = dot(d.first(), d.second()),
+                 c = dot(d.second(), d.second());
+    const double det = a * c - b * b;
+    if(!(det > kDegenerateTangents * a * c)) return false;
+    const double ru = dot(d.first(), r), rv = dot(d.second(), r);
+    double du = (c * ru - b * rv) / det, dv = (a * rv - b * ru) / det;
+    const Range<double> ur = gf->parBounds(0), vr = gf->parBounds(1);
+    const double before = norm(r);
+    for(int h = 0; h < kRelaxHalvings; h++, du /= 2., dv /= 2.) {
+      const SPoint2 next(std::clamp(uv.x() + du, ur.low(), ur.high()),
+                         std::clamp(uv.y() + dv, vr.low(), vr.high()));
+      const GPoint p = gf->point(next);
+      if(!p.succeeded()) continue;
+      const SVector3 left(target.x() - p.x(), target.y() - p.y(),
+                          target.z() - p.z());
+      if(norm(left) < before) {
+        uv = next;
+        return true;
+      }
+    }
+    return true;
+  }
+
+  // A pattern mesh's interior nodes from their places x in the parameter plane
+  // relaxed on the surface: each node in turn moved to the mean of its
+  // neighbours in space and back onto the surface (stepTowards), sweep after
+  // sweep, a discrete harmonic map on the surface itself. The map in space
+  // that a face with a pole gets flattens a face whose boundary lies in one
+  // plane (a half sphere's great circle: its projection fell on the rim);
+  // this one stays on the surface throughout. nodes: the boundary's (first
+  // boundary_nodes); returns every node's parameters (the boundary's read
+  // from uv).
+  std::vector<SPoint2>
+  relaxPatternOnSurface(GFace *gf, const quadflow::PatternMesh &mesh,
+                        const std::vector<MVertex *> &nodes,
+                        const std::vector<Eigen::Vector2d> &boundaryUV,
+                        const std::vector<Eigen::Vector2d> &x)
+  {
+    std::vector<std::vector<int>> next(mesh.node_count);
+    for(const auto &q : mesh.quads)
+      for(int k = 0; k < 4; k++) {
+        next[q[k]].push_back(q[(k + 1) % 4]);
+        next[q[(k + 1) % 4]].push_back(q[k]);
+      }
+    std::vector<SPoint2> uv(mesh.node_count);
+    std::vector<SPoint3> at(mesh.node_count);
+    double edges = 0.;
+    for(int v = 0; v < mesh.node_count; v++) {
+      const bool onBoundary = v < mesh.boundary_nodes;
+      uv[v] = onBoundary ? SPoint2(boundaryUV[v].x(), boundaryUV[v].y()) :
+                           SPoint2(x[v].x(), x[v].y());
+      at[v] = onBoundary ? nodes[v]->point() : pointAt(gf, uv[v]);
+    }
+    for(const auto &q : mesh.quads)
+      for(int k = 0; k < 4; k++) edges += at[q[k]].distance(at[q[(k + 1) % 4]]);
+    const double tolerance =
+      kRelaxTolerance * edges / std::max<std::size_t>(1, 4 * mesh.quads.size());
+    for(int sweep = 0; sweep < kRelaxSweeps; sweep++) {
+      double moved = 0.;
+      for(int v = mesh.boundary_nodes; v < mesh.node_count; v++) {
+        SPoint3 mean(0., 0., 0.);
+        for(int w : next[v]) mean += at[w];
+        mean *= 1. / (double)next[v].size();
+        if(!stepTowards(gf, uv[v], mean)) continue;
+        const SPoint3 p = pointAt(gf, uv[v]);
+        moved = std::max(moved, p.distance(at[v]));
+        at[v] = p;
+      }
+      if(moved < tolerance) break;
+    }
+    return uv;
+  }
+
+  // The smallest shape measure (inverse condition number, against the
+  // surface's normal at the element's parameters, or its own where that
+  // vanishes) of a pattern mesh's quads, its boundary nodes at nodes and its
+  // interior ones at uv; the sign of every measure is the one that makes their
+  // sum positive (the loop may run either way in the parameter plane)
+  double placementQuality(GFace *gf, const quadflow::PatternMesh &mesh,
+                          const std::vector<MVertex *> &nodes,
+                          const std::vector<SPoint2> &uv)
+  {
+    std::vector<Eigen::Vector3d> points = positions(std::vector<MVertex *>(
+      nodes.begin(), nodes.begin() + mesh.boundary_nodes));
+    for(int v = mesh.boundary_nodes; v < mesh.node_count; v++) {
+      const SPoint3 p = pointAt(gf, uv[v]);
+      points.emplace_back(p.x(), p.y(), p.z());
+    }
+    std::vector<double> measures;
+    double sum = 0.;
+    for(const auto &q : mesh.quads) {
+      SPoint2 mid(0., 0.);
+      for(int k = 0; k < 4; k++) mid += uv[q[k]] * 0.25;
+      const SVector3 n = unit(gf->normal(mid));
+      const Eigen::Vector3d normal =
+        norm(n) > 0. ?
+          Eigen::Vector3d(n.x(), n.y(), n.z()) :
+          quadflow::polygon_normal(points, {q[0], q[1], q[2], q[3]});
+      const double m = quadflow::inverse_condition_number(points, q, normal);
+      measures.push_back(m);
+      sum += m;
+    }
+    double worst = 1.;
+    for(double m : measures) worst = std::min(worst, sum < 0. ? -m : m);
+    return worst;
+  }
+
   // Lays a pattern refined by chord counts s on gf, into out (cleared first
   // unless append): its boundary nodes are the
   // loop's nodes from position start on (loop runs counter-clockwise in the
@@ -271,11 +405,30 @@ namespace qfp {
       xy = quadflow::harmonic_positions(mesh, bxy);
       z = quadflow::harmonic_positions(mesh, bz);
     }
+    // next to a pole, the map in space projected, or the nodes relaxed on the
+    // surface, whichever shapes the quads better
+    std::vector<SPoint2> relaxed;
+    if(inSpace) {
+      relaxed = relaxPatternOnSurface(gf, mesh, nodes, boundary, x);
+      std::vector<SPoint2> projected = relaxed;
+      bool projects = true;
+      for(int v = total; v < mesh.node_count && projects; v++) {
+        const double guess[2] = {x[v].x(), x[v].y()};
+        const GPoint g =
+          gf->closestPoint(SPoint3(xy[v].x(), xy[v].y(), z[v].x()), guess);
+        projects = g.succeeded();
+        projected[v] = SPoint2(g.u(), g.v());
+      }
+      if(projects && placementQuality(gf, mesh, nodes, projected) >=
+                       placementQuality(gf, mesh, nodes, relaxed))
+        relaxed.clear();
+    }
     if(!append) out.clear();
     const bool added = addPatternMesh(
       gf, out, mesh, nodes,
       [&](int v) {
         if(!inSpace) return gf->point(x[v].x(), x[v].y());
+        if(!relaxed.empty()) return gf->point(relaxed[v]);
         const double guess[2] = {x[v].x(), x[v].y()};
         return gf->closestPoint(SPoint3(xy[v].x(), xy[v].y(), z[v].x()), guess);
       },

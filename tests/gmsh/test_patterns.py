@@ -74,6 +74,12 @@ SHAPES = {
     "torus": (lambda occ: occ.addTorus(0, 0, 0, 1, 0.3), 0.1, {"periodic grid (torus)"}),
     # one face: a seam from pole to pole and the two poles' degenerate curves
     "sphere": (lambda occ: occ.addSphere(0.5, -1, 2, 1.3), 0.1, {"cube sphere"}),
+    # half a ball: the half sphere's loop is two meridians and the two poles, a great circle
+    # in one plane, whose map in space put every interior node of its disk0 on the rim
+    # (SICN -1: Frontal-Delaunay + Blossom then, min 0.60); the nodes relaxed on the surface
+    # instead (min about 0.85). The flat face is two half disks (lens2).
+    "half sphere": (lambda occ: occ.addSphere(0, 0, 0, 1, angle3=math.pi), 0.1,
+                    {"disk0", "lens2"}, 0.8),
     # the same facing inwards: a spherical cavity in a box
     "spherical cavity": (lambda occ: occ.cut([(3, occ.addBox(-2, -2, -2, 4, 4, 4))],
                                              [(3, occ.addSphere(0, 0, 0, 1))]), 0.2,
