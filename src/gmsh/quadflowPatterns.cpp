@@ -28,6 +28,7 @@
 #include "quadflow/pattern_catalogue.h"
 #include "quadflow/pattern_mesh.h"
 #include "quadflow/surface_shape.h"
+#include "quadflow/time_budget.h"
 
 namespace qfp {
 
@@ -289,13 +290,14 @@ namespace qfp {
   // plane (a half sphere's great circle: its projection fell on the rim);
   // this one stays on the surface throughout. nodes: the boundary's (first
   // boundary_nodes); returns every node's parameters (the boundary's read
-  // from uv).
+  // from uv). No sweep starts once seconds have passed (0: no limit).
   std::vector<SPoint2>
   relaxPatternOnSurface(GFace *gf, const quadflow::PatternMesh &mesh,
                         const std::vector<MVertex *> &nodes,
                         const std::vector<Eigen::Vector2d> &boundaryUV,
-                        const std::vector<Eigen::Vector2d> &x)
+                        const std::vector<Eigen::Vector2d> &x, double seconds)
   {
+    const quadflow::TimeBudget clock(seconds);
     std::vector<std::vector<int>> next(mesh.node_count);
     for(const auto &q : mesh.quads)
       for(int k = 0; k < 4; k++) {
@@ -315,7 +317,7 @@ namespace qfp {
       for(int k = 0; k < 4; k++) edges += at[q[k]].distance(at[q[(k + 1) % 4]]);
     const double tolerance =
       kRelaxTolerance * edges / std::max<std::size_t>(1, 4 * mesh.quads.size());
-    for(int sweep = 0; sweep < kRelaxSweeps; sweep++) {
+    for(int sweep = 0; sweep < kRelaxSweeps && !clock.spent(); sweep++) {
       double moved = 0.;
       for(int v = mesh.boundary_nodes; v < mesh.node_count; v++) {
         SPoint3 mean(0., 0., 0.);
@@ -369,14 +371,15 @@ namespace qfp {
   // unless append): its boundary nodes are the
   // loop's nodes from position start on (loop runs counter-clockwise in the
   // parameter plane, or clockwise: the harmonic map does not care), interior
-  // nodes placed by a harmonic map in the parameter plane, or in space and
-  // projected onto the surface when inSpace (next to a pole, where the
-  // parameter plane squeezes a segment into a point).
+  // nodes placed by a harmonic map in the parameter plane, or when inSpace
+  // (next to a pole, where the parameter plane squeezes a segment into a
+  // point) in space and projected onto the surface, or relaxed on it, the
+  // relaxation within seconds (0: no limit).
   QuadflowPatternAttempt
   placePattern(GFace *gf, QuadflowPatternQuads &out, const quadflow::Pattern &p,
                const std::vector<int> &s, const std::vector<MVertex *> &loop,
                const std::vector<Eigen::Vector2d> &loopUV, int start,
-               bool inSpace, bool append)
+               bool inSpace, bool append, double seconds)
   {
     QuadflowPatternAttempt a;
     const int total = (int)loop.size();
@@ -409,7 +412,7 @@ namespace qfp {
     // surface, whichever shapes the quads better
     std::vector<SPoint2> relaxed;
     if(inSpace) {
-      relaxed = relaxPatternOnSurface(gf, mesh, nodes, boundary, x);
+      relaxed = relaxPatternOnSurface(gf, mesh, nodes, boundary, x, seconds);
       std::vector<SPoint2> projected = relaxed;
       bool projects = true;
       for(int v = total; v < mesh.node_count && projects; v++) {
@@ -598,8 +601,9 @@ namespace qfp {
     // pattern side 0 starts at the face's corner `rotation`
     int start = first;
     for(int i = 0; i < match.rotation; i++) start += a.sides[i];
-    const QuadflowPatternAttempt made = placePattern(
-      gf, out, p, match.s, shape.nodes, shape.uv, start, shape.poles);
+    const QuadflowPatternAttempt made =
+      placePattern(gf, out, p, match.s, shape.nodes, shape.uv, start,
+                   shape.poles, false, seconds);
     if(!made.meshed) return skip(made.reason);
     a.meshed = true;
     a.pattern = p.name;

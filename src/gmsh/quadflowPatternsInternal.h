@@ -72,7 +72,7 @@ namespace qfp {
   placePattern(GFace *gf, QuadflowPatternQuads &out, const quadflow::Pattern &p,
                const std::vector<int> &s, const std::vector<MVertex *> &loop,
                const std::vector<Eigen::Vector2d> &loopUV, int start,
-               bool inSpace = false, bool append = false);
+               bool inSpace = false, bool append = false, double seconds = 0.);
   bool readLoop(GFace *gf, const GEdgeLoop &edgeLoop, LoopShape &shape,
                 std::string &why);
 
