@@ -367,6 +367,40 @@ namespace qfp {
     return worst;
   }
 
+  // A pattern mesh's interior nodes next to a pole (the boundary's entries
+  // left empty): the map in space (xy, z) projected onto the surface, or the
+  // parameter plane's places x relaxed on it within seconds, whichever shapes
+  // the quads better (placementQuality); the relaxed ones where a projection
+  // fails
+  std::vector<GPoint>
+  placeNextToPole(GFace *gf, const quadflow::PatternMesh &mesh,
+                  const std::vector<MVertex *> &nodes,
+                  const std::vector<Eigen::Vector2d> &boundaryUV,
+                  const std::vector<Eigen::Vector2d> &x,
+                  const std::vector<Eigen::Vector2d> &xy,
+                  const std::vector<Eigen::Vector2d> &z, double seconds)
+  {
+    const std::vector<SPoint2> relaxed =
+      relaxPatternOnSurface(gf, mesh, nodes, boundaryUV, x, seconds);
+    std::vector<GPoint> projected(mesh.node_count);
+    std::vector<SPoint2> projectedUV = relaxed;
+    bool projects = true;
+    for(int v = mesh.boundary_nodes; v < mesh.node_count && projects; v++) {
+      const double guess[2] = {x[v].x(), x[v].y()};
+      projected[v] =
+        gf->closestPoint(SPoint3(xy[v].x(), xy[v].y(), z[v].x()), guess);
+      projects = projected[v].succeeded();
+      projectedUV[v] = SPoint2(projected[v].u(), projected[v].v());
+    }
+    if(projects && placementQuality(gf, mesh, nodes, projectedUV) >=
+                     placementQuality(gf, mesh, nodes, relaxed))
+      return projected;
+    std::vector<GPoint> onSurface(mesh.node_count);
+    for(int v = mesh.boundary_nodes; v < mesh.node_count; v++)
+      onSurface[v] = gf->point(relaxed[v]);
+    return onSurface;
+  }
+
   // Lays a pattern refined by chord counts s on gf, into out (cleared first
   // unless append): its boundary nodes are the
   // loop's nodes from position start on (loop runs counter-clockwise in the
@@ -408,32 +442,15 @@ namespace qfp {
       xy = quadflow::harmonic_positions(mesh, bxy);
       z = quadflow::harmonic_positions(mesh, bz);
     }
-    // next to a pole, the map in space projected, or the nodes relaxed on the
-    // surface, whichever shapes the quads better
-    std::vector<SPoint2> relaxed;
-    if(inSpace) {
-      relaxed = relaxPatternOnSurface(gf, mesh, nodes, boundary, x, seconds);
-      std::vector<SPoint2> projected = relaxed;
-      bool projects = true;
-      for(int v = total; v < mesh.node_count && projects; v++) {
-        const double guess[2] = {x[v].x(), x[v].y()};
-        const GPoint g =
-          gf->closestPoint(SPoint3(xy[v].x(), xy[v].y(), z[v].x()), guess);
-        projects = g.succeeded();
-        projected[v] = SPoint2(g.u(), g.v());
-      }
-      if(projects && placementQuality(gf, mesh, nodes, projected) >=
-                       placementQuality(gf, mesh, nodes, relaxed))
-        relaxed.clear();
-    }
+    const std::vector<GPoint> placed =
+      inSpace ? placeNextToPole(gf, mesh, nodes, boundary, x, xy, z, seconds) :
+                std::vector<GPoint>();
     if(!append) out.clear();
     const bool added = addPatternMesh(
       gf, out, mesh, nodes,
       [&](int v) {
         if(!inSpace) return gf->point(x[v].x(), x[v].y());
-        if(!relaxed.empty()) return gf->point(relaxed[v]);
-        const double guess[2] = {x[v].x(), x[v].y()};
-        return gf->closestPoint(SPoint3(xy[v].x(), xy[v].y(), z[v].x()), guess);
+        return placed[v];
       },
       a.reason);
     if(!added) return a;
