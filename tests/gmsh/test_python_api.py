@@ -1,6 +1,9 @@
 """quadflow through the Python API: Mesh.Algorithm = 13 for the whole model, and
 gmsh.model.mesh.setAlgorithm(2, tag, 13) for chosen surfaces only."""
 import os
+import re
+import subprocess
+import sys
 
 import qftest
 from qftest import check, gmsh
@@ -60,4 +63,44 @@ for s in stats:
     else:
         check(s["quads"] == 0 and s["triangles"] > 0,
               "API per surface: surface %d keeps Frontal-Delaunay triangles" % s["tag"])
+
+# 3. the logger at verbosity 99 around a recombination (patch 0017): recombineIntoQuads prints
+# from inside an unnamed OpenMP critical section, the logger stored each message inside one
+# too, and the thread waited for itself. In a child process, with a time limit.
+LOGGED_RECOMBINATION = '''
+import sys
+sys.path.insert(0, sys.argv[1])
+import gmsh
+gmsh.initialize(readConfigFiles=False)
+gmsh.option.setNumber("General.Terminal", 0)
+gmsh.option.setNumber("General.Verbosity", 99)
+gmsh.model.occ.addRectangle(0, 0, 0, 1, 1)
+gmsh.model.occ.synchronize()
+gmsh.option.setNumber("Mesh.MeshSizeMax", 0.1)
+gmsh.option.setNumber("Mesh.Algorithm", int(sys.argv[2]))
+gmsh.option.setNumber("Mesh.RecombineAll", 1)
+gmsh.logger.start()
+gmsh.model.mesh.generate(2)
+log = gmsh.logger.get()
+print("quads", len(gmsh.model.mesh.getElementsByType(3)[0]),
+      "topological", sum("Topological optimization" in line for line in log))
+gmsh.finalize()
+'''
+for algorithm in (6, 13):
+    try:
+        child = subprocess.run([sys.executable, "-c", LOGGED_RECOMBINATION, os.environ["GMSH_PYDIR"],
+                                str(algorithm)], stdout=subprocess.PIPE,
+                               stderr=subprocess.STDOUT, text=True, timeout=60,
+                               cwd=qftest.OUT)
+        out, code = child.stdout, child.returncode
+    except subprocess.TimeoutExpired:
+        out, code = "did not end within 60 s", None
+    found = re.search(r"quads (\d+) topological (\d+)", out)
+    check(code == 0 and found is not None and int(found.group(1)) > 0,
+          "API logger at verbosity 99, algorithm %d with Mesh.RecombineAll: meshed (%s)"
+          % (algorithm, out.strip().splitlines()[-1] if out.strip() else code))
+    if algorithm == 6:
+        check(found is not None and int(found.group(2)) > 0,
+              "API logger: the topological passes' messages are in the log (%s)"
+              % (found.group(0) if found else "-"))
 qftest.finish()
