@@ -698,7 +698,7 @@ def main():
     if pr:
         kept, cand = sum(r["faces_pattern"] for r in pr), sum(r["pattern_candidates"] for r in pr)
         faces = sum(int(r["surfaces"]) for r in pr if str(r.get("surfaces", "")).isdigit())
-        summary.append("quadflow patterns: %d of %d disk faces with at most 5 convex corners "
+        summary.append("quadflow patterns: %d of %d disk faces with at most 8 convex corners "
                        "(%.1f%%), %d of %d faces in all (%.1f%%), over %d models" % (
                            kept, cand, 100. * kept / max(cand, 1), kept, faces,
                            100. * kept / max(faces, 1), len(pr)))

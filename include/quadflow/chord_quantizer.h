@@ -75,4 +75,36 @@ struct PatternMatch {
 PatternMatch match_pattern(const PatternCatalogue &catalogue, const std::vector<int> &N,
                            int corners, const ChordOptions &options = ChordOptions());
 
+/// The sides of a loop of `total` segments between its corners (positions along the loop,
+/// ascending): N_i from corner i to corner i + 1; one side, the whole loop, for 0 or 1 corner.
+std::vector<int> sides_between(int total, const std::vector<int> &corners);
+
+/// A pattern for a disk whose convex corners no pattern solves, some of them taken as flat
+/// boundary nodes (two quads there instead of one, the corner's angle split between them).
+struct FlattenedMatch {
+  PatternMatch match;      ///< on sides_between(total, the corners kept); pattern -1: none
+  std::vector<int> kept;   ///< the corners kept, indices into the face's corners, ascending
+};
+
+/// Settings of match_pattern_flattening.
+struct FlattenOptions {
+  ChordOptions chords;           ///< its time budget holds for the whole search
+  int most_flattened = 2;        ///< corners taken as flat at most: a disk with more than
+                                 ///< max_corners + most_flattened gets none
+  double most_turn = 1.75;       ///< radians: a corner turning more (an interior angle below
+                                 ///< about 80 degrees) stays a corner
+  int max_corners = 8;           ///< the most corners the catalogue's layouts have
+};
+
+/// The fewest corners flattened (each subset of that size, of corners turning at most
+/// options.most_turn), then the pattern with the fewest irregular vertices, then the smallest
+/// summed turn of the corners flattened, then the best score.
+/// @param[in] total    the loop's segments
+/// @param[in] corners  positions of the face's convex corners along the loop, ascending
+/// @param[in] turn     each corner's turn in radians (to the inside of the loop)
+FlattenedMatch match_pattern_flattening(const PatternCatalogue &catalogue, int total,
+                                        const std::vector<int> &corners,
+                                        const std::vector<double> &turn,
+                                        const FlattenOptions &options = FlattenOptions());
+
 }  // namespace quadflow

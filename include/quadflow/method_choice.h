@@ -59,6 +59,7 @@ enum class ChoiceRule {
   chords,         ///< all-quad thanks to chords only, below chord_quality
   failed,         ///< the method failed, or its mesh is not valid
   pattern_weak,   ///< a valid pattern mesh below pattern_quality or with triangles
+  pattern_untried,  ///< a valid pattern mesh of a layout that competes with the chain
 };
 
 /// A candidate made by a method of the fallback chain, after its finish.
@@ -83,8 +84,11 @@ struct Choice {
 
 /// The verdict on a whole-face pattern mesh after its finish (nothing is held before it):
 /// keep when valid, all-quad and at least rules.pattern_quality; hold when valid (a later
-/// method may do better); try_next otherwise.
-Choice choose_pattern(const CandidateQuality &pattern, const ChoiceRules &rules);
+/// method may do better); try_next otherwise. An untried layout (compete: hex6, hept7, oct8,
+/// or a pattern with some of the face's corners taken as flat) is never kept at once: held
+/// when valid, it is kept only where the chain does no better.
+Choice choose_pattern(const CandidateQuality &pattern, const ChoiceRules &rules,
+                      bool compete = false);
 
 /// The verdict on a candidate of the fallback chain, held the best candidate so far if any.
 /// A failed or invalid candidate is dropped unless it is the last; with the time budget

@@ -69,6 +69,11 @@ SurfaceShape classify_surface(const std::vector<LoopCurves> &loops);
 /// @param[in] shape  from classify_surface
 std::pair<int, int> tube_circles(const SurfaceShape &shape);
 
+/// The most convex corners of a disk that patterns/ has a layout for (oct8); a disk with more
+/// gets a pattern only with some of its corners taken as flat (match_pattern_flattening).
+/// likely_pattern predicts one for at most 5.
+constexpr int kMostDiskCorners = 8;
+
 /// The corners of one loop, counted.
 struct LoopCorners {
   int convex = 0;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <tuple>
 
 namespace quadflow {
 
@@ -225,6 +226,89 @@ PatternMatch match_pattern(const PatternCatalogue &catalogue, const std::vector<
         best.score = sol.score;
       }
     }
+  }
+  return best;
+}
+
+std::vector<int> sides_between(int total, const std::vector<int> &corners)
+{
+  const int m = (int)corners.size();
+  if(m <= 1) return {total};
+  std::vector<int> N(m);
+  for(int i = 0; i < m; i++) N[i] = (corners[(i + 1) % m] - corners[i] + total) % total;
+  return N;
+}
+
+namespace {
+
+  // the subsets of {0 .. n-1} with k elements, each as ascending indices, in lexicographic
+  // order; `visit` returns false to stop
+  template <class Visit> void each_subset(int n, int k, Visit visit)
+  {
+    std::vector<int> pick(k);
+    std::iota(pick.begin(), pick.end(), 0);
+    while(k <= n) {
+      if(!visit(pick)) return;
+      int i = k - 1;
+      while(i >= 0 && pick[i] == n - k + i) i--;
+      if(i < 0) return;
+      pick[i]++;
+      for(int j = i + 1; j < k; j++) pick[j] = pick[j - 1] + 1;
+    }
+  }
+
+  // the corners kept when `dropped` (ascending indices) are flattened
+  std::vector<int> kept_corners(int m, const std::vector<int> &dropped)
+  {
+    std::vector<int> kept;
+    for(int i = 0, d = 0; i < m; i++) {
+      if(d < (int)dropped.size() && dropped[d] == i)
+        d++;
+      else
+        kept.push_back(i);
+    }
+    return kept;
+  }
+
+}  // namespace
+
+FlattenedMatch match_pattern_flattening(const PatternCatalogue &catalogue, int total,
+                                        const std::vector<int> &corners,
+                                        const std::vector<double> &turn,
+                                        const FlattenOptions &options)
+{
+  const TimeBudget budget(options.chords.time_budget);
+  const int m = (int)corners.size();
+  FlattenedMatch best;
+  // (irregular vertices, summed turn flattened, score) of the best so far
+  std::tuple<int, double, double> best_key{std::numeric_limits<int>::max(), 0., 0.};
+  const int fewest = std::max(1, m - options.max_corners);
+  for(int k = fewest; k <= std::min(m, options.most_flattened); k++) {
+    each_subset(m, k, [&](const std::vector<int> &dropped) {
+      if(best.match.pattern >= 0 && budget.spent()) return false;
+      double flattened = 0.;
+      for(int i : dropped) {
+        if(turn[i] > options.most_turn) return true;
+        flattened += turn[i];
+      }
+      const std::vector<int> kept = kept_corners(m, dropped);
+      std::vector<int> at;
+      for(int i : kept) at.push_back(corners[i]);
+      ChordOptions chords = options.chords;
+      chords.time_budget = budget.left();
+      const PatternMatch match =
+        match_pattern(catalogue, sides_between(total, at), (int)kept.size(), chords);
+      if(match.pattern < 0) return true;
+      const Pattern &p = catalogue.patterns[match.pattern];
+      const std::tuple<int, double, double> key{
+        p.irregular + (int)p.boundary_irregular.size(), flattened, match.score};
+      if(key < best_key) {
+        best_key = key;
+        best = {match, kept};
+      }
+      return true;
+    });
+    if(best.match.pattern >= 0) break;
   }
   return best;
 }

@@ -34,13 +34,14 @@ bool better(const CandidateQuality &a, const CandidateQuality &b)
   return a.min_sicn > b.min_sicn;
 }
 
-Choice choose_pattern(const CandidateQuality &pattern, const ChoiceRules &rules)
+Choice choose_pattern(const CandidateQuality &pattern, const ChoiceRules &rules, bool compete)
 {
   Choice choice;
   if(!(pattern.min_sicn > rules.min_quality)) {
     choice.reason = invalid_reason(pattern.min_sicn, rules.min_quality);
     return verdict(Verdict::try_next, ChoiceRule::failed, choice);
   }
+  if(compete) return verdict(Verdict::hold, ChoiceRule::pattern_untried, choice);
   if(pattern.triangles == 0 && pattern.min_sicn >= rules.pattern_quality)
     return verdict(Verdict::keep, ChoiceRule::good, choice);
   return verdict(Verdict::hold, ChoiceRule::pattern_weak, choice);

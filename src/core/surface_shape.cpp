@@ -11,7 +11,11 @@ namespace quadflow {
 
 namespace {
 
-constexpr int kMostDiskCorners = 5;  // the catalogue's disks have 0 to 5 corners
+// The prediction's limit stays at pent5's 5 corners: a disk with 6 to 8 corners rarely gets
+// a pattern (at 2% of the diagonal over 50 CAD models, 14 of them none of hex6, hept7 and
+// oct8 solves), and a disk predicted to get one is left out of the guiding field, which
+// moves the curves' meshes around it.
+constexpr int kMostPredictedCorners = 5;
 
 // how often each curve is in a loop
 std::map<int, int> occurrences(const LoopCurves &loop)
@@ -185,7 +189,7 @@ bool likely_pattern(const SurfaceShape &shape, const std::vector<LoopCorners> &c
     return true;
   case SurfaceKind::disk:
     return corners.size() == 1 && corners[0].reflex == 0 &&
-           corners[0].convex <= kMostDiskCorners;
+           corners[0].convex <= kMostPredictedCorners;
   case SurfaceKind::ring: return ring_corners_fit(corners);
   case SurfaceKind::other: return shape.holed_wall && ring_corners_fit(corners);
   default: return false;

@@ -613,12 +613,14 @@ namespace {
       misses +=
         (misses.empty() ? "; not: " : ", ") + std::to_string(n) + " " + why;
     Msg::Info(
-      "Quadflow: patterns: %d of %d disk surfaces with at most 5 convex "
+      "Quadflow: patterns: %d of %d disk surfaces with at most %d convex "
       "corners meshed by a pattern, SICN min %.4g mean %.4g, %d below %g (%d "
-      "pattern meshes made, %d patterns in the catalogue)%s",
-      p.kept, p.candidates, p.minSICN, p.elements ? p.sumSICN / p.elements : 0.,
-      p.belowTarget, quadflowSettings().patternQuality, p.meshes,
-      quadflowPatternCount(), misses.c_str());
+      "pattern meshes made, %d patterns in the catalogue, %d with convex "
+      "corners taken as flat)%s",
+      p.kept, p.candidates, quadflow::kMostDiskCorners, p.minSICN,
+      p.elements ? p.sumSICN / p.elements : 0., p.belowTarget,
+      quadflowSettings().patternQuality, p.meshes, quadflowPatternCount(),
+      p.flattened, misses.c_str());
   }
 
 } // namespace

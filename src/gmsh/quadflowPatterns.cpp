@@ -121,12 +121,16 @@ namespace qfp {
   int cornerKind(SVector3 n, SVector3 tin, SVector3 tout, double orientation,
                  bool pole)
   {
+    return quadflow::corner_kind(cornerTurn(n, tin, tout, orientation), pole);
+  }
+
+  double cornerTurn(SVector3 n, SVector3 tin, SVector3 tout, double orientation)
+  {
     n = unit(n);
     tin = unit(tin - n * dot(tin, n));
     tout = unit(tout - n * dot(tout, n));
-    const double turn =
-      orientation * std::atan2(dot(n, crossprod(tin, tout)), dot(tin, tout));
-    return quadflow::corner_kind(turn, pole);
+    return orientation *
+           std::atan2(dot(n, crossprod(tin, tout)), dot(tin, tout));
   }
 
   const quadflow::Pattern *namedPattern(const std::string &name)
@@ -529,6 +533,7 @@ namespace qfp {
     const double signed_ = signedArea(uv);
     const double orientation = signed_ > 0. ? 1. : -1.;
     shape.area = std::abs(signed_);
+    std::map<int, double> turnAt, reversedTurn; // convex corners', by position
     for(std::size_t k = 0; k < curves.size(); k++) {
       const int at = junction[k];
       const LoopCurve &in = curves[(k + curves.size() - 1) % curves.size()];
@@ -547,9 +552,12 @@ namespace qfp {
         why = "a corner where the surface or a curve has no tangent";
         return false;
       }
-      const int kind = cornerKind(n, tin, tout, orientation, atPole);
-      if(kind > 0)
+      const double turn = cornerTurn(n, tin, tout, orientation);
+      const int kind = quadflow::corner_kind(turn, atPole);
+      if(kind > 0) {
         shape.convex.push_back(at);
+        turnAt[at] = turn;
+      }
       else if(kind < 0)
         shape.reflex.push_back(at);
     }
@@ -558,10 +566,16 @@ namespace qfp {
       std::reverse(loop.begin() + 1, loop.end());
       std::reverse(uv.begin() + 1, uv.end());
       for(auto *list : {&shape.convex, &shape.reflex})
-        for(int &c : *list) c = (total - c) % total;
+        for(int &c : *list) {
+          const int was = c;
+          c = (total - c) % total;
+          if(list == &shape.convex) reversedTurn[c] = turnAt[was];
+        }
+      turnAt.swap(reversedTurn);
     }
     for(auto *list : {&shape.convex, &shape.reflex})
       std::sort(list->begin(), list->end());
+    for(int c : shape.convex) shape.convexTurn.push_back(turnAt[c]);
     for(const SPoint2 &p : uv) shape.uv.emplace_back(p.x(), p.y());
     return true;
   }
@@ -569,6 +583,9 @@ namespace qfp {
 } // namespace qfp
 
 namespace qfp {
+
+  // the seed's layouts have at most 5 corners (pent5)
+  constexpr int kMostSeedCorners = 5;
 
   // A disk: the best pattern of the catalogue for its corners and side counts
   QuadflowPatternAttempt meshDisk(GFace *gf, QuadflowPatternQuads &out,
@@ -591,39 +608,60 @@ namespace qfp {
         return skip("a boundary node twice in the loop");
     }
     if(!shape.reflex.empty()) return skip("a reflex corner");
-    const std::vector<int> &corners = shape.convex;
+    std::vector<int> corners = shape.convex;
     a.corners = (int)corners.size();
-    if(corners.size() > 5) return skip("more than 5 convex corners");
-    a.candidate = true;
-
+    a.candidate = a.corners <= quadflow::kMostDiskCorners;
     // sides, from the first corner (or the loop's first node)
-    const int m = (int)corners.size();
-    if(m <= 1)
-      a.sides = {total};
-    else
-      for(int i = 0; i < m; i++)
-        a.sides.push_back((corners[(i + 1) % m] - corners[i] + total) % total);
+    a.sides = quadflow::sides_between(total, corners);
     for(int n : a.sides)
       if(n <= 0) return skip("two corners at one node");
-    const int first = m ? corners[0] : 0;
 
     // the search stops at the deadline only once it has a match: no match is
     // never the budget's doing
+    const quadflow::TimeBudget budget(seconds);
     quadflow::ChordOptions search;
     search.time_budget = seconds;
-    const quadflow::PatternMatch match =
-      quadflow::match_pattern(catalogue().catalogue, a.sides, m, search);
-    if(match.pattern < 0) return skip("no pattern solves its side counts");
+    quadflow::PatternMatch match;
+    if(a.candidate)
+      match = quadflow::match_pattern(catalogue().catalogue, a.sides, a.corners,
+                                      search);
+    std::vector<int> sides = a.sides;
+    if(match.pattern < 0) {
+      // none for the face's own corners: some of its weakest taken as flat
+      quadflow::FlattenOptions flatten;
+      flatten.chords.time_budget = budget.left();
+      flatten.max_corners = quadflow::kMostDiskCorners;
+      const quadflow::FlattenedMatch flat = quadflow::match_pattern_flattening(
+        catalogue().catalogue, total, corners, shape.convexTurn, flatten);
+      if(flat.match.pattern < 0)
+        return skip(a.candidate ? "no pattern solves its side counts" :
+                                  "more than " +
+                                    std::to_string(quadflow::kMostDiskCorners) +
+                                    " convex corners");
+      match = flat.match;
+      a.flattened = a.corners - (int)flat.kept.size();
+      std::vector<int> kept;
+      for(int i : flat.kept) kept.push_back(corners[i]);
+      corners = kept;
+      sides = quadflow::sides_between(total, corners);
+    }
     const quadflow::Pattern &p = catalogue().catalogue.patterns[match.pattern];
     // pattern side 0 starts at the face's corner `rotation`
-    int start = first;
-    for(int i = 0; i < match.rotation; i++) start += a.sides[i];
+    int start = corners.empty() ? 0 : corners[0];
+    for(int i = 0; i < match.rotation; i++) start += sides[i];
     const QuadflowPatternAttempt made =
       placePattern(gf, out, p, match.s, shape.nodes, shape.uv, start,
                    shape.poles, false, seconds);
     if(!made.meshed) return skip(made.reason);
     a.meshed = true;
     a.pattern = p.name;
+    // B0.step's two six-cornered faces: hex6 at min SICN 0.61 where
+    // Frontal-Delaunay + Blossom reached 0.66
+    a.untried = a.flattened > 0 || (int)p.corners.size() > kMostSeedCorners;
+    if(a.flattened)
+      Msg::Debug("Quadflow: surface %d: %s with %d of its %d convex corners "
+                 "taken as flat",
+                 gf->tag(), p.name.c_str(), a.flattened, a.corners);
     return a;
   }
 

@@ -60,8 +60,11 @@ struct QuadflowPatternAttempt {
   std::shared_ptr<QuadflowPatternQuads> quads; // when meshed
   std::string pattern; // the pattern's name, when meshed
   int corners = -1; // convex corners found, -1 when the surface is not a disk
-  bool candidate =
-    false; // a disk with at most 5 corners, all convex: a pattern may fit
+  bool candidate = false; // a disk with at most quadflow::kMostDiskCorners
+                          // corners, all convex: a pattern may fit
+  int flattened = 0; // convex corners the pattern takes as flat boundary nodes
+  bool untried = false; // a layout of more than 5 corners, or corners taken as
+                        // flat: it competes with the fallback chain
   std::vector<int> sides; // segments between successive corners
   std::string reason; // why no pattern was applied, when not meshed
 };

@@ -45,6 +45,7 @@ namespace qfp {
     std::vector<MVertex *> nodes;
     std::vector<Eigen::Vector2d> uv;
     std::vector<int> convex, reflex; // positions in nodes, ascending
+    std::vector<double> convexTurn; // each convex corner's turn (radians)
     int poles = 0; // degenerate curves (points of the loop)
     double area = 0.; // |signed area| in the parameter plane
   };
@@ -62,6 +63,9 @@ namespace qfp {
   double signedArea(const std::vector<SPoint2> &p);
   int cornerKind(SVector3 n, SVector3 tin, SVector3 tout, double orientation,
                  bool pole = false);
+  // the loop's turn there, in radians, positive to its inside (cornerKind's)
+  double cornerTurn(SVector3 n, SVector3 tin, SVector3 tout,
+                    double orientation);
   const quadflow::Pattern *namedPattern(const std::string &name);
   bool addPatternMesh(GFace *gf, QuadflowPatternQuads &out,
                       const quadflow::PatternMesh &mesh,

@@ -26,6 +26,7 @@ struct QuadflowPatternTotals {
   int candidates = 0, meshes = 0, kept = 0;
   double minSICN = 1., sumSICN = 0.; // over the elements of kept ones
   int elements = 0, belowTarget = 0; // ... and those below the option
+  int flattened = 0; // kept ones with convex corners taken as flat
   std::map<std::string, int> misses;
 };
 

@@ -305,7 +305,8 @@ namespace {
     c.quality = quadflowMeasure(c.mesh);
     bool chords = false;
     finishCandidate(c, chords);
-    const quadflow::Choice choice = quadflow::choose_pattern(c.quality, _rules);
+    const quadflow::Choice choice =
+      quadflow::choose_pattern(c.quality, _rules, _pattern.untried);
     if(choice.verdict == Verdict::keep) {
       keep(std::move(c));
       return;
@@ -533,6 +534,7 @@ namespace {
       return;
     }
     p.kept++;
+    p.flattened += _pattern.flattened > 0;
     p.minSICN = std::min(p.minSICN, _report.min_sicn);
     p.sumSICN += _report.sum_sicn;
     p.elements += _report.quads + _report.triangles;

@@ -68,6 +68,11 @@ TEST_CASE("choose_pattern: kept from the pattern quality up, held below, dropped
   ChoiceRules lenient;
   lenient.pattern_quality = 0.2;
   CHECK(choose_pattern(quality(40, 0, 0.3), lenient).verdict == Verdict::keep);
+  // a layout that competes (hex6, or corners taken as flat) is held however good
+  const auto untried = choose_pattern(quality(40, 0, 0.95), rules, true);
+  CHECK(untried.verdict == Verdict::hold);
+  CHECK(untried.rule == ChoiceRule::pattern_untried);
+  CHECK(choose_pattern(quality(40, 0, 1e-7), rules, true).verdict == Verdict::try_next);
 }
 
 TEST_CASE("choose_method: a valid all-quad mesh is kept", "[method_choice]")

@@ -12,6 +12,7 @@
 #include "quadflow/chord_quantizer.h"
 #include "quadflow/pattern_catalogue.h"
 #include "quadflow/pattern_mesh.h"
+#include "quadflow/surface_shape.h"
 
 using quadflow::Pattern;
 
@@ -98,6 +99,36 @@ TEST_CASE("builtin_patterns: the seed's nine kinds and more, all valid", "[patte
   CHECK(named("drop1").irregular == 3);
   // the mirror image of an asymmetric pattern is in the catalogue too
   CHECK(named("quad4-l~").w.size() == 4);
+  // issue 21: disks with 6 to 8 convex corners, m - 4 vertices of valence 5, and none with
+  // more corners than kMostDiskCorners (likely_pattern's limit)
+  CHECK(named("hex6").irregular == 2);
+  CHECK(named("hept7").irregular == 3);
+  CHECK(named("oct8").irregular == 4);
+  for(int m = 6; m <= quadflow::kMostDiskCorners; m++) CHECK(by_corners[m] >= 1);
+  CHECK(by_corners.rbegin()->first == quadflow::kMostDiskCorners);
+}
+
+TEST_CASE("match_pattern: six, seven and eight convex corners", "[patterns]")
+{
+  // {sides, the pattern expected}: a hexagon and an octagon of equal sides, a heptagon whose
+  // sides through hept7's glued nodes are longer
+  const std::vector<std::pair<std::vector<int>, std::string>> faces = {
+    {{4, 4, 4, 4, 4, 4}, "hex6"},
+    {{6, 4, 4, 8, 4, 4, 6}, "hept7"},
+    {{6, 6, 6, 6, 6, 6, 6, 6}, "oct8"}};
+  for(const auto &[N, name] : faces) {
+    INFO(name);
+    const int m = (int)N.size();
+    const quadflow::PatternMatch match = quadflow::match_pattern(catalogue(), N, m);
+    REQUIRE(match.pattern >= 0);
+    const Pattern &p = catalogue().patterns[match.pattern];
+    CHECK(p.name.rfind(name, 0) == 0);
+    // the chords give each side of the face its count (pattern side i on face side i + r)
+    const std::vector<int> got = sides_of(p, match.s);
+    for(int i = 0; i < m; i++) CHECK(got[i] == N[(i + match.rotation) % m]);
+  }
+  // the octagon's short sides (two chords each) pair up: 2 + 8 against 2 + 2 has no solution
+  CHECK(quadflow::match_pattern(catalogue(), {14, 8, 14, 2, 11, 26, 11, 2}, 8).pattern < 0);
 }
 
 TEST_CASE("complete_pattern: tri3 of the style sketch, chords and w_ij", "[patterns]")
@@ -130,6 +161,89 @@ TEST_CASE("sliver3: a three-corner sliver whose short side is one segment", "[pa
   const quadflow::PatternMatch tri = quadflow::match_pattern(catalogue, {4, 7, 7}, 3);
   REQUIRE(tri.pattern >= 0);
   CHECK(catalogue.patterns[tri.pattern].name == "tri3");
+}
+
+TEST_CASE("sides_between: the segments from each corner to the next", "[patterns]")
+{
+  CHECK(quadflow::sides_between(12, {0, 3, 6, 9}) == std::vector<int>{3, 3, 3, 3});
+  CHECK(quadflow::sides_between(12, {2, 5, 11}) == std::vector<int>{3, 6, 3});
+  // no corner or one: the whole loop
+  CHECK(quadflow::sides_between(10, {4}) == std::vector<int>{10});
+  CHECK(quadflow::sides_between(10, {}) == std::vector<int>{10});
+}
+
+namespace {
+
+  // the flattened match solves the sides between the corners it keeps
+  void check_flattened(const quadflow::FlattenedMatch &f, int total,
+                       const std::vector<int> &corners)
+  {
+    REQUIRE(f.match.pattern >= 0);
+    std::vector<int> at;
+    for(int i : f.kept) at.push_back(corners[i]);
+    const std::vector<int> N = quadflow::sides_between(total, at);
+    const Pattern &p = catalogue().patterns[f.match.pattern];
+    REQUIRE(p.side_count() == (int)N.size());
+    const std::vector<int> got = sides_of(p, f.match.s);
+    for(int i = 0; i < (int)N.size(); i++)
+      CHECK(got[i] == N[(i + f.match.rotation) % N.size()]);
+  }
+
+}  // namespace
+
+TEST_CASE("match_pattern_flattening: weak corners taken as flat where no pattern fits",
+          "[patterns]")
+{
+  // a sliver triangle of sides 2, 4, 2 (Block.stp, ellipses.brep): tri3 needs each side
+  // shorter than the two others together; without corner 0, the corner between the two short
+  // sides, it is a half disk of sides 4 and 4 (lens2)
+  const std::vector<int> tip{0, 2, 6};
+  REQUIRE(quadflow::match_pattern(catalogue(), quadflow::sides_between(8, tip), 3).pattern < 0);
+  const quadflow::FlattenedMatch lens =
+    quadflow::match_pattern_flattening(catalogue(), 8, tip, {1.2, 2.5, 2.5});
+  check_flattened(lens, 8, tip);
+  CHECK(lens.kept == std::vector<int>{1, 2});
+  CHECK(catalogue().patterns[lens.match.pattern].name == "lens2");
+  // a corner turning more than most_turn stays one: then nothing fits
+  CHECK(quadflow::match_pattern_flattening(catalogue(), 8, tip, {2.0, 2.5, 2.5})
+          .match.pattern < 0);
+  quadflow::FlattenOptions sharp;
+  sharp.most_turn = 2.1;
+  CHECK(quadflow::match_pattern_flattening(catalogue(), 8, tip, {2.0, 2.5, 2.5}, sharp)
+          .kept == std::vector<int>{1, 2});
+
+  // a hexagon of sides of 2 (hex6 needs 4 on two): corners flattened until one fits, never
+  // more than most_flattened
+  const std::vector<int> hexagon{0, 2, 4, 6, 8, 10};
+  const std::vector<double> turns{1.1, 1.0, 1.1, 1.1, 1.05, 1.1};
+  REQUIRE(quadflow::match_pattern(catalogue(), quadflow::sides_between(12, hexagon), 6)
+            .pattern < 0);
+  const quadflow::FlattenedMatch hex =
+    quadflow::match_pattern_flattening(catalogue(), 12, hexagon, turns);
+  check_flattened(hex, 12, hexagon);
+  CHECK(hex.kept.size() >= 4);
+  CHECK(hex.kept.size() < 6);
+  quadflow::FlattenOptions one;
+  one.most_flattened = 1;
+  const quadflow::FlattenedMatch hex1 =
+    quadflow::match_pattern_flattening(catalogue(), 12, hexagon, turns, one);
+  CHECK(hex1.match.pattern < 0);  // no five-cornered layout takes 4, 2, 2, 2, 2
+  // two opposite corners flattened: a quad of sides 4, 2, 4, 2 (quad4, no irregular vertex);
+  // of the three opposite pairs, the one turning least (corners 1 and 4, not the first found)
+  CHECK(catalogue().patterns[hex.match.pattern].name == "quad4");
+  CHECK(hex.kept == std::vector<int>{0, 2, 3, 5});
+
+  // more corners than max_corners: at least the surplus flattened
+  std::vector<int> twelve;
+  for(int k = 0; k < 12; k++) twelve.push_back(3 * k);
+  const quadflow::FlattenedMatch many = quadflow::match_pattern_flattening(
+    catalogue(), 36, twelve, std::vector<double>(12, 0.6), {{}, 4, 1.75, 8});
+  check_flattened(many, 36, twelve);
+  CHECK(many.kept.size() == 8);
+  CHECK(catalogue().patterns[many.match.pattern].name == "oct8");
+  CHECK(quadflow::match_pattern_flattening(catalogue(), 36, twelve,
+                                           std::vector<double>(12, 0.6), {{}, 3, 1.75, 8})
+          .match.pattern < 0);
 }
 
 TEST_CASE("mirrored: reverses the sides and keeps the layout valid", "[patterns]")

@@ -133,6 +133,7 @@ TEST_CASE("likely_pattern: what the pattern meshers will most likely take", "[su
   const quadflow::SurfaceShape disk = classify_surface({loop({1, 2, 3, 4})});
   CHECK(quadflow::likely_pattern(disk, {LoopCorners{4, 0, 1.}}, false));
   CHECK(quadflow::likely_pattern(disk, {LoopCorners{5, 0, 1.}}, false));
+  // hex6, hept7 and oct8 rarely solve a CAD face's sides: not predicted
   CHECK_FALSE(quadflow::likely_pattern(disk, {LoopCorners{6, 0, 1.}}, false));
   CHECK_FALSE(quadflow::likely_pattern(disk, {LoopCorners{4, 1, 1.}}, false));
   CHECK_FALSE(quadflow::likely_pattern(disk, {}, false));  // corners not measured

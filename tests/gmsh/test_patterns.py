@@ -13,6 +13,7 @@ from qftest import check, gmsh, polygon
 # irregular interior vertices each pattern prescribes (patterns/README.md)
 IRREGULAR = {"quad4": 0, "quad4-u": 4, "quad4-l": 2, "quad4-t": 2, "quad4-tu": 6, "tri3": 1,
              "pent5": 1, "pent5-t": 3, "disk0": 4, "lens2": 2, "drop1": 3,
+             "hex6": 2, "hept7": 3, "oct8": 4,
              # and one boundary node of 3 quads
              "sliver3": 2}
 IRREGULAR.update({k + "~": v for k, v in list(IRREGULAR.items())})
@@ -52,12 +53,38 @@ def regular(n, r=1.):
             for k in range(n)]
 
 
+def bent_polygon(occ, n, bend):
+    """The corners of a regular n-gon joined by circle arcs bowed inwards, each arc turning by
+    bend radians: a planar face whose n convex corners all turn by more than 360 / n degrees
+    (a planar octagon of straight sides turns by 45 degrees at each corner, the limit of a
+    corner)."""
+    corners = regular(n)
+    tags = [occ.addPoint(x, y, 0) for x, y in corners]
+    arcs = []
+    for k in range(n):
+        a, b = corners[k], corners[(k + 1) % n]
+        mx, my = (a[0] + b[0]) / 2, (a[1] + b[1]) / 2
+        # the arc's centre on the chord's bisector, outside the polygon
+        beyond = math.dist(a, b) / 2 / math.tan(bend / 2) / math.hypot(mx, my)
+        centre = occ.addPoint(mx * (1 + beyond), my * (1 + beyond), 0)
+        arcs.append(occ.addCircleArc(tags[k], centre, tags[(k + 1) % n]))
+    return occ.addPlaneSurface([occ.addCurveLoop(arcs)])
+
+
 # name: (builder, mesh size, the patterns expected on its faces)
 SHAPES = {
     "box": (lambda occ: occ.addBox(0, 0, 0, 1, 1, 1), 0.1, {"quad4"}),
     "triangle": (lambda occ: polygon(occ, [(0, 0), (2, 0), (0.8, 1.5)]), 0.1, {"tri3"}),
     "pentagon": (lambda occ: polygon(occ, regular(5)), 0.1, {"pent5"}),
     "disk": (lambda occ: occ.addDisk(0, 0, 0, 1, 1), 0.1, {"disk0"}),
+    # six to eight convex corners (issue 21): m - 4 vertices of valence 5
+    "hexagon": (lambda occ: polygon(occ, regular(6)), 0.1, {"hex6"}),
+    "heptagon": (lambda occ: polygon(occ, regular(7)), 0.1, {"hept7", "hept7~"}),
+    "octagon of bent sides": (lambda occ: bent_polygon(occ, 8, 0.5), 0.1, {"oct8"}),
+    # sides of 2 segments, which hex6 cannot take (two of its sides need 4): two opposite
+    # corners taken as flat make it a quad of sides 4, 2, 4, 2 (min SICN about 0.69, kept
+    # because the chain does no better; main() checks the log says so)
+    "coarse hexagon": (lambda occ: polygon(occ, regular(6)), 0.5, {"quad4"}),
     "half disk": (half_disk, 0.1, {"lens2"}),
     "drop": (drop, 0.1, {"drop1"}),
     "trapezoid": (lambda occ: polygon(occ, [(0, 0), (2, 0), (1.5, 1), (0.5, 1)]), 0.1,
@@ -260,6 +287,15 @@ def main():
         build(gmsh.model.occ)
         gmsh.model.occ.synchronize()
         mesh_and_check(label, size, expected, *floor)
+
+    # the coarse hexagon's quad4 is one with corners taken as flat
+    gmsh.clear()
+    gmsh.model.add("flattened")
+    polygon(gmsh.model.occ, regular(6))
+    gmsh.model.occ.synchronize()
+    flat = re.findall(r"(\d+) with convex corners taken as flat", qftest.mesh_surfaces(0.5))
+    check(flat == ["1"], "coarse hexagon: the patterns line counts 1 with convex corners taken "
+          "as flat (got %s)" % flat)
 
     # patterns off: the same plate goes to Packing of Parallelograms
     gmsh.clear()
