@@ -587,6 +587,25 @@ namespace qfp {
   // the seed's layouts have at most 5 corners (pent5)
   constexpr int kMostSeedCorners = 5;
 
+  // A pattern for the loop with some of its convex corners taken as flat
+  // (quadflow::match_pattern_flattening): corners becomes the positions of
+  // those kept. False when none fits.
+  bool matchFlattened(const LoopShape &shape, double seconds,
+                      std::vector<int> &corners, quadflow::PatternMatch &match)
+  {
+    quadflow::FlattenOptions flatten;
+    flatten.chords.time_budget = seconds;
+    flatten.max_corners = quadflow::kMostDiskCorners;
+    const quadflow::FlattenedMatch flat = quadflow::match_pattern_flattening(
+      catalogue().catalogue, (int)shape.nodes.size(), shape.convex,
+      shape.convexTurn, flatten);
+    if(flat.match.pattern < 0) return false;
+    match = flat.match;
+    corners.clear();
+    for(int i : flat.kept) corners.push_back(shape.convex[i]);
+    return true;
+  }
+
   // A disk: the best pattern of the catalogue for its corners and side counts
   QuadflowPatternAttempt meshDisk(GFace *gf, QuadflowPatternQuads &out,
                                   double seconds)
@@ -625,26 +644,15 @@ namespace qfp {
     if(a.candidate)
       match = quadflow::match_pattern(catalogue().catalogue, a.sides, a.corners,
                                       search);
-    std::vector<int> sides = a.sides;
-    if(match.pattern < 0) {
-      // none for the face's own corners: some of its weakest taken as flat
-      quadflow::FlattenOptions flatten;
-      flatten.chords.time_budget = budget.left();
-      flatten.max_corners = quadflow::kMostDiskCorners;
-      const quadflow::FlattenedMatch flat = quadflow::match_pattern_flattening(
-        catalogue().catalogue, total, corners, shape.convexTurn, flatten);
-      if(flat.match.pattern < 0)
-        return skip(a.candidate ? "no pattern solves its side counts" :
-                                  "more than " +
-                                    std::to_string(quadflow::kMostDiskCorners) +
-                                    " convex corners");
-      match = flat.match;
-      a.flattened = a.corners - (int)flat.kept.size();
-      std::vector<int> kept;
-      for(int i : flat.kept) kept.push_back(corners[i]);
-      corners = kept;
-      sides = quadflow::sides_between(total, corners);
-    }
+    // none for the face's own corners: some of its weakest taken as flat
+    if(match.pattern < 0 &&
+       !matchFlattened(shape, budget.left(), corners, match))
+      return skip(a.candidate ?
+                    "no pattern solves its side counts" :
+                    "more than " + std::to_string(quadflow::kMostDiskCorners) +
+                      " convex corners");
+    a.flattened = a.corners - (int)corners.size();
+    const std::vector<int> sides = quadflow::sides_between(total, corners);
     const quadflow::Pattern &p = catalogue().catalogue.patterns[match.pattern];
     // pattern side 0 starts at the face's corner `rotation`
     int start = corners.empty() ? 0 : corners[0];
