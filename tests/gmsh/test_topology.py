@@ -2,9 +2,12 @@
 benchmark models at 2% of the diagonal, meshed with it off and on, and on a square whose
 patterns are switched off (its ideal quad mesh, a grid, has no irregular vertex at all).
 
-With the pass off, the mesh is the one quadflow made before the pass existed: byte for byte
-the file of commit 9739ee0 (its md5 below, from `gmsh MODEL -2 -algo quadflow -nt 1
--setnumber Mesh.MeshSizeMax <0.02 x diagonal> -o x.msh`), and the log has no cavity line.
+With the pass off, the mesh is the one quadflow makes without it: byte for byte the file of
+the commit named below (its md5, from `gmsh MODEL -2 -algo quadflow -nt 1 -setnumber
+Mesh.MeshSizeMax <0.02 x diagonal> -o x.msh`): 9739ee0, before the pass existed, for part;
+dc536ef for mambo_s34, whose faces that no layout solved got patterns with corners taken as
+flat there (9739ee0's md5 f2caf26177894c3f70cff9fc8fb84d5c until then), and the log has no
+cavity line.
 
 With it on:
 - every surface is still all-quad and valid, no node on a curve or a point moved (a cavity
@@ -51,11 +54,11 @@ import sys
 import qftest
 from qftest import check, gmsh
 
-# model: (md5 of the mesh with the pass off at commit 9739ee0, QQS's irregular vertices per
-# quad, the most quadflow's may be as a multiple of it; see above)
+# model: (md5 of the mesh with the pass off, the commit that made it, QQS's irregular
+# vertices per quad, the most quadflow's may be as a multiple of it; see above)
 MODELS = {
-    "step/mambo_s34.step": ("f2caf26177894c3f70cff9fc8fb84d5c", 0.0144, 1.7),
-    "step/part.step": ("4739df8c7b1cbcd182a62f41a491c902", 0.0176, 1.0),
+    "step/mambo_s34.step": ("3f8640a860292669c8fbb286ea3b50a7", "dc536ef", 0.0144, 1.7),
+    "step/part.step": ("4739df8c7b1cbcd182a62f41a491c902", "9739ee0", 0.0176, 1.0),
 }
 SIZE = 0.02
 SICN_LOSS = 0.02
@@ -77,12 +80,12 @@ def run(path, topology, out, options=()):
                                [("Mesh.QuadflowTopology", topology)] + list(options))
 
 
-def check_model(model, expected_md5, qqs_per_quad, bound):
+def check_model(model, expected_md5, commit, qqs_per_quad, bound):
     path, name, [(off_msh, log0), (on_msh, log1)] = qftest.off_and_on(model, "topology", run)
     check(not re.search(CAVITY_LINE, log0), "%s: no cavity remeshing with the option at 0"
           % name)
-    check(qftest.md5(off_msh) == expected_md5, "%s: with the option at 0, the mesh of 9739ee0 byte "
-          "for byte (md5 %s, expected %s)" % (name, qftest.md5(off_msh), expected_md5))
+    check(qftest.md5(off_msh) == expected_md5, "%s: with the option at 0, the mesh of %s byte "
+          "for byte (md5 %s, expected %s)" % (name, commit, qftest.md5(off_msh), expected_md5))
     off, on = qftest.measure(off_msh), qftest.measure(on_msh)
     sides = [l for l in log1.splitlines() if l.startswith("Warning") and "cavity sides" in l]
     check(not sides, "%s: no warning from the search for a cavity's sides (%d: %s)"
