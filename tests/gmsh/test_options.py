@@ -8,7 +8,7 @@ option can have, so that an option that is read but ignored fails:
   more surfaces keep a pattern at 0 than at the default 0.5, and fewer at 1.01 (none
   reaches it: every pattern competes with the methods);
 - Mesh.QuadflowMinQuality = 0.3: a method's mesh below it sends the surface to the next
-  method, so more surfaces need a fallback;
+  method, so more surfaces need a fallback (patterns off on both sides);
 - Mesh.QuadflowParity = 2: the seed's elimination with weights 1/n instead of the minimum-cost
   solve, named in the log, with another set of flips, and still even boundaries (all-quad).
 """
@@ -31,7 +31,8 @@ def numbers(log):
         "quads": int(quads), "triangles": int(triangles),
         "fallbacks": int(last(r"(\d+) surfaces needed a fallback")),
         "patches": int(last(r"smoothing: (\d+) patches")),
-        "patterns": int(last(r"patterns: (\d+) of \d+ disk surfaces")),
+        # no patterns line with Mesh.QuadflowPatterns 0
+        "patterns": int(last(r"patterns: (\d+) of \d+ disk surfaces") or 0),
         "parity": last(r"Quadflow: parity \(([^)]*)\)"),
         "flips": int(last(r"(\d+) parity flips")),
     }
@@ -86,10 +87,14 @@ check(eager["patterns"] > default["patterns"] > strict["patterns"],
       "Mesh.QuadflowPatternQuality: surfaces kept with a pattern at 0, 0.5, 1.01: %d > %d > %d"
       % (eager["patterns"], default["patterns"], strict["patterns"]))
 
-demanding = cli(("Mesh.QuadflowMinQuality", 0.3))
-check(demanding["fallbacks"] > default["fallbacks"],
-      "Mesh.QuadflowMinQuality 0.3: more surfaces need a fallback (%d, %d with 0)"
-      % (demanding["fallbacks"], default["fallbacks"]))
+# patterns off on both sides: a held pattern (below Mesh.QuadflowPatternQuality, or a layout
+# that competes, hex6 on one of mambo_s34's faces) sends its surface down the chain whatever
+# this option says (30 surfaces with a fallback at 0 and at 0.3 with patterns on, dc536ef)
+lenient = cli(("Mesh.QuadflowPatterns", 0))
+demanding = cli(("Mesh.QuadflowPatterns", 0), ("Mesh.QuadflowMinQuality", 0.3))
+check(demanding["fallbacks"] > lenient["fallbacks"],
+      "Mesh.QuadflowMinQuality 0.3: more surfaces need a fallback, patterns off (%d, %d with 0)"
+      % (demanding["fallbacks"], lenient["fallbacks"]))
 
 seed = cli(("Mesh.QuadflowParity", 2))
 check(seed["parity"] == "seed's elimination" and default["parity"] == "minimum cost",
