@@ -10,6 +10,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <numeric>
 #include <set>
 
 #include "ExtrudeParams.h"
@@ -470,6 +471,24 @@ namespace qfp {
   // Reads a loop of a disk or a ring (quadflow::classify_surface: no curve
   // twice); false with a reason when it has a curve without mesh, does not
   // close, or a corner where the surface or a curve has no tangent.
+  // The corners in ascending positions, each convex one's turn beside it
+  void sortCorners(LoopShape &shape)
+  {
+    std::vector<int> order(shape.convex.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return shape.convex[a] < shape.convex[b]; });
+    std::vector<int> convex;
+    std::vector<double> turn;
+    for(int i : order) {
+      convex.push_back(shape.convex[i]);
+      turn.push_back(shape.convexTurn[i]);
+    }
+    shape.convex.swap(convex);
+    shape.convexTurn.swap(turn);
+    std::sort(shape.reflex.begin(), shape.reflex.end());
+  }
+
   bool readLoop(GFace *gf, const GEdgeLoop &edgeLoop, LoopShape &shape,
                 std::string &why)
   {
@@ -533,7 +552,6 @@ namespace qfp {
     const double signed_ = signedArea(uv);
     const double orientation = signed_ > 0. ? 1. : -1.;
     shape.area = std::abs(signed_);
-    std::map<int, double> turnAt, reversedTurn; // convex corners', by position
     for(std::size_t k = 0; k < curves.size(); k++) {
       const int at = junction[k];
       const LoopCurve &in = curves[(k + curves.size() - 1) % curves.size()];
@@ -556,7 +574,7 @@ namespace qfp {
       const int kind = quadflow::corner_kind(turn, atPole);
       if(kind > 0) {
         shape.convex.push_back(at);
-        turnAt[at] = turn;
+        shape.convexTurn.push_back(turn);
       }
       else if(kind < 0)
         shape.reflex.push_back(at);
@@ -566,16 +584,9 @@ namespace qfp {
       std::reverse(loop.begin() + 1, loop.end());
       std::reverse(uv.begin() + 1, uv.end());
       for(auto *list : {&shape.convex, &shape.reflex})
-        for(int &c : *list) {
-          const int was = c;
-          c = (total - c) % total;
-          if(list == &shape.convex) reversedTurn[c] = turnAt[was];
-        }
-      turnAt.swap(reversedTurn);
+        for(int &c : *list) c = (total - c) % total;
     }
-    for(auto *list : {&shape.convex, &shape.reflex})
-      std::sort(list->begin(), list->end());
-    for(int c : shape.convex) shape.convexTurn.push_back(turnAt[c]);
+    sortCorners(shape);
     for(const SPoint2 &p : uv) shape.uv.emplace_back(p.x(), p.y());
     return true;
   }
