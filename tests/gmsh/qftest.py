@@ -44,10 +44,12 @@ def finish():
     sys.exit(0)
 
 
-def run_gmsh(args, timeout=900):
-    """Runs the gmsh executable; returns (exit code, combined output)."""
+def run_gmsh(args, timeout=900, cwd=None):
+    """Runs the gmsh executable (in cwd: at verbosity 99 Gmsh writes debug files there);
+    returns (exit code, combined output)."""
     p = subprocess.run([GMSH_EXE] + args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       text=True, errors="replace", timeout=timeout, stdin=subprocess.DEVNULL)
+                       text=True, errors="replace", timeout=timeout, stdin=subprocess.DEVNULL,
+                       cwd=cwd)
     return p.returncode, p.stdout
 
 
@@ -206,16 +208,16 @@ def diagonal(path):
 
 
 
-def run_quadflow(path, out, size, options=(), threads=1):
-    """The gmsh executable on path with quadflow in 2D at size times the model's diagonal,
-    written to out (removed first), with options (pairs of a number option and its value);
-    returns (exit code, log)."""
+def run_quadflow(path, out, size, options=(), threads=1, algorithm="quadflow"):
+    """The gmsh executable on path with quadflow (or another algorithm) in 2D at size times
+    the model's diagonal, written to out (removed first), with options (pairs of a number
+    option and its value), in OUT; returns (exit code, log)."""
     if os.path.exists(out):
         os.remove(out)
     settings = [["-setnumber", name, str(value)] for name, value in options]
-    return run_gmsh([path, "-2", "-algo", "quadflow", "-nt", str(threads), "-o", out,
+    return run_gmsh([path, "-2", "-algo", algorithm, "-nt", str(threads), "-o", out,
                      "-setnumber", "Mesh.MeshSizeMax", repr(size * diagonal(path))] +
-                    sum(settings, []))
+                    sum(settings, []), cwd=OUT)
 
 
 def off_and_on(model, suffix, run):

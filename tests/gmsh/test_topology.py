@@ -41,6 +41,15 @@ With it on:
 - on the square: at most 2 irregular vertices left of the unstructured mesh's;
 - on a trapezoid meshed by a pattern (quad4-u, 4 irregular vertices): fewer after the pass.
 
+The search for a cavity pattern's chord sizes (patch 0018), on cylinder2 (Gmsh benchmarks,
+2%; QQS at 4%), at verbosity 99: no search stops at its cap of 100 complete tries without a
+solution (the Debug line of the patch), where the search of Gmsh 4.13.1 stopped there 448
+times for quadflow and 214 for QQS (213 in another run: QQS's meshes differ from run to
+run), on cavities whose lines cannot all hold (10 000 to 15 000 calls each: the time, not the
+result); both algorithms remeshed cavities (so that a pass that tried none does not pass),
+and quadflow's mesh is byte for byte the one of the search before the patch (commit b2aa67c's
+build).
+
 Mesh.QuadflowTopologyMeanLoss, on capot (Gmsh benchmarks, 2%): at 0, the mean SICN is not
 lower than with the pass off; at its default, at most 0.01 lower, and irregular vertices fewer
 than at 0, so that an option that changes nothing fails (57 irregular vertices with the pass
@@ -67,6 +76,12 @@ MEAN_LOSS_MODEL = "brep/capot.brep"
 # 609 irregular vertices off; 485 left with the pass before patch 0012, 60 with it
 FLOOR_MODEL = "occ/CylinderInnerLoopCrossingSeam.brep"
 FLOOR_MODEL_MOST = 100
+# patch 0018: see above
+CHORD_SEARCH_MODEL = "brep/cylinder2.brep"
+CHORD_SEARCH_MD5 = "093580159110e7665bd73d2a8fb9bb59"
+SEARCH_CAPPED = "search for its chord sizes stopped"
+QUADFLOW_CAVITY_LINE = r"Quadflow: cavity remeshing: (\d+) of \d+ surfaces changed"
+QQS_CAVITY_LINE = r"remeshed \d+ singular and (\d+) quadrilateral cavities"
 CAVITY_LINE = (r"Quadflow: cavity remeshing: (\d+) of (\d+) surfaces changed, interior "
                r"irregular vertices (\d+) -> (\d+)")
 STAGE_LINE = (r"Quadflow: interior irregular vertices: (\d+) as the methods made them, (\d+) "
@@ -116,6 +131,28 @@ def check_model(model, expected_md5, commit, qqs_per_quad, bound):
     check(on["irregular"] / on["quads"] <= bound * qqs_per_quad,
           "%s: irregular vertices per quad at most %g x QQS's" % (name, bound))
     check_stages(path, name, log0, off, log1, on)
+
+
+def check_chord_search():
+    """cylinder2: no search for chord sizes ends at its cap, quadflow's mesh unchanged."""
+    path = os.path.join(qftest.BENCHMARKS, CHORD_SEARCH_MODEL)
+    for algorithm, size, cavities in (("quadflow", SIZE, QUADFLOW_CAVITY_LINE),
+                                      ("quadqs", 2 * SIZE, QQS_CAVITY_LINE)):
+        msh = os.path.join(qftest.OUT, "chord-search-%s.msh" % algorithm)
+        rc, log = qftest.run_quadflow(path, msh, size, [("General.Verbosity", 99)],
+                                      algorithm=algorithm)
+        check(rc == 0, "%s (%s): gmsh exits with 0 (%d)" % (CHORD_SEARCH_MODEL, algorithm, rc))
+        capped = log.count(SEARCH_CAPPED)
+        remeshed = sum(int(n) for n in re.findall(cavities, log))
+        print("%s (%s): %d searches for chord sizes stopped at their cap; %d remeshed"
+              % (CHORD_SEARCH_MODEL, algorithm, capped, remeshed))
+        check(capped == 0, "%s (%s): no search for chord sizes stopped at its cap (%d)"
+              % (CHORD_SEARCH_MODEL, algorithm, capped))
+        check(remeshed > 0, "%s (%s): cavities remeshed" % (CHORD_SEARCH_MODEL, algorithm))
+        if algorithm == "quadflow":
+            check(qftest.md5(msh) == CHORD_SEARCH_MD5, "%s: the mesh of the search before "
+                  "patch 0018 (md5 %s, expected %s)"
+                  % (CHORD_SEARCH_MODEL, qftest.md5(msh), CHORD_SEARCH_MD5))
 
 
 def stages(log):
@@ -252,6 +289,7 @@ for model in sys.argv[1:] or MODELS:
     check_model(model, *MODELS[model])
 check_mean_loss()
 check_cavity_floor()
+check_chord_search()
 check_pattern_face()
 check_square()
 gmsh.finalize()
