@@ -142,6 +142,9 @@ def check_chord_search():
         rc, log = qftest.run_quadflow(path, msh, size, [("General.Verbosity", 99)],
                                       algorithm=algorithm)
         check(rc == 0, "%s (%s): gmsh exits with 0 (%d)" % (CHORD_SEARCH_MODEL, algorithm, rc))
+        # the cap's line is a Debug one: none without debugging proves nothing
+        check(log.count("Debug   : ") > 100, "%s (%s): the log at verbosity 99"
+              % (CHORD_SEARCH_MODEL, algorithm))
         capped = log.count(SEARCH_CAPPED)
         remeshed = sum(int(n) for n in re.findall(cavities, log))
         print("%s (%s): %d searches for chord sizes stopped at their cap; %d remeshed"
