@@ -74,6 +74,11 @@ std::pair<int, int> tube_circles(const SurfaceShape &shape);
 /// likely_pattern predicts one for at most 5.
 constexpr int kMostDiskCorners = 8;
 
+/// The most convex corners of the seed's layouts (pent5). A larger layout (hex6, hept7, oct8)
+/// competes with the fallback chain instead of being kept at once, and likely_pattern predicts
+/// a pattern for at most this many corners.
+constexpr int kMostSeedDiskCorners = 5;
+
 /// The corners of one loop, counted.
 struct LoopCorners {
   int convex = 0;

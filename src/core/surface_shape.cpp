@@ -11,12 +11,6 @@ namespace quadflow {
 
 namespace {
 
-// The prediction's limit stays at pent5's 5 corners: a disk with 6 to 8 corners rarely gets
-// a pattern (at 2% of the diagonal over 50 CAD models, 14 of them none of hex6, hept7 and
-// oct8 solves), and a disk predicted to get one is left out of the guiding field, which
-// moves the curves' meshes around it.
-constexpr int kMostPredictedCorners = 5;
-
 // how often each curve is in a loop
 std::map<int, int> occurrences(const LoopCurves &loop)
 {
@@ -188,8 +182,12 @@ bool likely_pattern(const SurfaceShape &shape, const std::vector<LoopCorners> &c
       if(chain.size() != 1) return false;
     return true;
   case SurfaceKind::disk:
+    // at most pent5's corners: a disk with 6 to 8 corners rarely gets a pattern (at 2% of
+    // the diagonal over 50 CAD models, 14 of them none of hex6, hept7 and oct8 solves), and
+    // a disk predicted to get one is left out of the guiding field, which moves the curves'
+    // meshes around it
     return corners.size() == 1 && corners[0].reflex == 0 &&
-           corners[0].convex <= kMostPredictedCorners;
+           corners[0].convex <= kMostSeedDiskCorners;
   case SurfaceKind::ring: return ring_corners_fit(corners);
   case SurfaceKind::other: return shape.holed_wall && ring_corners_fit(corners);
   default: return false;

@@ -468,9 +468,6 @@ namespace qfp {
 
 namespace qfp {
 
-  // Reads a loop of a disk or a ring (quadflow::classify_surface: no curve
-  // twice); false with a reason when it has a curve without mesh, does not
-  // close, or a corner where the surface or a curve has no tangent.
   // The corners in ascending positions, each convex one's turn beside it
   void sortCorners(LoopShape &shape)
   {
@@ -489,6 +486,9 @@ namespace qfp {
     std::sort(shape.reflex.begin(), shape.reflex.end());
   }
 
+  // Reads a loop of a disk or a ring (quadflow::classify_surface: no curve
+  // twice); false with a reason when it has a curve without mesh, does not
+  // close, or a corner where the surface or a curve has no tangent.
   bool readLoop(GFace *gf, const GEdgeLoop &edgeLoop, LoopShape &shape,
                 std::string &why)
   {
@@ -595,9 +595,6 @@ namespace qfp {
 
 namespace qfp {
 
-  // the seed's layouts have at most 5 corners (pent5)
-  constexpr int kMostSeedCorners = 5;
-
   // A pattern for the loop with some of its convex corners taken as flat
   // (quadflow::match_pattern_flattening): corners becomes the positions of
   // those kept. False when none fits.
@@ -676,7 +673,8 @@ namespace qfp {
     a.pattern = p.name;
     // B0.step's two six-cornered faces: hex6 at min SICN 0.61 where
     // Frontal-Delaunay + Blossom reached 0.66
-    a.untried = a.flattened > 0 || (int)p.corners.size() > kMostSeedCorners;
+    a.untried =
+      a.flattened > 0 || (int)p.corners.size() > quadflow::kMostSeedDiskCorners;
     if(a.flattened)
       Msg::Debug("Quadflow: surface %d: %s with %d of its %d convex corners "
                  "taken as flat",

@@ -100,7 +100,7 @@ TEST_CASE("builtin_patterns: the seed's nine kinds and more, all valid", "[patte
   // the mirror image of an asymmetric pattern is in the catalogue too
   CHECK(named("quad4-l~").w.size() == 4);
   // issue 21: disks with 6 to 8 convex corners, m - 4 vertices of valence 5, and none with
-  // more corners than kMostDiskCorners (likely_pattern's limit)
+  // more corners than kMostDiskCorners (likely_pattern predicts one for kMostSeedDiskCorners)
   CHECK(named("hex6").irregular == 2);
   CHECK(named("hept7").irregular == 3);
   CHECK(named("oct8").irregular == 4);
