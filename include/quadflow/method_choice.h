@@ -172,6 +172,17 @@ enum class SplitRemesh {
 /// Why the split mesh is to be made again, judged against the coarse mesh it was split from.
 SplitRemesh split_remesh_reason(const CandidateQuality &coarse, const CandidateQuality &split);
 
+/// Whether a split surface keeps the smoothing that repaired only the frozen corners the split
+/// did not make (lighter), not the one that repaired them all (repaired): each repair costs
+/// interior irregular vertices (a quad split into five: four of valence 3 and one of 5), so
+/// lighter must have fewer, be valid, have no more triangles, and not lower the model's
+/// minimum SICN: at least model_floor (the lowest minimum the model's split surfaces are
+/// expected to end with) or within kSplitSICNLoss of repaired's minimum. The caller judges the surface by
+/// repaired's quality afterwards (split_remesh_reason): the corners it keeps are no reason to
+/// mesh it again.
+bool keep_lighter_repair(const StructuredQuality &repaired, const StructuredQuality &lighter,
+                         double model_floor);
+
 /// The poor split surfaces meshed again hold at most this share of the model's quads (the
 /// worst one excepted). Cavity remeshing of a fine mesh costs more than its quads' share of the
 /// coarse pass: A319 at 1.7% of the diagonal has 75% of its split quads on poor surfaces, and

@@ -19,6 +19,9 @@ struct SurfaceFinishOptions {
   bool polish = false;          ///< polish_worst_elements
   double time_budget = 0.;      ///< seconds for all of them (0: none); each stage gets what
                                 ///< the ones before it left
+  double repair_sine = kRepairCornerSine;  ///< corners on three locked nodes repaired at or
+                                           ///< below this sine (by the triangle-free finish,
+                                           ///< or without it before the smoothing)
 };
 
 /// What finish_surface did: the reports of the stages it ran.

@@ -9,11 +9,24 @@
 
 namespace quadflow {
 
+/// The sine at or below which a corner on three locked nodes is repaired (about 163
+/// degrees, or reflex): no smoother can move it.
+inline constexpr double kRepairCornerSine = 0.3;
+
 /// Settings of remove_triangles.
 struct TriangleRemovalOptions {
   double time_budget = 0.;  ///< seconds (0: none): once spent, no further walk or chord is
                             ///< started; the triangles not yet paired stay
+  double repair_sine = kRepairCornerSine;  ///< corners repaired before the walks, as
+                                           ///< repair_frozen_corners does
 };
+
+/// The sine that a corner between two chords of a circle arc has after each chord is split
+/// into `splits` equal ones, when before it is coarse_sine: the angle between chords that
+/// each span an arc of angle a is pi - a, so the turn at the corner, a, is divided by the
+/// split. A corner that a mesh kept (a sine above kRepairCornerSine) has after the split of
+/// its chords in two a sine above corner_sine_after_split(kRepairCornerSine, 2), 0.1518.
+double corner_sine_after_split(double coarse_sine, double splits);
 
 /// What remove_triangles did.
 struct TriangleRemovalReport {
@@ -56,9 +69,10 @@ struct TriangleRemovalReport {
 /// locked too, when given) at the middle of what they split: the caller projects them on the
 /// surface and smooths. A connected component whose boundary has an odd number of edges keeps one
 /// triangle. A walk never creates a corner whose three nodes are locked and whose sine is
-/// at most 0.1; before the walks, each element with such a corner of sine at most 0.3 (an
-/// angle above about 163 degrees, or reflex: no smoother can move it) is merged with a
-/// neighbour and split again by a new edge from that corner, without adding a triangle;
+/// at most 0.1; before the walks, each element with such a corner of sine at most
+/// options.repair_sine (0.3: an angle above about 163 degrees, or reflex: no smoother can
+/// move it) is merged with a neighbour and split again by a new edge from that corner,
+/// without adding a triangle;
 /// a quad for which no neighbour allows that (each with such a corner of its own) becomes
 /// five quads, a quad inside it and four around, with four new free nodes.
 /// After the walks, an unlocked node left in exactly two quads (which no position of the node
@@ -73,11 +87,13 @@ TriangleRemovalReport remove_triangles(MixedMesh &mesh,
                                        const TriangleRemovalOptions &options = {});
 
 /// remove_triangles without the walks: re-splits each element with a corner on three locked
-/// nodes whose sine is at most 0.3, then removes unlocked nodes of two quads (or splits their
-/// quads into five, as remove_triangles does; new nodes are appended).
-/// @param[in,out] mesh  a manifold mesh that can be oriented (reoriented first); unchanged
-///                      if it is not
+/// nodes whose sine is at most repair_sine, then removes unlocked nodes of two quads (or
+/// splits their quads into five, as remove_triangles does; new nodes are appended).
+/// @param[in,out] mesh      a manifold mesh that can be oriented (reoriented first);
+///                          unchanged if it is not
+/// @param[in] repair_sine   the sine at or below which a corner is repaired
 /// @return the counts and the nodes removed (merged_pairs stays 0)
-TriangleRemovalReport repair_frozen_corners(MixedMesh &mesh);
+TriangleRemovalReport repair_frozen_corners(MixedMesh &mesh,
+                                            double repair_sine = kRepairCornerSine);
 
 }  // namespace quadflow

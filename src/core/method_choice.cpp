@@ -117,6 +117,15 @@ SplitRemesh split_remesh_reason(const CandidateQuality &coarse, const CandidateQ
   return split.min_sicn < kTopologyFairSICN ? SplitRemesh::poor : SplitRemesh::none;
 }
 
+bool keep_lighter_repair(const StructuredQuality &repaired, const StructuredQuality &lighter,
+                         double model_floor)
+{
+  const CandidateQuality &r = repaired.quality, &l = lighter.quality;
+  if(lighter.irregular >= repaired.irregular || l.min_sicn <= 0. || l.triangles > r.triangles)
+    return false;
+  return l.min_sicn >= model_floor || l.min_sicn >= r.min_sicn - kSplitSICNLoss;
+}
+
 bool remesh_comparable(int split_elements, double fine_elements, SplitRemesh reason)
 {
   if(reason != SplitRemesh::poor) return true;

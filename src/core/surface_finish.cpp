@@ -42,13 +42,14 @@ namespace {
     if(options.pair_triangles && removal.triangles_before > 0) {
       TriangleRemovalOptions pairing;
       pairing.time_budget = options.time_budget;
+      pairing.repair_sine = options.repair_sine;
       removal = remove_triangles(mesh, pairing);
       report.out_of_time = removal.out_of_time;
     }
     else if(options.smooth) {
       // a polish alone keeps the elements as they are: it runs on a mesh that was finished
       // already, and the repairs there would make it another mesh
-      removal = repair_frozen_corners(mesh);
+      removal = repair_frozen_corners(mesh, options.repair_sine);
     }
     if(!removal.error.empty()) report.error = removal.error;
     return removal.error.empty();

@@ -3,6 +3,7 @@
 #include "quadflow/triangle_removal.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -25,8 +26,6 @@ namespace {
 
   // the sine of a corner on three locked nodes at or below which a walk may not create it
   const double kFrozenCorner = 0.1;
-  // and at or below which an existing one is repaired (about 163 degrees)
-  const double kRepairCorner = 0.3;
   // paths tried per triangle before it is left alone
   const int kMaxAttempts = 64;
 
@@ -49,7 +48,8 @@ namespace {
 
   class Remover {
   public:
-    explicit Remover(MixedMesh &mesh) : mesh_(mesh), elements_(mesh.elements)
+    Remover(MixedMesh &mesh, double repair_sine)
+      : mesh_(mesh), repair_sine_(repair_sine), elements_(mesh.elements)
     {
       for(std::size_t i = 0; i < elements_.size(); i++) edges_.add(elements_[i], (int)i);
       // the boundary's edges, which nothing here changes
@@ -575,7 +575,7 @@ namespace {
         const Element e = elements_[id];
         const int n = corner_count(e);
         std::vector<int> ring(e.begin(), e.begin() + n);
-        const int k = frozen_corner(e, normal_of(ring), kRepairCorner, true);
+        const int k = frozen_corner(e, normal_of(ring), repair_sine_, true);
         if(k < 0) continue;
         const int b = e[k];
         double best = -2.;
@@ -607,8 +607,8 @@ namespace {
             Element parts[2] = {{-1, -1, -1, -1}, {-1, -1, -1, -1}};
             for(int t = 0; t < size_a; t++) parts[0][t] = polygon[(i + t) % m];
             for(int t = 0; t < size_b; t++) parts[1][t] = polygon[(i + step + t) % m];
-            if(frozen_corner(parts[0], normal, kRepairCorner) >= 0 ||
-               frozen_corner(parts[1], normal, kRepairCorner) >= 0)
+            if(frozen_corner(parts[0], normal, repair_sine_) >= 0 ||
+               frozen_corner(parts[1], normal, repair_sine_) >= 0)
               continue;
             const double q = std::min(shape(parts[0], normal), shape(parts[1], normal));
             if(q > best) {
@@ -723,6 +723,7 @@ namespace {
     }
 
     MixedMesh &mesh_;
+    const double repair_sine_;  // corners repaired at or below this sine
     std::vector<Element> elements_;
     EdgeMap edges_;
     std::unordered_set<std::uint64_t> boundary_;  // undirected edges used by one element
@@ -739,6 +740,11 @@ static int orient(MixedMesh &mesh, std::string &error)
   return error.empty() ? reversed : -1;
 }
 
+double corner_sine_after_split(double coarse_sine, double splits)
+{
+  return std::sin(std::asin(coarse_sine) / splits);
+}
+
 TriangleRemovalReport remove_triangles(MixedMesh &mesh, const TriangleRemovalOptions &options)
 {
   TriangleRemovalReport report;
@@ -746,7 +752,7 @@ TriangleRemovalReport remove_triangles(MixedMesh &mesh, const TriangleRemovalOpt
   std::vector<Element> original;
   const int pillows = remove_pillows(mesh, original);
   const int reversed = orient(mesh, error);
-  Remover remover(mesh);
+  Remover remover(mesh, options.repair_sine);
   report.error = error.empty() ? remover.check() : error;
   if(!report.error.empty()) {
     if(pillows) mesh.elements.swap(original);  // unchanged, as promised
@@ -760,7 +766,7 @@ TriangleRemovalReport remove_triangles(MixedMesh &mesh, const TriangleRemovalOpt
   return report;
 }
 
-TriangleRemovalReport repair_frozen_corners(MixedMesh &mesh)
+TriangleRemovalReport repair_frozen_corners(MixedMesh &mesh, double repair_sine)
 {
   TriangleRemovalReport report;
   report.triangles_before = triangle_count(mesh);
@@ -769,7 +775,7 @@ TriangleRemovalReport repair_frozen_corners(MixedMesh &mesh)
   report.triangles_left = triangle_count(mesh);
   std::string error;
   report.reoriented = std::max(0, orient(mesh, error));
-  Remover remover(mesh);
+  Remover remover(mesh, repair_sine);
   report.error = error.empty() ? remover.check() : error;
   if(!report.error.empty()) {
     if(report.pillows) mesh.elements.swap(original);  // unchanged, as promised

@@ -339,6 +339,28 @@ TEST_CASE("split_remesh_reason: damaged when invalid or 0.02 below its coarse mi
         SplitRemesh::none);
 }
 
+TEST_CASE("keep_lighter_repair: fewer irregular vertices, valid, the model's minimum kept",
+          "[method_choice]")
+{
+  using quadflow::keep_lighter_repair;
+  using quadflow::StructuredQuality;
+  const StructuredQuality repaired{quality(420, 0, 0.6), 12};
+  // a corner of 165 degrees kept: 0.26 where the repair made 0.6; above the lowest minimum
+  // of the surfaces that stay (0.2), the model's minimum does not move
+  CHECK(keep_lighter_repair(repaired, {quality(400, 0, 0.26), 2}, 0.2));
+  CHECK(keep_lighter_repair(repaired, {quality(400, 0, 0.26), 2}, 0.26));
+  // below it, and more than 0.02 below the repaired one's: it would lower the model's
+  CHECK_FALSE(keep_lighter_repair(repaired, {quality(400, 0, 0.26), 2}, 0.3));
+  // within 0.02 of the repaired one's, whatever the floor
+  CHECK(keep_lighter_repair(repaired, {quality(400, 0, 0.59), 2}, 0.8));
+  CHECK_FALSE(keep_lighter_repair(repaired, {quality(400, 0, 0.57), 2}, 0.8));
+  // not fewer irregular vertices
+  CHECK_FALSE(keep_lighter_repair(repaired, {quality(400, 0, 0.6), 12}, 0.1));
+  // invalid, or with more triangles
+  CHECK_FALSE(keep_lighter_repair(repaired, {quality(400, 0, -0.1), 2}, -1.));
+  CHECK_FALSE(keep_lighter_repair(repaired, {quality(398, 1, 0.6), 2}, 0.1));
+}
+
 TEST_CASE("remesh_replaces_split: valid, no more triangles, better by more than 0.02",
           "[method_choice]")
 {

@@ -287,6 +287,25 @@ TEST_CASE("remove_triangles: a node of two quads whose merged quad would be flat
   CHECK(smoothed_min_quality(m) > 0.1);
 }
 
+namespace {
+
+  // A repair of the corner at node: all-quad, oriented, the boundary and the area kept, the
+  // node in two elements
+  template <class Edges>
+  void check_repaired_at(const MixedMesh &m, const Edges &boundary, double area, int node)
+  {
+    CHECK(quadflow::triangle_count(m) == 0);
+    CHECK(fixtures::consistently_oriented(m));
+    CHECK(fixtures::boundary_edges(m) == boundary);
+    CHECK(fixtures::signed_area(m) == Approx(area));
+    int at_node = 0;
+    for(const auto &e : m.elements)
+      for(int k = 0; k < 4; k++) at_node += e[k] == node;
+    CHECK(at_node == 2);
+  }
+
+}  // namespace
+
 TEST_CASE("repair_frozen_corners: a quad on three boundary nodes in a row, its neighbours along "
           "the boundary too, becomes five quads",
           "[triangle_removal]")
@@ -311,15 +330,8 @@ TEST_CASE("repair_frozen_corners: a quad on three boundary nodes in a row, its n
   CHECK(r.corners_repaired == 1);
   CHECK(r.nodes_added == 4);
   CHECK(m.elements.size() == 8);
-  CHECK(quadflow::triangle_count(m) == 0);
-  CHECK(fixtures::consistently_oriented(m));
-  CHECK(fixtures::boundary_edges(m) == boundary);
-  CHECK(fixtures::signed_area(m) == Approx(area));
   // p2 is in two quads now, and the smoother makes every element good
-  int at_p2 = 0;
-  for(const auto &e : m.elements)
-    for(int k = 0; k < 4; k++) at_p2 += e[k] == 2;
-  CHECK(at_p2 == 2);
+  check_repaired_at(m, boundary, area, 2);
   CHECK(smoothed_min_quality(m) > 0.4);
 }
 
@@ -413,4 +425,65 @@ TEST_CASE("repair_frozen_corners: a sharp corner of the boundary stays in one qu
   CHECK(r.corners_repaired == 0);
   CHECK(m.elements == before);
   CHECK(m.points.size() == 8);
+}
+
+TEST_CASE("corner_sine_after_split: the turn at a corner of a circle arc halves with its chords",
+          "[triangle_removal]")
+{
+  // chords spanning 2a of arc either side: the corner between them turns by 2a; split in
+  // two, the chords span a and the corner turns by a
+  for(double a : {0.05, 0.1, 0.2, 0.5}) {
+    const double coarse = std::sin(2. * a), fine = std::sin(a);
+    CHECK(quadflow::corner_sine_after_split(coarse, 2.) == Approx(fine));
+  }
+  CHECK(quadflow::corner_sine_after_split(0.3, 1.) == Approx(0.3));
+  // a corner a mesh kept (sine above 0.3) has a sine above 0.152 once split (about 171
+  // degrees: sin(asin(0.3) / 2) = 0.1518)
+  CHECK(quadflow::corner_sine_after_split(quadflow::kRepairCornerSine, 2.) ==
+        Approx(0.1518).epsilon(1e-3));
+}
+
+TEST_CASE("repair_frozen_corners: a corner of 165 degrees on a circle arc is repaired at the "
+          "default sine, not at a lighter one",
+          "[triangle_removal]")
+{
+  // p0..p4 on a circle arc of radius 4, 15 degrees apart, the domain inside the circle: the
+  // quad (p1, p2, p3, d) has a corner of 165 degrees at p2 (sine 0.26), as a split leaves a
+  // corner of 150 degrees of the mesh it split
+  const double pi = std::acos(-1.), step = pi / 12., radius = 4.;
+  MixedMesh m;
+  for(int k = 0; k < 5; k++) {
+    const double t = (k - 2) * step;
+    m.points.emplace_back(2. + radius * std::sin(t), radius - radius * std::cos(t), 0.);
+  }
+  m.points.insert(m.points.end(), {{2, 1, 0},                                      // d
+                                   {0.0, 2.2, 0}, {2, 2.6, 0}, {4.0, 2.2, 0}});  // e, g, f
+  for(const auto &x : m.points) m.params.emplace_back(x.x(), x.y());
+  m.normals.assign(m.points.size(), Eigen::Vector3d(0, 0, 1));
+  m.locked = {1, 1, 1, 1, 1, 0, 1, 1, 1};
+  m.elements = {{0, 1, 5, 6}, {1, 2, 3, 5}, {3, 4, 8, 5}, {6, 5, 8, 7}};
+  REQUIRE(fixtures::consistently_oriented(m));
+  const auto boundary = fixtures::boundary_edges(m);
+  const double area = fixtures::signed_area(m);
+  const auto before = m.elements;
+  const MixedMesh original = m;
+  const double lighter = quadflow::corner_sine_after_split(quadflow::kRepairCornerSine, 2.);
+  auto r = quadflow::repair_frozen_corners(m, lighter);
+  CHECK(r.error.empty());
+  CHECK(r.corners_repaired == 0);
+  CHECK(m.elements == before);
+  r = quadflow::repair_frozen_corners(m);
+  CHECK(r.error.empty());
+  CHECK(r.corners_repaired >= 1);
+  check_repaired_at(m, boundary, area, 2);
+
+  // remove_triangles repairs at the sine its options say
+  MixedMesh walked = original;
+  quadflow::TriangleRemovalOptions options;
+  options.repair_sine = lighter;
+  CHECK(quadflow::remove_triangles(walked, options).corners_repaired == 0);
+  CHECK(walked.elements == before);
+  walked = original;
+  options.repair_sine = quadflow::kRepairCornerSine;
+  CHECK(quadflow::remove_triangles(walked, options).corners_repaired >= 1);
 }
