@@ -15,21 +15,59 @@
 #include "quadflowSurfaceMesh.h"
 #include "quadflow/quad_valence.h"
 
-// The smoother (and the polish, when asked) on one surface's mesh, kept
-// only when keep_smoothing says so; the quality of the mesh it leaves
-quadflow::CandidateQuality quadflowSmoothSurface(GFace *gf,
-                                                 QuadflowSmoothed &total)
+namespace {
+
+  // The smoother (and the polish, when asked) on a copy of m, the frozen
+  // corners repaired at or below sine
+  QuadflowFinished smoothCopy(GFace *gf, const QuadflowSurfaceMesh &m,
+                              double sine, QuadflowNodePool &pool)
+  {
+    quadflow::SurfaceFinishOptions options;
+    options.smooth = true;
+    options.polish = quadflowSettings().polish;
+    options.time_budget = quadflowSettings().timeBudget;
+    options.repair_sine = sine;
+    return quadflowFinish(gf, m, options, pool);
+  }
+
+  quadflow::StructuredQuality structured(const QuadflowSurfaceMesh &m)
+  {
+    return {quadflowMeasure(m),
+            quadflow::interior_valences(m.mesh).irregular()};
+  }
+
+} // namespace
+
+QuadflowPendingSmoothing quadflowSmoothPending(GFace *gf, double lighterSine)
 {
-  QuadflowNodePool pool;
-  QuadflowSurfaceMesh m = quadflowTakeMesh(gf, pool);
-  const quadflow::CandidateQuality before = quadflowMeasure(m);
+  QuadflowPendingSmoothing p;
+  p.gf = gf;
+  p.pool = std::make_unique<QuadflowNodePool>();
+  p.given = quadflowTakeMesh(gf, *p.pool);
+  p.before = quadflowMeasure(p.given);
+  p.repaired = smoothCopy(gf, p.given, quadflow::kRepairCornerSine, *p.pool);
+  if(lighterSine <= 0. || !p.repaired.report.error.empty() ||
+     p.repaired.report.removal.corners_repaired == 0)
+    return p;
+  QuadflowFinished light = smoothCopy(gf, p.given, lighterSine, *p.pool);
+  if(!light.report.error.empty()) return p;
+  p.repairedQuality = structured(p.repaired.mesh);
+  p.lighterQuality = structured(light.mesh);
+  p.lighter = std::move(light);
+  return p;
+}
+
+quadflow::CandidateQuality quadflowCommitSmoothing(QuadflowPendingSmoothing &p,
+                                                   bool useLighter,
+                                                   QuadflowSmoothed &total)
+{
+  GFace *gf = p.gf;
+  QuadflowSurfaceMesh &m = p.given;
+  const quadflow::CandidateQuality &before = p.before;
   total.irregularBefore += quadflow::interior_valences(m.mesh).irregular();
   quadflow::CandidateQuality after = before;
-  quadflow::SurfaceFinishOptions options;
-  options.smooth = true;
-  options.polish = quadflowSettings().polish;
-  options.time_budget = quadflowSettings().timeBudget;
-  QuadflowFinished f = quadflowFinish(gf, m, options, pool);
+  const bool lighter = useLighter && p.lighter;
+  QuadflowFinished &f = lighter ? *p.lighter : p.repaired;
   const quadflow::CandidateQuality smoothed =
     f.report.error.empty() ? quadflowMeasure(f.mesh) : before;
   if(!f.report.error.empty())
@@ -42,19 +80,31 @@ quadflow::CandidateQuality quadflowSmoothSurface(GFace *gf,
     total.patches += f.report.smoothing.patches;
     total.polished += f.report.polish.nodes_moved;
     total.cornersRepaired += f.report.removal.corners_repaired;
+    if(lighter) {
+      total.lighterKept++;
+      total.cornersLeft += p.repaired.report.removal.corners_repaired -
+                           f.report.removal.corners_repaired;
+    }
   }
   else {
     quadflowListRemovedLast(f, m);
     total.kept++;
   }
   total.irregularAfter += quadflow::interior_valences(m.mesh).irregular();
-  quadflowCommitMesh(gf, m, pool);
+  quadflowCommitMesh(gf, m, *p.pool);
   total.minBefore = std::min(total.minBefore, before.min_sicn);
   total.minAfter = std::min(total.minAfter, after.min_sicn);
   total.sumBefore += before.sum_sicn;
   total.sumAfter += after.sum_sicn;
   total.elements += gf->getNumMeshElements();
   return after;
+}
+
+quadflow::CandidateQuality quadflowSmoothSurface(GFace *gf,
+                                                 QuadflowSmoothed &total)
+{
+  QuadflowPendingSmoothing p = quadflowSmoothPending(gf, 0.);
+  return quadflowCommitSmoothing(p, false, total);
 }
 
 void quadflowOptimizeMesh(GModel *m)

@@ -28,8 +28,12 @@
 #include "quadflowTopology.h"
 #include "quadflow/method_choice.h"
 #include "quadflow/quad_valence.h"
+#include "quadflow/triangle_removal.h"
 
 namespace {
+
+  // every segment and every quad side split in two
+  const double kSplitFactor = 2.;
 
   // The quality of each quadflow surface with elements, before the split
   std::map<GFace *, quadflow::CandidateQuality> coarseQualities(GModel *m)
@@ -208,25 +212,92 @@ namespace {
   struct SmoothedSurface {
     GFace *gf = nullptr;
     quadflow::StructuredQuality q;
+    // what it is judged by (split_remesh_reason): its quality, or where it
+    // kept frozen corners the split made, the quality of their repair
+    quadflow::CandidateQuality judged;
   };
 
-  // Every split surface smoothed; those whose frozen corners the smoothing
-  // repaired with more irregular vertices than the split had (a quad split
-  // into five costs four of valence 3 and one of 5: i03o_m3 at 1.7% of the
-  // diagonal, 213 -> 348 on 27 repaired elements) listed in s.repaired
-  std::vector<SmoothedSurface> smoothAll(GModel *m, SplitSmoothing &s)
+  // A pending smoothing committed: the surface's entry of all (at its
+  // position in the model), listed in s.repaired where its frozen corners'
+  // repairs made more irregular vertices than the split had (a quad split into
+  // five costs four of valence 3 and one of 5: i03o_m3 at 1.7% of the
+  // diagonal, 213 -> 348 on 27 repaired elements)
+  void commitSmoothing(QuadflowPendingSmoothing &p, bool useLighter,
+                       SplitSmoothing &s, SmoothedSurface &entry)
   {
-    std::vector<SmoothedSurface> all;
     QuadflowSmoothed &t = s.t;
+    const int irregularBefore = t.irregularAfter;
+    const int splitIrregular = t.irregularBefore;
+    const int lighterBefore = t.lighterKept;
+    const quadflow::CandidateQuality q =
+      quadflowCommitSmoothing(p, useLighter, t);
+    const int irregular = t.irregularAfter - irregularBefore;
+    const bool lighter = t.lighterKept > lighterBefore;
+    entry = {p.gf, {q, irregular}, lighter ? p.repairedQuality.quality : q};
+    if(irregular > t.irregularBefore - splitIrregular)
+      s.repaired[p.gf->tag()] = {};
+  }
+
+  // The lowest minimum SICN the split surfaces are expected to end with: a
+  // surface the split damaged (split_remesh_reason) at its coarse mesh's, as
+  // the fine mesh made again in its place is judged against that, the others
+  // at their own (a poor one stays unless a fine mesh is better); 1 with no
+  // surface (a damaged one whose coarse mesh was invalid counts for none). A
+  // surface at or above it does not lower the model's minimum
+  // (keep_lighter_repair).
+  double
+  expectedFloor(const std::vector<SmoothedSurface> &all,
+                const std::map<GFace *, quadflow::CandidateQuality> &coarse)
+  {
+    double floor = 1.;
+    for(const SmoothedSurface &w : all) {
+      const auto c = coarse.find(w.gf);
+      if(!w.gf || c == coarse.end()) continue;
+      const bool damaged = quadflow::split_remesh_reason(c->second, w.judged) ==
+                           quadflow::SplitRemesh::damaged;
+      // an invalid coarse mesh says nothing of what the fine one will reach
+      if(damaged && c->second.min_sicn <= 0.) continue;
+      floor = std::min(floor, damaged ? c->second.min_sicn : w.judged.min_sicn);
+    }
+    return floor;
+  }
+
+  // Every split surface smoothed (commitSmoothing). Where the smoothing
+  // repaired frozen corners, it is made again repairing only those the split
+  // did not make (a sine at most corner_sine_after_split(kRepairCornerSine,
+  // 2)), and once the others are committed, that mesh is kept where
+  // keep_lighter_repair says so against expectedFloor (the surfaces held
+  // counted by their repaired mesh); it is judged by the repaired one's
+  // quality. Not on a periodic pair: a master and its copy could take
+  // different meshes.
+  std::vector<SmoothedSurface>
+  smoothAll(GModel *m, SplitSmoothing &s,
+            const std::map<GFace *, quadflow::CandidateQuality> &coarse)
+  {
+    const double lighterSine = quadflow::corner_sine_after_split(
+      quadflow::kRepairCornerSine, kSplitFactor);
+    const std::set<GFace *> periodic = quadflowPeriodicSurfaces(m);
+    std::vector<SmoothedSurface> all;
+    std::vector<std::pair<std::size_t, QuadflowPendingSmoothing>> held;
     for(GFace *gf : m->getFaces()) {
       if(!quadflowMeshesSurface(gf) || !gf->getNumMeshElements()) continue;
-      const int irregularBefore = t.irregularAfter;
-      const int splitIrregular = t.irregularBefore;
-      const quadflow::CandidateQuality q = quadflowSmoothSurface(gf, t);
-      const int irregular = t.irregularAfter - irregularBefore;
-      all.push_back({gf, {q, irregular}});
-      if(irregular > t.irregularBefore - splitIrregular)
-        s.repaired[gf->tag()] = {};
+      all.emplace_back();
+      const bool lighter = coarse.count(gf) && !periodic.count(gf);
+      QuadflowPendingSmoothing p =
+        quadflowSmoothPending(gf, lighter ? lighterSine : 0.);
+      if(p.lighter) {
+        all.back() = {gf, {p.repairedQuality}, p.repairedQuality.quality};
+        held.emplace_back(all.size() - 1, std::move(p));
+        continue;
+      }
+      commitSmoothing(p, false, s, all.back());
+    }
+    const double floor = expectedFloor(all, coarse);
+    for(auto &h : held) {
+      QuadflowPendingSmoothing &p = h.second;
+      const bool useLighter = quadflow::keep_lighter_repair(
+        p.repairedQuality, p.lighterQuality, floor);
+      commitSmoothing(p, useLighter, s, all[h.first]);
     }
     return all;
   }
@@ -243,14 +314,14 @@ namespace {
     SplitSmoothing s;
     std::vector<std::unique_ptr<SplitSurface>> &worse = s.worse;
     int modelQuads = 0;
-    for(const SmoothedSurface &w : smoothAll(m, s)) {
+    for(const SmoothedSurface &w : smoothAll(m, s, coarse)) {
       GFace *gf = w.gf;
       const quadflow::CandidateQuality &smoothed = w.q.quality;
       modelQuads += smoothed.quads;
       const auto before = coarse.find(gf);
       if(before == coarse.end()) continue;
       const quadflow::SplitRemesh reason =
-        quadflow::split_remesh_reason(before->second, smoothed);
+        quadflow::split_remesh_reason(before->second, w.judged);
       if(reason == quadflow::SplitRemesh::none) continue;
       if(periodic.count(gf)) {
         if(brokeValidSurface(before->second, smoothed) && !s.unmendable)
@@ -333,13 +404,15 @@ QuadflowSplitOutcome quadflowSubdivideCoarseMesh(GModel *m, QuadflowRun &run)
   Msg::Info("Quadflow: subdivision: %zu quads split into %zu (%.3g s); "
             "smoothing: %d surfaces smoothed, %d left as they were, SICN "
             "min %.4g -> %.4g, mean %.4g -> %.4g, interior irregular "
-            "vertices %d -> %d (%d elements re-split at a frozen corner) "
-            "(%.3g s)",
+            "vertices %d -> %d (%d elements re-split at a frozen corner; %d "
+            "surfaces kept %d frozen corners the split made, repairs that "
+            "cost more irregular vertices) (%.3g s)",
             split.quadsBefore, split.quadsAfter, split.seconds, t.smoothed,
             t.kept, t.minBefore, t.minAfter,
             t.elements ? t.sumBefore / t.elements : 0.,
             t.elements ? t.sumAfter / t.elements : 0., t.irregularBefore,
-            t.irregularAfter, t.cornersRepaired, TimeOfDay() - start);
+            t.irregularAfter, t.cornersRepaired, t.lighterKept, t.cornersLeft,
+            TimeOfDay() - start);
   const double remeshStart = TimeOfDay();
   Remeshed r;
   if(s.unmendable)

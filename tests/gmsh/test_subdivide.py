@@ -26,6 +26,12 @@ gmsh executable, one thread):
   CylinderInnerLoopCrossingSeam 0.0054. The bounds, 1.35 and 3.2 times QQS's, are quadflow's
   ratios with about 10% to spare; without the option the ratios are 1.55 and 7.7.
 
+On occ_large/ring.brep at 2% (8 interior irregular vertices on its coarse mesh; the split
+leaves corners of about 165 degrees in one quad, which the smoothing re-split into five quads
+each, 40 at the end before): the smoothing line says some surfaces kept the frozen corners the
+split made, the mesh is all-quad with a min SICN within 0.02 of the 0.181 it had, and it has at
+most 16 irregular vertices (8 with the lighter repair).
+
 On periodic_box.geo (a box whose x = 1 face is a periodic copy of its x = 0 face): split, and
 every node of the copy, the split's new ones too, paired with a node of its master at the
 translate (within 1e-12), so that a periodic condition still holds on the written mesh.
@@ -77,12 +83,20 @@ REMESHED_LINE = (r"Quadflow: subdivision: (\d+) surfaces the split made worse or
                  r"left split, beyond 0.1 of the quads; (\d+) meshed more than 1.5 times finer, "
                  r"not compared")
 BROKEN_SURFACE = 24  # the fillet torus the split folds
+# ring.brep at 2%: 8 interior irregular vertices on the coarse mesh; the split's smoothing
+# repaired 8 frozen corners into 40 before the lighter repair, and kept them at 8 after it,
+# SICN min 0.181 both ways (binaries of 4af6be8 and of the commit that added it)
+FROZEN_MODEL = "occ_large/ring.brep"
+FROZEN_MIN = 0.181
+FROZEN_IRREGULAR = 16
 FILLET_RADIUS = 0.1
 FILLET_SIZE = 1.
 STAGE_LINE = (r"Quadflow: interior irregular vertices: .* (\d+) after the subdivision "
               r"\(Mesh.QuadflowSubdivide\)")
 SMOOTHING_LINE = (r"Quadflow: subdivision: .*; smoothing: .* interior irregular vertices "
-                  r"(\d+) -> (\d+) \((\d+) elements re-split at a frozen corner\)")
+                  r"(\d+) -> (\d+) \((\d+) elements re-split at a frozen corner; (\d+) surfaces "
+                  r"kept (\d+) frozen corners the split made, repairs that cost more irregular "
+                  r"vertices\)")
 REPAIRED_TOPOLOGY_LINE = (r"Quadflow: subdivision: cavity remeshing on the (\d+) split surfaces "
                           r"whose frozen corners the smoothing repaired, (\d+) changed, "
                           r"interior irregular vertices (\d+) -> (\d+) on them")
@@ -112,7 +126,7 @@ def check_repaired_corners(name, log, irregular):
     check(len(smoothing) == 1, "%s: the smoothing line counts irregular vertices" % name)
     if not smoothing:
         return
-    before, after, resplit = (int(x) for x in smoothing[0])
+    before, after, resplit, _, _ = (int(x) for x in smoothing[0])
     print("%s: smoothing %d -> %d irregular (%d re-split), %d at the end"
           % (name, before, after, resplit, irregular))
     if after <= before:
@@ -123,6 +137,30 @@ def check_repaired_corners(name, log, irregular):
           % (name, again))
     check(irregular < after, "%s: fewer irregular vertices at the end (%d) than the smoothing "
           "left (%d)" % (name, irregular, after))
+
+
+def check_frozen_corners_kept():
+    """On ring.brep the split leaves corners of about 165 degrees in one quad where the coarse
+    mesh had 150; a smoothing that keeps them, where that lowers no model minimum, makes far
+    fewer irregular vertices than their repair into five quads."""
+    path = os.path.join(qftest.BENCHMARKS, FROZEN_MODEL)
+    msh = os.path.join(qftest.OUT, "ring-subdivide1.msh")
+    rc, log = run(path, 1, msh)
+    check(rc == 0, "ring: gmsh exits with 0 (%d)" % rc)
+    smoothing = re.findall(SMOOTHING_LINE, log)
+    check(len(smoothing) == 1, "ring: the smoothing line says what it kept (%s)" % smoothing)
+    if not smoothing:
+        return
+    _, _, resplit, surfaces, corners = (int(x) for x in smoothing[0])
+    m = qftest.measure(msh)
+    print("ring: %d surfaces kept %d frozen corners, %d re-split; %d quads, %d irregular, "
+          "SICN min %.3f mean %.3f" % (surfaces, corners, resplit, m["quads"], m["irregular"],
+                                       m["min"], m["mean"]))
+    check(surfaces > 0 and corners > 0, "ring: some surface kept its frozen corners")
+    check(m["triangles"] == 0 and m["min"] >= FROZEN_MIN - 0.02,
+          "ring: all-quad, min SICN %.3f at least %.3f - 0.02" % (m["min"], FROZEN_MIN))
+    check(m["irregular"] <= FROZEN_IRREGULAR, "ring: %d irregular vertices, at most %d"
+          % (m["irregular"], FROZEN_IRREGULAR))
 
 
 def check_model(model, qqs_per_quad, bound):
@@ -357,6 +395,7 @@ def main():
     models = sys.argv[1:] or list(MODELS)
     for model in models:
         check_model(model, *MODELS[model])
+    check_frozen_corners_kept()
     check_periodic()
     check_split_that_fails()
     check_unmended_split()
