@@ -204,7 +204,7 @@ namespace {
     int unmendable = 0; // a periodic surface the split broke; 0: none
     std::size_t poorLeftSplit = 0; // poor surfaces select_poor_remeshes left
     // surfaces whose frozen corners the smoothing repaired, with more
-    // irregular vertices (by tag; the reports say nothing more)
+    // irregular vertices, or kept (by tag; the reports say nothing more)
     std::map<int, quadflow::SurfaceMeshReport> repaired;
   };
 
@@ -221,7 +221,9 @@ namespace {
   // position in the model), listed in s.repaired where its frozen corners'
   // repairs made more irregular vertices than the split had (a quad split into
   // five costs four of valence 3 and one of 5: i03o_m3 at 1.7% of the
-  // diagonal, 213 -> 348 on 27 repaired elements)
+  // diagonal, 213 -> 348 on 27 repaired elements), or where it kept the
+  // corners instead: cavity remeshing of the split mesh takes away more than
+  // the repairs made (918_pump: 140 -> 109 on the 4 surfaces it repaired)
   void commitSmoothing(QuadflowPendingSmoothing &p, bool useLighter,
                        SplitSmoothing &s, SmoothedSurface &entry)
   {
@@ -234,7 +236,7 @@ namespace {
     const int irregular = t.irregularAfter - irregularBefore;
     const bool lighter = t.lighterKept > lighterBefore;
     entry = {p.gf, {q, irregular}, lighter ? p.repairedQuality.quality : q};
-    if(irregular > t.irregularBefore - splitIrregular)
+    if(lighter || irregular > t.irregularBefore - splitIrregular)
       s.repaired[p.gf->tag()] = {};
   }
 
@@ -365,11 +367,11 @@ namespace {
   }
 
   // Cavity remeshing, on the split mesh, of the surfaces whose frozen corners
-  // the smoothing repaired and that kept their split mesh: after the surfaces
-  // meshed again, so that it changes none of their choices (the pass numbers
-  // the nodes again, after which a fine mesh came out otherwise, and a split
-  // better in mean beat a fine mesh better in minimum: i01o_m1 at 1.5%, min
-  // 0.497 -> 0.407), each surface's floor from its own minimum
+  // the smoothing repaired or kept, and that kept their split mesh: after the
+  // surfaces meshed again, so that it changes none of their choices (the pass
+  // numbers the nodes again, after which a fine mesh came out otherwise, and a
+  // split better in mean beat a fine mesh better in minimum: i01o_m1 at 1.5%,
+  // min 0.497 -> 0.407), each surface's floor from its own minimum
   QuadflowTopologyTotals
   remeshRepaired(GModel *m, std::map<int, quadflow::SurfaceMeshReport> repaired,
                  const Remeshed &r, QuadflowRun &run)
@@ -381,9 +383,9 @@ namespace {
       quadflowImproveTopology(m, repaired, run.budget, true);
     if(c.surfaces)
       Msg::Info("Quadflow: subdivision: cavity remeshing on the %d split "
-                "surfaces whose frozen corners the smoothing repaired, %d "
-                "changed, interior irregular vertices %d -> %d on them "
-                "(%.3g s)",
+                "surfaces whose frozen corners the smoothing repaired or "
+                "kept, %d changed, interior irregular vertices %d -> %d on "
+                "them (%.3g s)",
                 c.surfaces, c.kept, c.irregularBefore, c.irregularAfter,
                 c.seconds);
     return c;

@@ -98,7 +98,7 @@ SMOOTHING_LINE = (r"Quadflow: subdivision: .*; smoothing: .* interior irregular 
                   r"kept (\d+) frozen corners the split made, repairs that cost more irregular "
                   r"vertices\)")
 REPAIRED_TOPOLOGY_LINE = (r"Quadflow: subdivision: cavity remeshing on the (\d+) split surfaces "
-                          r"whose frozen corners the smoothing repaired, (\d+) changed, "
+                          r"whose frozen corners the smoothing repaired or kept, (\d+) changed, "
                           r"interior irregular vertices (\d+) -> (\d+) on them")
 
 
