@@ -32,9 +32,6 @@
 
 namespace {
 
-  // every segment and every quad side split in two
-  const double kSplitFactor = 2.;
-
   // The quality of each quadflow surface with elements, before the split
   std::map<GFace *, quadflow::CandidateQuality> coarseQualities(GModel *m)
   {
@@ -277,7 +274,7 @@ namespace {
             const std::map<GFace *, quadflow::CandidateQuality> &coarse)
   {
     const double lighterSine = quadflow::corner_sine_after_split(
-      quadflow::kRepairCornerSine, kSplitFactor);
+      quadflow::kRepairCornerSine, kQuadflowSplitFactor);
     const std::set<GFace *> periodic = quadflowPeriodicSurfaces(m);
     std::vector<SmoothedSurface> all;
     std::vector<std::pair<std::size_t, QuadflowPendingSmoothing>> held;

@@ -29,8 +29,6 @@ namespace {
   };
   CoarseMesh coarse;
 
-  // Subdivision halves every segment and every quad's sides
-  const double kSizeFactor = 2.;
 
   bool extruded(const GEntity *ge, const ExtrudeParams *e)
   {
@@ -99,10 +97,10 @@ QuadflowCoarseScope::QuadflowCoarseScope(GModel *m, int ask)
   coarse.splitFailed = false;
   _backgroundField = m->getFields()->getBackgroundField();
   coarse.lcFactor = CTX::instance()->mesh.lcFactor;
-  CTX::instance()->mesh.lcFactor *= kSizeFactor;
+  CTX::instance()->mesh.lcFactor *= kQuadflowSplitFactor;
   Msg::Info("Quadflow: curves and surfaces meshed at %g times the size, every "
             "quad split into four at the end (Mesh.QuadflowSubdivide)",
-            kSizeFactor);
+            kQuadflowSplitFactor);
 }
 
 QuadflowCoarseScope::~QuadflowCoarseScope()

@@ -12,6 +12,10 @@
 
 class GModel;
 
+// Subdivision halves every segment and every quad's sides: the sizes of the
+// coarse mesh are this many times the model's
+const double kQuadflowSplitFactor = 2.;
+
 // Why the model cannot be meshed coarse and subdivided ("" when it can): every
 // surface that is meshed must be quadflow's, none transfinite, extruded,
 // discrete or a compound's part, no curve transfinite or extruded, since the
