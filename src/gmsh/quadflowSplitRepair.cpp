@@ -368,7 +368,9 @@ namespace {
   // surfaces meshed again, so that it changes none of their choices (the pass
   // numbers the nodes again, after which a fine mesh came out otherwise, and a
   // split better in mean beat a fine mesh better in minimum: i01o_m1 at 1.5%,
-  // min 0.497 -> 0.407), each surface's floor from its own minimum
+  // min 0.497 -> 0.407), each surface's floor from its own minimum, without
+  // Gmsh's smoothing of the whole surface between rounds (the split mesh is
+  // smoothed already, and by quadflow after the pass: QuadflowTopologyPass)
   QuadflowTopologyTotals
   remeshRepaired(GModel *m, std::map<int, quadflow::SurfaceMeshReport> repaired,
                  const Remeshed &r, QuadflowRun &run)
@@ -376,8 +378,11 @@ namespace {
     for(int tag : r.kept) repaired.erase(tag);
     if(r.unmended || !quadflowSettings().topology || repaired.empty())
       return {};
+    QuadflowTopologyPass pass;
+    pass.ownFloor = true;
+    pass.faceSmoothing = false;
     const QuadflowTopologyTotals c =
-      quadflowImproveTopology(m, repaired, run.budget, true);
+      quadflowImproveTopology(m, repaired, run.budget, pass);
     if(c.surfaces)
       Msg::Info("Quadflow: subdivision: cavity remeshing on the %d split "
                 "surfaces whose frozen corners the smoothing repaired or "

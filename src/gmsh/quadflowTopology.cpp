@@ -89,6 +89,7 @@ namespace {
     quadflow::StructuredQuality after;
     double seconds = 0.;
     bool skipped = false; // not reached before the model's budget ran out
+    bool faceSmoothing = true; // QuadflowTopologyPass::faceSmoothing
   };
 
   // A copy of m whose surface nodes are new Gmsh nodes at the same places
@@ -159,9 +160,9 @@ namespace {
       // gmsh's exit code 1
       const QuadflowDemotedErrors demoted(true);
       const QuietInfoLines quiet;
-      optimizeFaceTopologyWithCavityRemeshing(gf, singularities,
-                                              seconds > 0. ? seconds : DBL_MAX,
-                                              boldness, floor, false);
+      optimizeFaceTopologyWithCavityRemeshing(
+        gf, singularities, seconds > 0. ? seconds : DBL_MAX, boldness, floor,
+        false, w.faceSmoothing);
     }
     failed = MsgDemotedErrorCount() > errors;
     QuadflowSurfaceMesh m = quadflowTakeMesh(gf, w.pool);
@@ -372,7 +373,7 @@ bool quadflowPrepareTopology()
 
 QuadflowTopologyTotals quadflowImproveTopology(
   GModel *m, const std::map<int, quadflow::SurfaceMeshReport> &reports,
-  const quadflow::TimeBudget &budget, bool ownFloor)
+  const quadflow::TimeBudget &budget, const QuadflowTopologyPass &pass)
 {
   QuadflowTopologyTotals totals;
 #if defined(HAVE_QUADMESHINGTOOLS)
@@ -394,11 +395,12 @@ QuadflowTopologyTotals quadflowImproveTopology(
     model.triangles += q.triangles;
   }
   // topology_floor then keeps each surface within kTopologySICNLoss of its own
-  if(ownFloor) model.min_sicn = 1.;
+  if(pass.ownFloor) model.min_sicn = 1.;
   std::vector<std::unique_ptr<SurfaceWork>> work;
   for(GFace *gf : faces) {
     work.push_back(std::make_unique<SurfaceWork>());
     work.back()->gf = gf;
+    work.back()->faceSmoothing = pass.faceSmoothing;
   }
   remeshSurfaces(work, model, budget);
   totals = commitSelected(work, model);

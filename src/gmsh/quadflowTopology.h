@@ -32,6 +32,25 @@ struct QuadflowTopologyTotals {
   std::vector<int> skipped; // not tried: the model's budget had run out
 };
 
+// How a pass of cavity remeshing runs
+struct QuadflowTopologyPass {
+  // each surface's floor from its own minimum alone (as if the model's were
+  // 1), for a pass on some surfaces while others, poorer, may still be meshed
+  // again (the subdivision's post-pass)
+  bool ownFloor = false;
+  // Gmsh's smoothing of the whole surface after each round of cavities that
+  // changed it (patch 0019); each cavity is smoothed with its surroundings
+  // either way, and the whole surface by quadflow's smoother after the pass.
+  // Left out on the split surfaces whose frozen corners were repaired or kept
+  // (smoothed already, and the same meshes without it on the 78 models of the
+  // subdivision's benchmark at matched sizes, that pass 13.6 -> 4.8 s);
+  // kept on the surfaces' own meshes, coarse or meshed again at the fine size,
+  // where leaving it out changed what the pass removes and the mean SICN
+  // (test_11551 0.862 -> 0.842; the coarse pass too: 13290 -> 13498 irregular
+  // vertices, two models' min SICN more than 0.02 lower)
+  bool faceSmoothing = true;
+};
+
 // Cavity remeshing on every surface of m that the dispatcher meshed (reports,
 // by tag), all-quad, not periodic, not discrete (whole-face pattern meshes
 // too), with interior irregular vertices: each in turn with each try of
@@ -43,12 +62,9 @@ struct QuadflowTopologyTotals {
 // irregular vertices kept are those at the singularities of the guiding field
 // on a surface (none when it was left out of it). Each surface's remeshing
 // stops trying cavities after Mesh.QuadflowTimeBudget or when budget (the
-// model's) runs out; the surfaces after that are skipped. ownFloor: each
-// surface's floor from its own minimum alone (as if the model's were 1), for a
-// pass on some surfaces while others, poorer, may still be meshed again (the
-// subdivision's post-pass).
+// model's) runs out; the surfaces after that are skipped.
 QuadflowTopologyTotals quadflowImproveTopology(
   GModel *m, const std::map<int, quadflow::SurfaceMeshReport> &reports,
-  const quadflow::TimeBudget &budget, bool ownFloor = false);
+  const quadflow::TimeBudget &budget, const QuadflowTopologyPass &pass = {});
 
 #endif

@@ -17,6 +17,10 @@ gmsh executable, one thread):
   (the log's smoothing line, A -> B), cavity remeshing ran again on those split surfaces
   (its line, X -> Y on them, Y below X) and the count after the subdivision is below B
   (mambo_s34: 128 -> 138 in the smoothing, 23 -> 19 on the 5 surfaces, 134 at the end);
+- mambo_s34's split mesh has the quads and at most the irregular vertices, and within 0.001
+  the SICN min and mean, it had at 8c13424, before that cavity remeshing left out Gmsh's
+  smoothing of the whole surface after each round (patch 0019: 7768 quads, 121 irregular,
+  min 0.3827, mean 0.9010);
 - interior irregular vertices per quad below the option's at 0 and at most a bound set from
   QQS's figure for the same model. Measured here (build of the commit that added the option,
   2026-12-23): mambo_s34 138 of 7904 quads (0.0175) against 165 of 7396 (0.0223) at 0;
@@ -71,6 +75,11 @@ MODELS = {
     "step/mambo_s34.step": (0.0144, 1.35),
     "occ/CylinderInnerLoopCrossingSeam.brep": (0.0054, 3.2),
 }
+# mambo_s34 at SIZE with the option at 1, binaries of 8c13424 (before patch 0019 left Gmsh's
+# smoothing of the whole surface out of the cavity remeshing of the repaired split surfaces):
+# quads, interior irregular vertices, SICN min and mean; the same since, to within TOLERANCE
+SPLIT_MESH_BEFORE = {"step/mambo_s34.step": (7768, 121, 0.3827, 0.9010)}
+SPLIT_MESH_TOLERANCE = 0.001
 QUADS_RANGE = (0.7, 1.5)
 SPLIT_LINE = r"Quadflow: subdivision: (\d+) quads split into (\d+)"
 COARSE_LINE = r"Quadflow: curves and surfaces meshed at 2 times the size"
@@ -139,6 +148,20 @@ def check_repaired_corners(name, log, irregular):
           "left (%d)" % (name, irregular, after))
 
 
+def check_mesh_before(model, sub):
+    """The split mesh has the quads, irregular vertices and SICN it had before patch 0019
+    (SPLIT_MESH_BEFORE), where the model has a record."""
+    if model not in SPLIT_MESH_BEFORE:
+        return
+    quads, irregular, low, mean = SPLIT_MESH_BEFORE[model]
+    check(sub["quads"] == quads and sub["irregular"] <= irregular,
+          "%s: %d quads and %d irregular vertices, as before patch 0019 (%d, %d)"
+          % (model, sub["quads"], sub["irregular"], quads, irregular))
+    check(sub["min"] >= low - SPLIT_MESH_TOLERANCE and sub["mean"] >= mean - SPLIT_MESH_TOLERANCE,
+          "%s: SICN min %.4f mean %.4f, as before patch 0019 (%.4f, %.4f) within %g"
+          % (model, sub["min"], sub["mean"], low, mean, SPLIT_MESH_TOLERANCE))
+
+
 def check_frozen_corners_kept():
     """On ring.brep the split leaves corners of about 165 degrees in one quad where the coarse
     mesh had 150; a smoothing that keeps them, where that lowers no model minimum, makes far
@@ -192,6 +215,7 @@ def check_model(model, qqs_per_quad, bound):
           "%s: the log's count after the subdivision is the mesh's (%s, %d)"
           % (name, stage, sub["irregular"]))
     check_repaired_corners(name, log1, sub["irregular"])
+    check_mesh_before(model, sub)
     per_quad = sub["irregular"] / sub["quads"]
     check(per_quad < plain["irregular"] / plain["quads"],
           "%s: fewer irregular vertices per quad than at 0" % name)
