@@ -16,7 +16,8 @@ gmsh executable, one thread):
 - where the split's smoothing re-split frozen corners with more interior irregular vertices
   (the log's smoothing line, A -> B), cavity remeshing ran again on those split surfaces
   (its line, X -> Y on them, Y below X) and the count after the subdivision is below B
-  (mambo_s34: 128 -> 138 in the smoothing, 23 -> 19 on the 5 surfaces, 134 at the end);
+  (mambo_s34 when this check was added: 128 -> 138 in the smoothing, 23 -> 19 on the 5
+  surfaces, 134 at the end; 121 at the end at 8c13424);
 - mambo_s34's split mesh has the quads and at most the irregular vertices, and within 0.001
   the SICN min and mean, it had at 8c13424, before that cavity remeshing left out Gmsh's
   smoothing of the whole surface after each round (patch 0019: 7768 quads, 121 irregular,
