@@ -29,7 +29,6 @@ namespace {
   };
   CoarseMesh coarse;
 
-
   bool extruded(const GEntity *ge, const ExtrudeParams *e)
   {
     return ge && e && e->mesh.ExtrudeMesh;
